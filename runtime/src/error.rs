@@ -1,0 +1,61 @@
+//! Run-time errors of models.
+
+/// An error about a model's parameters or matrices, found at run time.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ModelError {
+    /// A parameter is NaN or infinite.
+    #[error("parameter `{name}` is not finite ({value})")]
+    NonFinite {
+        /// Parameter key, e.g. `bearing1.kxx`.
+        name: String,
+        /// The offending value.
+        value: f64,
+    },
+    /// A mass or inertia (a parameter that appears in M) is zero or negative.
+    #[error("parameter `{name}` is a mass or inertia and must be positive, got {value}")]
+    NotPositive {
+        /// Parameter key.
+        name: String,
+        /// The offending value.
+        value: f64,
+    },
+    /// A parameter that the equations divide by is zero.
+    #[error("parameter `{name}` appears in a denominator and must be nonzero")]
+    Zero {
+        /// Parameter key.
+        name: String,
+    },
+    /// No parameter of that key exists on the model.
+    #[error("unknown parameter `{name}`; known parameters: {known}")]
+    UnknownParameter {
+        /// The key asked for.
+        name: String,
+        /// The model's keys, comma separated.
+        known: String,
+    },
+    /// The mass matrix cannot be inverted.
+    #[error("the mass matrix is singular (a coordinate has no inertia)")]
+    SingularMass,
+    /// Matrix dimensions do not agree.
+    #[error("matrix `{name}` is {rows}×{cols}, expected {expected}×{expected}")]
+    Shape {
+        /// Which matrix.
+        name: String,
+        /// Its rows.
+        rows: usize,
+        /// Its columns.
+        cols: usize,
+        /// The model's DOF count.
+        expected: usize,
+    },
+    /// A matrix entry is NaN or infinite.
+    #[error("matrix `{name}` has a non-finite entry at ({row}, {col})")]
+    NonFiniteMatrix {
+        /// Which matrix.
+        name: String,
+        /// Row of the entry.
+        row: usize,
+        /// Column of the entry.
+        col: usize,
+    },
+}

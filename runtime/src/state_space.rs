@@ -1,0 +1,117 @@
+//! The state-space form and dynamically sized system matrices.
+
+use nalgebra::{DMatrix, Dim, Matrix, Storage};
+
+use crate::error::ModelError;
+
+/// M, C_b, G and K of a model at one set of parameters, dynamically sized.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SystemMatrices {
+    /// Mass matrix M.
+    pub mass: DMatrix<f64>,
+    /// Damping C_b.
+    pub damping: DMatrix<f64>,
+    /// Gyroscopic G.
+    pub gyroscopic: DMatrix<f64>,
+    /// Stiffness K.
+    pub stiffness: DMatrix<f64>,
+}
+
+impl SystemMatrices {
+    /// The number of degrees of freedom.
+    pub fn ndof(&self) -> usize {
+        self.mass.nrows()
+    }
+
+    /// `C_b + Ω G` at spin speed `spin` (rad/s).
+    pub fn damping_at(&self, spin: f64) -> DMatrix<f64> {
+        &self.damping + &self.gyroscopic * spin
+    }
+
+    /// The state matrix at spin speed `spin` (rad/s); see [`state_matrix`].
+    pub fn state_matrix(&self, spin: f64) -> Result<DMatrix<f64>, ModelError> {
+        state_matrix(&self.mass, &self.damping_at(spin), &self.stiffness)
+    }
+}
+
+/// Anything the analyses can run on: matrices of `n` DOFs at a given spin speed.
+///
+/// Implemented for every [`ModelInfo`](crate::ModelInfo) (macro-generated models), and by
+/// matrix models whose coefficients may depend on speed.
+pub trait DynMatrices: Send + Sync {
+    /// The coordinate names, in order.
+    fn dof_names(&self) -> Vec<String>;
+    /// M, C_b, G and K at spin speed `spin` (rad/s).
+    fn matrices_at(&self, spin: f64) -> Result<SystemMatrices, ModelError>;
+}
+
+impl<T: crate::ModelInfo + Send + Sync> DynMatrices for T {
+    fn dof_names(&self) -> Vec<String> {
+        crate::ModelInfo::dof_names(self).iter().map(|s| s.to_string()).collect()
+    }
+    fn matrices_at(&self, _spin: f64) -> Result<SystemMatrices, ModelError> {
+        self.validate()?;
+        Ok(self.system_matrices())
+    }
+}
+
+/// Builds `A = [[0, I], [−M⁻¹K, −M⁻¹C]]` for the state `[q; q̇]`.
+///
+/// M⁻¹K and M⁻¹C are computed by one LU factorization of M (no explicit inverse).
+///
+/// ```
+/// use nalgebra::Matrix1;
+/// let a = rotorgen::state_matrix(&Matrix1::new(2.0), &Matrix1::new(4.0), &Matrix1::new(8.0))?;
+/// assert_eq!(a[(1, 0)], -4.0); // −k/m
+/// assert_eq!(a[(1, 1)], -2.0); // −c/m
+/// # Ok::<(), rotorgen::ModelError>(())
+/// ```
+pub fn state_matrix<R: Dim, S: Storage<f64, R, R>>(
+    mass: &Matrix<f64, R, R, S>,
+    damping: &Matrix<f64, R, R, S>,
+    stiffness: &Matrix<f64, R, R, S>,
+) -> Result<DMatrix<f64>, ModelError> {
+    let n = mass.nrows();
+    for (name, m) in [("M", mass), ("C", damping), ("K", stiffness)] {
+        if m.nrows() != n || m.ncols() != n {
+            return Err(ModelError::Shape {
+                name: name.to_string(),
+                rows: m.nrows(),
+                cols: m.ncols(),
+                expected: n,
+            });
+        }
+        if let Some((i, _)) = m.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(ModelError::NonFiniteMatrix {
+                name: name.to_string(),
+                row: i % n,
+                col: i / n,
+            });
+        }
+    }
+    let m = DMatrix::from_fn(n, n, |i, j| mass[(i, j)]);
+    let lu = m.lu();
+    // Reject a singular or numerically singular M: pivots tiny relative to the largest entry.
+    let scale = mass.amax();
+    let u = lu.u();
+    let min_pivot = (0..n).map(|i| u[(i, i)].abs()).fold(f64::INFINITY, f64::min);
+    if n > 0 && (scale == 0.0 || !(min_pivot > scale * 1e-14)) {
+        return Err(ModelError::SingularMass);
+    }
+    let mut rhs = DMatrix::zeros(n, 2 * n);
+    for i in 0..n {
+        for j in 0..n {
+            rhs[(i, j)] = -stiffness[(i, j)];
+            rhs[(i, n + j)] = -damping[(i, j)];
+        }
+    }
+    let sol = lu.solve(&rhs).ok_or(ModelError::SingularMass)?;
+    let mut a = DMatrix::zeros(2 * n, 2 * n);
+    for i in 0..n {
+        a[(i, n + i)] = 1.0;
+        for j in 0..2 * n {
+            a[(n + i, j)] = sol[(i, j)];
+        }
+    }
+    Ok(a)
+}
