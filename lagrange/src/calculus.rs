@@ -1,0 +1,160 @@
+//! Differentiation: partial derivatives with respect to any atom, and the total time
+//! derivative by the chain rule through q, q̇ and the explicit time.
+//!
+//! Both act term by term: for `c·∏ aₖ^eₖ` the derivative is
+//! `Σₖ c·eₖ·aₖ^(eₖ−1)·∏_{j≠k} aⱼ^eⱼ · daₖ`, where `daₖ` is 1 for the variable itself,
+//! `cos u · du` for `sin u`, `−sin u · du` for `cos u`, and 0 for anything else.
+//!
+//! ```
+//! use rotorgen_lagrange::{calculus::diff, Atom, Expr};
+//! let x = Expr::atom(Atom::Coord(0));
+//! let f = Expr::sin(&(&x * &x));
+//! // d/dx sin(x²) = 2x cos(x²)
+//! let expect = &(&Expr::int(2) * &x) * &Expr::cos(&(&x * &x));
+//! assert_eq!(diff(&f, &Atom::Coord(0)), expect);
+//! ```
+
+use crate::expr::{Atom, Expr, Monomial};
+use crate::rational::Rational;
+
+/// `∂e/∂x` for any atom `x` (a coordinate, velocity, acceleration, parameter, Ω or t).
+pub fn diff(e: &Expr, x: &Atom) -> Expr {
+    derivative(e, &|a| {
+        if a == x {
+            Some(Expr::one())
+        } else {
+            match a {
+                Atom::Sin(_) | Atom::Cos(_) => None,
+                _ => Some(Expr::zero()),
+            }
+        }
+    })
+    .unwrap_or_default()
+}
+
+/// The total time derivative `de/dt = ∂e/∂t + Σ (∂e/∂qᵢ q̇ᵢ + ∂e/∂q̇ᵢ q̈ᵢ)`.
+///
+/// Parameters and the spin speed are constants. Returns `None` when `e` contains an
+/// acceleration (its derivative, the jerk, is not representable).
+pub fn time_derivative(e: &Expr) -> Option<Expr> {
+    derivative_checked(e, &|a| match a {
+        Atom::Coord(i) => Some(Some(Expr::atom(Atom::Vel(*i)))),
+        Atom::Vel(i) => Some(Some(Expr::atom(Atom::Acc(*i)))),
+        Atom::Acc(_) => Some(None),
+        Atom::Time => Some(Some(Expr::one())),
+        Atom::Param(_) | Atom::Spin => Some(Some(Expr::zero())),
+        Atom::Sin(_) | Atom::Cos(_) => None,
+    })
+}
+
+/// A derivation `D` given by what it does to the non-function atoms (`base`, which returns
+/// `None` for `sin`/`cos`); extended to functions by the chain rule and to products by the
+/// Leibniz rule.
+fn derivative(e: &Expr, base: &impl Fn(&Atom) -> Option<Expr>) -> Option<Expr> {
+    derivative_checked(e, &|a| base(a).map(Some))
+}
+
+/// Like [`derivative`], where `base` may also fail (`Some(None)`).
+fn derivative_checked(e: &Expr, base: &impl Fn(&Atom) -> Option<Option<Expr>>) -> Option<Expr> {
+    let mut simple: Vec<(Monomial, Rational)> = Vec::new();
+    let mut compound = Expr::zero();
+    for (mono, coef) in e.terms() {
+        for (atom, exp) in mono.factors() {
+            let d_atom = match base(atom) {
+                Some(d) => d?,
+                None => {
+                    // Chain rule through sin / cos.
+                    let (u, outer) = match atom {
+                        Atom::Sin(u) => (u, Expr::cos(u)),
+                        Atom::Cos(u) => (u, -&Expr::sin(u)),
+                        _ => continue,
+                    };
+                    let du = derivative_checked(u, base)?;
+                    if du.is_zero() {
+                        continue;
+                    }
+                    &outer * &du
+                }
+            };
+            if d_atom.is_zero() {
+                continue;
+            }
+            let rest = mono.with_exponent_delta(atom, -1);
+            let c = coef.clone() * Rational::int(i64::from(*exp));
+            if let Some(one) = d_atom.as_constant() {
+                simple.push((rest, c * one));
+            } else {
+                compound.add_assign(&d_atom.mul_monomial(&rest, &c));
+            }
+        }
+    }
+    Some(&Expr::from_terms(simple) + &compound)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(i: u32) -> Expr {
+        Expr::atom(Atom::Coord(i))
+    }
+    fn v(i: u32) -> Expr {
+        Expr::atom(Atom::Vel(i))
+    }
+    fn p(i: u32) -> Expr {
+        Expr::atom(Atom::Param(i))
+    }
+
+    #[test]
+    fn power_rule_including_negative_powers() {
+        let x = Atom::Param(0);
+        let e = p(0).pow_u(3);
+        assert_eq!(diff(&e, &x), &Expr::int(3) * &p(0).pow_u(2));
+        let inv = p(0).pow_u(2).recip_monomial().unwrap();
+        // d/dL L^-2 = -2 L^-3
+        let expect = &Expr::int(-2) * &p(0).pow_u(3).recip_monomial().unwrap();
+        assert_eq!(diff(&inv, &x), expect);
+    }
+
+    #[test]
+    fn product_rule() {
+        let f = &q(0) + &(&q(0) * &q(1));
+        let g = Expr::sin(&q(0));
+        let x = Atom::Coord(0);
+        let lhs = diff(&(&f * &g), &x);
+        let rhs = &(&diff(&f, &x) * &g) + &(&f * &diff(&g, &x));
+        assert_eq!(lhs, rhs);
+    }
+
+    #[test]
+    fn chain_rule_nested() {
+        // d/dx cos(sin x) = -sin(sin x) cos x
+        let x = Atom::Coord(0);
+        let e = Expr::cos(&Expr::sin(&q(0)));
+        let expect = -&(&Expr::sin(&Expr::sin(&q(0))) * &Expr::cos(&q(0)));
+        assert_eq!(diff(&e, &x), expect);
+    }
+
+    #[test]
+    fn partial_ignores_other_atoms() {
+        let e = &(&p(0) * &v(0)) * &q(1);
+        assert!(diff(&e, &Atom::Coord(0)).is_zero());
+        assert_eq!(diff(&e, &Atom::Vel(0)), &p(0) * &q(1));
+    }
+
+    #[test]
+    fn total_time_derivative_chain_rule() {
+        // d/dt (x² sin(Ωt)) = 2x ẋ sin(Ωt) + x² Ω cos(Ωt)
+        let w = Expr::atom(Atom::Spin);
+        let t = Expr::atom(Atom::Time);
+        let phase = &w * &t;
+        let e = &(&q(0) * &q(0)) * &Expr::sin(&phase);
+        let expect = &(&(&Expr::int(2) * &q(0)) * &(&v(0) * &Expr::sin(&phase)))
+            + &(&(&q(0) * &q(0)) * &(&w * &Expr::cos(&phase)));
+        assert_eq!(time_derivative(&e).unwrap(), expect);
+        // d/dt ẋ = ẍ; accelerations cannot be differentiated.
+        assert_eq!(time_derivative(&v(0)).unwrap(), Expr::atom(Atom::Acc(0)));
+        assert!(time_derivative(&Expr::atom(Atom::Acc(0))).is_none());
+        assert!(time_derivative(&p(0)).unwrap().is_zero());
+    }
+}
