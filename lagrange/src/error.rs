@@ -15,7 +15,10 @@ pub struct Error {
 impl Error {
     /// An error at a location.
     pub fn at(loc: Loc, kind: ErrorKind) -> Self {
-        Error { loc: Some(loc), kind }
+        Error {
+            loc: Some(loc),
+            kind,
+        }
     }
 
     /// An error without a location.
@@ -29,7 +32,9 @@ impl Error {
 pub enum ErrorKind {
     /// A symbol that is neither a coordinate, a parameter, the spin speed, the time nor a
     /// definition.
-    #[error("unknown symbol `{name}`: it is not a coordinate, a parameter, the spin speed, the time or a definition{hint}")]
+    #[error(
+        "unknown symbol `{name}`: it is not a coordinate, a parameter, the spin speed, the time or a definition{hint}"
+    )]
     UnknownSymbol {
         /// The symbol.
         name: String,
@@ -80,7 +85,9 @@ pub enum ErrorKind {
     #[error("the exponent of `powi` must be an integer constant")]
     NonIntegerPower,
     /// Division by something that is not a product of parameters and numbers.
-    #[error("division by `{what}`: only products of parameters and numbers can be divided by (introduce a parameter for a sum)")]
+    #[error(
+        "division by `{what}`: only products of parameters and numbers can be divided by (introduce a parameter for a sum)"
+    )]
     BadDivision {
         /// The divisor, printed.
         what: String,
@@ -89,13 +96,17 @@ pub enum ErrorKind {
     #[error("division by zero")]
     DivisionByZero,
     /// A negative power of a coordinate, velocity or function: not analytic at equilibrium.
-    #[error("`{what}` has a negative power: the equations would not be analytic at q = 0, so a linearization does not exist")]
+    #[error(
+        "`{what}` has a negative power: the equations would not be analytic at q = 0, so a linearization does not exist"
+    )]
     NonAnalytic {
         /// The atom, printed.
         what: String,
     },
     /// T is not a quadratic form in the velocities.
-    #[error("the kinetic energy is not quadratic in the velocities: the term `{term}` has degree {degree} in them")]
+    #[error(
+        "the kinetic energy is not quadratic in the velocities: the term `{term}` has degree {degree} in them"
+    )]
     KineticNotQuadratic {
         /// The offending term.
         term: String,
@@ -119,7 +130,9 @@ pub enum ErrorKind {
         term: String,
     },
     /// A generalized force that depends on accelerations.
-    #[error("the generalized force on `{coordinate}` depends on an acceleration (`{term}`); move inertia terms into the kinetic energy")]
+    #[error(
+        "the generalized force on `{coordinate}` depends on an acceleration (`{term}`); move inertia terms into the kinetic energy"
+    )]
     ForceDependsOnAcceleration {
         /// The coordinate.
         coordinate: String,
@@ -127,13 +140,17 @@ pub enum ErrorKind {
         term: String,
     },
     /// V has a term linear in the coordinates: q = 0 is not an equilibrium.
-    #[error("the potential energy has a term linear in the coordinates (`{term}`): measure the coordinates from the static equilibrium")]
+    #[error(
+        "the potential energy has a term linear in the coordinates (`{term}`): measure the coordinates from the static equilibrium"
+    )]
     LinearPotential {
         /// The offending term.
         term: String,
     },
     /// A term that is not linear in q, q̇, q̈ where linear equations are required.
-    #[error("the equation of `{coordinate}` has a nonlinear term `{term}`; the direct form must be linear in q, q̇, q̈")]
+    #[error(
+        "the equation of `{coordinate}` has a nonlinear term `{term}`; the direct form must be linear in q, q̇, q̈"
+    )]
     Nonlinear {
         /// The coordinate.
         coordinate: String,
@@ -141,7 +158,9 @@ pub enum ErrorKind {
         term: String,
     },
     /// A coefficient of M, C or K depends on time: a parametric system.
-    #[error("the {matrix} entry ({row}, {col}) depends on time (`{entry}`): the system is parametric (time-varying), which the linear time-invariant path does not support")]
+    #[error(
+        "the {matrix} entry ({row}, {col}) depends on time (`{entry}`): the system is parametric (time-varying), which the linear time-invariant path does not support"
+    )]
     TimeVarying {
         /// Which matrix.
         matrix: String,
@@ -153,8 +172,25 @@ pub enum ErrorKind {
         entry: String,
     },
     /// A coefficient that depends on the spin speed where that is not supported.
-    #[error("the {matrix} entry ({row}, {col}) depends on the spin speed as `{entry}`; only C may, and only linearly (C = C_b + Ω G)")]
+    #[error(
+        "the {matrix} entry ({row}, {col}) depends on the spin speed as `{entry}`; only C may, and only linearly (C = C_b + Ω G)"
+    )]
     SpinDependence {
+        /// Which matrix.
+        matrix: String,
+        /// Row coordinate.
+        row: String,
+        /// Column coordinate.
+        col: String,
+        /// The entry, printed.
+        entry: String,
+    },
+    /// A matrix coefficient that contains `sin`/`cos` of parameters (not supported in
+    /// generated code yet).
+    #[error(
+        "the {matrix} entry ({row}, {col}) contains a function of the parameters (`{entry}`), which generated code does not support; introduce a parameter for it"
+    )]
+    UnsupportedCoefficient {
         /// Which matrix.
         matrix: String,
         /// Row coordinate.
@@ -180,7 +216,9 @@ pub enum ErrorKind {
     #[error("the model has no kinetic energy (declare `kinetic = ...`) and no direct equations")]
     NoKinetic,
     /// A coordinate whose equation of motion has no inertia term.
-    #[error("the equation of `{coordinate}` has no inertia term: the mass matrix would be singular")]
+    #[error(
+        "the equation of `{coordinate}` has no inertia term: the mass matrix would be singular"
+    )]
     NoInertia {
         /// The coordinate.
         coordinate: String,
@@ -198,7 +236,9 @@ pub enum ErrorKind {
         coordinate: String,
     },
     /// Both energies and direct equations given.
-    #[error("a model gives either energies (kinetic, potential, forces) or direct equations, not both")]
+    #[error(
+        "a model gives either energies (kinetic, potential, forces) or direct equations, not both"
+    )]
     MixedForms,
     /// Exact arithmetic exceeded the engine's size limits.
     #[error("the expression grew past the engine's limit of {limit} terms")]

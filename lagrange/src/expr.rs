@@ -101,7 +101,11 @@ impl Monomial {
 
     /// One atom to a power (the power must be nonzero for a non-trivial monomial).
     pub fn power(atom: Atom, exp: i32) -> Self {
-        if exp == 0 { Monomial::one() } else { Monomial(vec![(atom, exp)]) }
+        if exp == 0 {
+            Monomial::one()
+        } else {
+            Monomial(vec![(atom, exp)])
+        }
     }
 
     /// Builds a monomial from factors in any order, merging repeated atoms.
@@ -130,7 +134,10 @@ impl Monomial {
 
     /// The exponent of `atom` (0 when absent).
     pub fn exponent(&self, atom: &Atom) -> i32 {
-        self.0.iter().find(|(a, _)| a == atom).map_or(0, |(_, e)| *e)
+        self.0
+            .iter()
+            .find(|(a, _)| a == atom)
+            .map_or(0, |(_, e)| *e)
     }
 
     /// The product of two monomials (before the `cos²` reduction).
@@ -175,12 +182,20 @@ impl Monomial {
 
     /// The total degree in the small quantities q, q̇, q̈ (function atoms count 0).
     pub fn small_degree(&self) -> i32 {
-        self.0.iter().filter(|(a, _)| a.is_small()).map(|(_, e)| *e).sum()
+        self.0
+            .iter()
+            .filter(|(a, _)| a.is_small())
+            .map(|(_, e)| *e)
+            .sum()
     }
 
     /// The degree in the atoms that satisfy `pred`.
     pub fn degree_in(&self, pred: impl Fn(&Atom) -> bool) -> i32 {
-        self.0.iter().filter(|(a, _)| pred(a)).map(|(_, e)| *e).sum()
+        self.0
+            .iter()
+            .filter(|(a, _)| pred(a))
+            .map(|(_, e)| *e)
+            .sum()
     }
 
     /// True when some factor is, or is a function of, an atom satisfying `pred`.
@@ -208,7 +223,13 @@ impl Expr {
 
     /// A rational constant.
     pub fn constant(r: Rational) -> Self {
-        if r.is_zero() { Expr::zero() } else { Expr { terms: vec![(Monomial::one(), r)] } }
+        if r.is_zero() {
+            Expr::zero()
+        } else {
+            Expr {
+                terms: vec![(Monomial::one(), r)],
+            }
+        }
     }
 
     /// An integer constant.
@@ -295,7 +316,9 @@ impl Expr {
 
     /// True when some atom of the expression is, or contains, `a`.
     pub fn contains(&self, a: &Atom) -> bool {
-        self.terms.iter().any(|(m, _)| m.factors().iter().any(|(b, _)| b.depends_on(a)))
+        self.terms
+            .iter()
+            .any(|(m, _)| m.factors().iter().any(|(b, _)| b.depends_on(a)))
     }
 
     /// True when some atom satisfies `pred` (looking inside function arguments).
@@ -308,12 +331,21 @@ impl Expr {
         if r.is_zero() {
             return Expr::zero();
         }
-        Expr { terms: self.terms.iter().map(|(m, c)| (m.clone(), c.clone() * r.clone())).collect() }
+        Expr {
+            terms: self
+                .terms
+                .iter()
+                .map(|(m, c)| (m.clone(), c.clone() * r.clone()))
+                .collect(),
+        }
     }
 
     /// Multiplies by a monomial (with the `cos²` reduction).
     pub fn mul_monomial(&self, mono: &Monomial, coef: &Rational) -> Expr {
-        let terms = self.terms.iter().map(|(m, c)| (m.mul(mono), c.clone() * coef.clone()));
+        let terms = self
+            .terms
+            .iter()
+            .map(|(m, c)| (m.mul(mono), c.clone() * coef.clone()));
         Expr::from_terms(terms.collect())
     }
 
@@ -384,7 +416,10 @@ impl Expr {
     /// (zero, a sum, or a term with a function or small atom).
     pub fn recip_monomial(&self) -> Option<Expr> {
         let (m, c) = self.as_term()?;
-        if m.factors().iter().any(|(a, _)| a.is_small() || a.is_function()) {
+        if m.factors()
+            .iter()
+            .any(|(a, _)| a.is_small() || a.is_function())
+        {
             return None;
         }
         let inv = Monomial(m.factors().iter().map(|(a, e)| (a.clone(), -e)).collect());
@@ -415,7 +450,14 @@ impl Expr {
 
     /// The part of the expression made of the terms that satisfy `keep`.
     pub fn filter(&self, keep: impl Fn(&Monomial, &Rational) -> bool) -> Expr {
-        Expr { terms: self.terms.iter().filter(|(m, c)| keep(m, c)).cloned().collect() }
+        Expr {
+            terms: self
+                .terms
+                .iter()
+                .filter(|(m, c)| keep(m, c))
+                .cloned()
+                .collect(),
+        }
     }
 
     /// Applies `f` to every atom (a substitution), rebuilding the canonical form.
@@ -453,7 +495,9 @@ fn leading_negative(u: &Expr) -> bool {
 }
 
 fn needs_reduction(m: &Monomial) -> bool {
-    m.factors().iter().any(|(a, e)| matches!(a, Atom::Cos(_)) && *e >= 2)
+    m.factors()
+        .iter()
+        .any(|(a, e)| matches!(a, Atom::Cos(_)) && *e >= 2)
 }
 
 /// Pushes `coef × mono` with every `cos^k u` (k ≥ 2) rewritten through `cos²u = 1 − sin²u`.
@@ -502,7 +546,13 @@ impl std::ops::Mul for &Expr {
 impl std::ops::Neg for &Expr {
     type Output = Expr;
     fn neg(self) -> Expr {
-        Expr { terms: self.terms.iter().map(|(m, c)| (m.clone(), -c.clone())).collect() }
+        Expr {
+            terms: self
+                .terms
+                .iter()
+                .map(|(m, c)| (m.clone(), -c.clone()))
+                .collect(),
+        }
     }
 }
 

@@ -24,8 +24,9 @@ pub mod error;
 pub mod expr;
 pub mod lagrange;
 pub mod lower;
-pub mod rational;
+pub mod parse;
 pub mod print;
+pub mod rational;
 pub mod series;
 pub mod spec;
 
@@ -33,5 +34,6 @@ pub use ast::{Ast, AstKind, BinOp, Loc};
 pub use error::{Error, ErrorKind};
 pub use expr::{Atom, Expr, Monomial};
 
+pub use lagrange::{Derivation, ParamConstraint, SparseMatrix, derive_model};
 pub use rational::Rational;
 pub use spec::{BearingDecl, Decl, Definition, ForceDecl, GyroscopicDecl, ModelSpec, NewtonDecl};

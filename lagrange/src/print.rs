@@ -25,7 +25,11 @@ pub struct Names {
 impl Names {
     /// The plain-text name of an atom.
     pub fn atom_text(&self, a: &Atom) -> String {
-        let get = |v: &Vec<String>, i: u32| v.get(i as usize).cloned().unwrap_or_else(|| format!("?{i}"));
+        let get = |v: &Vec<String>, i: u32| {
+            v.get(i as usize)
+                .cloned()
+                .unwrap_or_else(|| format!("?{i}"))
+        };
         match a {
             Atom::Param(i) => get(&self.params, *i),
             Atom::Spin => self.spin.clone(),

@@ -124,7 +124,11 @@ impl Rational {
 
     /// The absolute value.
     pub fn abs(&self) -> Self {
-        if self.is_negative() { -self.clone() } else { self.clone() }
+        if self.is_negative() {
+            -self.clone()
+        } else {
+            self.clone()
+        }
     }
 
     /// The numerator and denominator as decimal strings.
@@ -171,7 +175,9 @@ impl Rational {
     /// an optional Rust type suffix (`f64`, `f32`, `i32`, ...).
     pub fn parse_decimal(text: &str) -> Option<Self> {
         let mut s: String = text.chars().filter(|c| *c != '_').collect();
-        for suffix in ["f64", "f32", "i64", "i32", "u64", "u32", "i128", "u8", "usize", "isize"] {
+        for suffix in [
+            "f64", "f32", "i64", "i32", "u64", "u32", "i128", "u8", "usize", "isize",
+        ] {
             if s.len() > suffix.len() && s.ends_with(suffix) {
                 s.truncate(s.len() - suffix.len());
                 break;
@@ -188,7 +194,11 @@ impl Rational {
         if int_part.is_empty() && frac_part.is_empty() {
             return None;
         }
-        if !int_part.chars().chain(frac_part.chars()).all(|c| c.is_ascii_digit()) {
+        if !int_part
+            .chars()
+            .chain(frac_part.chars())
+            .all(|c| c.is_ascii_digit())
+        {
             return None;
         }
         let digits = format!("{int_part}{frac_part}");
@@ -229,10 +239,9 @@ impl std::ops::Add for Rational {
                 }
             } else if let (Some(ad), Some(cb), Some(bd)) =
                 (a.checked_mul(*d), c.checked_mul(*b), b.checked_mul(*d))
+                && let Some(n) = ad.checked_add(cb)
             {
-                if let Some(n) = ad.checked_add(cb) {
-                    return Rational::new(n, bd);
-                }
+                return Rational::new(n, bd);
             }
         }
         Rational::from_big(self.to_big() + rhs.to_big())
@@ -256,8 +265,7 @@ impl std::ops::Mul for Rational {
             // Cross-reduce first to keep the numbers small.
             let g1 = gcd_i128(*a, *d);
             let g2 = gcd_i128(*c, *b);
-            if let (Some(n), Some(m)) =
-                ((a / g1).checked_mul(c / g2), (b / g2).checked_mul(d / g1))
+            if let (Some(n), Some(m)) = ((a / g1).checked_mul(c / g2), (b / g2).checked_mul(d / g1))
             {
                 return Rational(Repr::Small(n, m));
             }
@@ -287,10 +295,10 @@ impl PartialOrd for Rational {
 
 impl Ord for Rational {
     fn cmp(&self, other: &Self) -> Ordering {
-        if let (Repr::Small(a, b), Repr::Small(c, d)) = (&self.0, &other.0) {
-            if let (Some(x), Some(y)) = (a.checked_mul(*d), c.checked_mul(*b)) {
-                return x.cmp(&y);
-            }
+        if let (Repr::Small(a, b), Repr::Small(c, d)) = (&self.0, &other.0)
+            && let (Some(x), Some(y)) = (a.checked_mul(*d), c.checked_mul(*b))
+        {
+            return x.cmp(&y);
         }
         self.to_big().cmp(&other.to_big())
     }
@@ -299,7 +307,11 @@ impl Ord for Rational {
 impl fmt::Display for Rational {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let (n, d) = self.parts();
-        if d == "1" { write!(f, "{n}") } else { write!(f, "{n}/{d}") }
+        if d == "1" {
+            write!(f, "{n}")
+        } else {
+            write!(f, "{n}/{d}")
+        }
     }
 }
 
@@ -337,11 +349,23 @@ mod tests {
 
     #[test]
     fn decimal_literals_are_exact() {
-        assert_eq!(Rational::parse_decimal("0.1").unwrap(), Rational::new(1, 10));
+        assert_eq!(
+            Rational::parse_decimal("0.1").unwrap(),
+            Rational::new(1, 10)
+        );
         assert_eq!(Rational::parse_decimal("2.").unwrap(), Rational::int(2));
-        assert_eq!(Rational::parse_decimal("1_000.0_f64").unwrap(), Rational::int(1000));
-        assert_eq!(Rational::parse_decimal("2.5e2").unwrap(), Rational::int(250));
-        assert_eq!(Rational::parse_decimal("3E-2").unwrap(), Rational::new(3, 100));
+        assert_eq!(
+            Rational::parse_decimal("1_000.0_f64").unwrap(),
+            Rational::int(1000)
+        );
+        assert_eq!(
+            Rational::parse_decimal("2.5e2").unwrap(),
+            Rational::int(250)
+        );
+        assert_eq!(
+            Rational::parse_decimal("3E-2").unwrap(),
+            Rational::new(3, 100)
+        );
         assert!(Rational::parse_decimal("abc").is_none());
         assert!(Rational::parse_decimal(".").is_none());
     }

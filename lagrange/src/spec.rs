@@ -14,7 +14,10 @@ pub struct Decl {
 impl Decl {
     /// A new declaration.
     pub fn new(name: impl Into<String>, loc: Loc) -> Self {
-        Decl { name: name.into(), loc }
+        Decl {
+            name: name.into(),
+            loc,
+        }
     }
 }
 
@@ -49,7 +52,12 @@ impl BearingDecl {
     /// (`prefix.kxx`, …).
     pub fn with_prefix(x: Decl, y: Decl, prefix: &str, loc: Loc) -> Self {
         let coefficients = Self::FIELDS.map(|f| format!("{prefix}.{f}"));
-        BearingDecl { x, y, coefficients, loc }
+        BearingDecl {
+            x,
+            y,
+            coefficients,
+            loc,
+        }
     }
 }
 
