@@ -24,6 +24,8 @@
 use std::cmp::Ordering;
 use std::sync::Arc;
 
+use smallvec::SmallVec;
+
 use crate::rational::Rational;
 
 /// An indivisible factor of a monomial.
@@ -91,12 +93,12 @@ impl Atom {
 
 /// A product of atoms to nonzero integer powers, atoms sorted and distinct.
 #[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord, Default)]
-pub struct Monomial(Vec<(Atom, i32)>);
+pub struct Monomial(SmallVec<[(Atom, i32); 4]>);
 
 impl Monomial {
     /// The empty product, 1.
     pub fn one() -> Self {
-        Monomial(Vec::new())
+        Monomial(SmallVec::new())
     }
 
     /// One atom to a power (the power must be nonzero for a non-trivial monomial).
@@ -104,14 +106,14 @@ impl Monomial {
         if exp == 0 {
             Monomial::one()
         } else {
-            Monomial(vec![(atom, exp)])
+            Monomial(smallvec::smallvec![(atom, exp)])
         }
     }
 
     /// Builds a monomial from factors in any order, merging repeated atoms.
     pub fn from_factors(mut factors: Vec<(Atom, i32)>) -> Self {
         factors.sort_by(|a, b| a.0.cmp(&b.0));
-        let mut out: Vec<(Atom, i32)> = Vec::with_capacity(factors.len());
+        let mut out: SmallVec<[(Atom, i32); 4]> = SmallVec::with_capacity(factors.len());
         for (a, e) in factors {
             match out.last_mut() {
                 Some(last) if last.0 == a => last.1 += e,
@@ -143,7 +145,13 @@ impl Monomial {
     /// The product of two monomials (before the `cos²` reduction).
     pub fn mul(&self, other: &Monomial) -> Monomial {
         let (a, b) = (&self.0, &other.0);
-        let mut out = Vec::with_capacity(a.len() + b.len());
+        if a.is_empty() {
+            return other.clone();
+        }
+        if b.is_empty() {
+            return self.clone();
+        }
+        let mut out: SmallVec<[(Atom, i32); 4]> = SmallVec::with_capacity(a.len() + b.len());
         let (mut i, mut j) = (0, 0);
         while i < a.len() && j < b.len() {
             match a[i].0.cmp(&b[j].0) {
@@ -165,8 +173,8 @@ impl Monomial {
                 }
             }
         }
-        out.extend_from_slice(&a[i..]);
-        out.extend_from_slice(&b[j..]);
+        out.extend(a[i..].iter().cloned());
+        out.extend(b[j..].iter().cloned());
         Monomial(out)
     }
 
@@ -351,6 +359,12 @@ impl Expr {
 
     /// The product of two expressions.
     pub fn mul(&self, other: &Expr) -> Expr {
+        if let Some(c) = self.as_constant() {
+            return other.scale(&c);
+        }
+        if let Some(c) = other.as_constant() {
+            return self.scale(&c);
+        }
         let mut out = Vec::with_capacity(self.terms.len() * other.terms.len());
         for (m1, c1) in &self.terms {
             for (m2, c2) in &other.terms {
@@ -362,6 +376,16 @@ impl Expr {
 
     /// The sum of two expressions.
     pub fn add(&self, other: &Expr) -> Expr {
+        self.add_signed(other, false)
+    }
+
+    /// The difference of two expressions.
+    pub fn sub(&self, other: &Expr) -> Expr {
+        self.add_signed(other, true)
+    }
+
+    fn add_signed(&self, other: &Expr, negate: bool) -> Expr {
+        let sign = |c: &Rational| if negate { -c.clone() } else { c.clone() };
         let (a, b) = (&self.terms, &other.terms);
         let mut out = Vec::with_capacity(a.len() + b.len());
         let (mut i, mut j) = (0, 0);
@@ -372,11 +396,11 @@ impl Expr {
                     i += 1;
                 }
                 Ordering::Greater => {
-                    out.push(b[j].clone());
+                    out.push((b[j].0.clone(), sign(&b[j].1)));
                     j += 1;
                 }
                 Ordering::Equal => {
-                    let c = a[i].1.clone() + b[j].1.clone();
+                    let c = a[i].1.clone() + sign(&b[j].1);
                     if !c.is_zero() {
                         out.push((a[i].0.clone(), c));
                     }
@@ -386,7 +410,7 @@ impl Expr {
             }
         }
         out.extend_from_slice(&a[i..]);
-        out.extend_from_slice(&b[j..]);
+        out.extend(b[j..].iter().map(|(m, c)| (m.clone(), sign(c))));
         Expr { terms: out }
     }
 
@@ -458,6 +482,28 @@ impl Expr {
                 .cloned()
                 .collect(),
         }
+    }
+
+    /// Evaluates numerically, given the value of every non-function atom.
+    pub fn eval(&self, value: &impl Fn(&Atom) -> f64) -> f64 {
+        self.terms
+            .iter()
+            .map(|(m, c)| {
+                let prod: f64 = m
+                    .factors()
+                    .iter()
+                    .map(|(a, e)| {
+                        let base = match a {
+                            Atom::Sin(u) => u.eval(value).sin(),
+                            Atom::Cos(u) => u.eval(value).cos(),
+                            _ => value(a),
+                        };
+                        base.powi(*e)
+                    })
+                    .product();
+                c.to_f64() * prod
+            })
+            .sum()
     }
 
     /// Applies `f` to every atom (a substitution), rebuilding the canonical form.
@@ -532,7 +578,7 @@ impl std::ops::Add for &Expr {
 impl std::ops::Sub for &Expr {
     type Output = Expr;
     fn sub(self, rhs: &Expr) -> Expr {
-        Expr::add(self, &-rhs)
+        Expr::sub(self, rhs)
     }
 }
 

@@ -1,7 +1,7 @@
 //! The derivation: Lagrange operator, direct (Newton–Euler) form, and extraction of
 //! M, C_b, G, K and the forcing from the linearized equations.
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap as HashMap;
 
 use crate::ast::Loc;
 use crate::calculus::{diff, time_derivative};
@@ -314,7 +314,7 @@ impl<'a> Context<'a> {
         if spec.kinetic.is_empty() {
             self.errors.push(Error::new(ErrorKind::NoKinetic));
         }
-        let mut lagrangian = Expr::zero();
+        let mut lagrangian_terms: Vec<(Monomial, Rational)> = Vec::new();
         for ast in &spec.kinetic {
             let lowered = symbols.lower(ast);
             let Some(t) = self.push(lowered) else {
@@ -325,7 +325,7 @@ impl<'a> Context<'a> {
                 continue;
             }
             match self.expander.expand(&t, 2) {
-                Ok(t2) => lagrangian.add_assign(&t2),
+                Ok(t2) => lagrangian_terms.extend(t2.into_terms()),
                 Err(kind) => self.fail(ast.loc, kind),
             }
         }
@@ -355,14 +355,15 @@ impl<'a> Context<'a> {
                         let term = names.monomial_text(m, &c.abs());
                         self.fail(ast.loc, ErrorKind::LinearPotential { term });
                     }
-                    lagrangian.add_assign(&-v2);
+                    lagrangian_terms.extend((-v2).into_terms());
                 }
                 Err(kind) => self.fail(ast.loc, kind),
             }
         }
+        let lagrangian = Expr::from_terms(lagrangian_terms);
         // Index the monomials of L by the small atoms they contain, so each partial
         // derivative touches only the terms that can contribute.
-        let mut buckets: HashMap<Atom, Vec<(Monomial, Rational)>> = HashMap::new();
+        let mut buckets: HashMap<Atom, Vec<(Monomial, Rational)>> = HashMap::default();
         for (m, c) in lagrangian.terms() {
             for (a, _) in m.factors() {
                 if a.is_small() {
@@ -375,6 +376,10 @@ impl<'a> Context<'a> {
         }
         let mut bucket = |a: &Atom| Expr::from_terms(buckets.remove(a).unwrap_or_default());
         let n = names.coordinates.len();
+        let mut forces_on: Vec<Vec<&Force>> = vec![Vec::new(); n];
+        for f in forces {
+            forces_on[f.coordinate as usize].push(f);
+        }
         let mut residuals = Vec::with_capacity(n);
         for i in 0..n as u32 {
             let (q, v) = (Atom::Coord(i), Atom::Vel(i));
@@ -385,7 +390,7 @@ impl<'a> Context<'a> {
             };
             let mut e = &dp - &diff(&bucket(&q), &q);
             let loc = spec.coordinates[i as usize].loc;
-            for f in forces.iter().filter(|f| f.coordinate == i) {
+            for f in &forces_on[i as usize] {
                 match self.expander.expand(&f.value, 1) {
                     Ok(q1) => e = &e - &q1,
                     Err(kind) => self.fail(f.loc, kind),
@@ -412,6 +417,10 @@ impl<'a> Context<'a> {
             });
         }
         let n = names.coordinates.len();
+        let mut forces_on: Vec<Vec<&Force>> = vec![Vec::new(); n];
+        for f in forces {
+            forces_on[f.coordinate as usize].push(f);
+        }
         let mut slots: Vec<Option<Residual>> = (0..n).map(|_| None).collect();
         for eq in &spec.newton {
             let Some(i) = self.coordinate(symbols, &eq.coordinate) else {
@@ -443,7 +452,7 @@ impl<'a> Context<'a> {
                 self.fail(loc, ErrorKind::MissingEquation { coordinate });
                 continue;
             };
-            for f in forces.iter().filter(|f| f.coordinate as usize == i) {
+            for f in forces_on[i].iter() {
                 r.value = &r.value - &f.value;
             }
             let nonlinear = r.value.terms().iter().find(|(m, _)| {
@@ -499,8 +508,12 @@ impl<'a> Context<'a> {
         let mass = SparseMatrix::from_entries(n, m);
         let full_damping = SparseMatrix::from_entries(n, c);
         let stiffness = SparseMatrix::from_entries(n, k);
-        for i in 0..n {
-            if !mass.entries.iter().any(|(r, _, _)| *r == i) {
+        let mut has_inertia = vec![false; n];
+        for (r, _, _) in &mass.entries {
+            has_inertia[*r] = true;
+        }
+        for (i, has) in has_inertia.iter().enumerate() {
+            if !has {
                 let coordinate = names.coordinates[i].clone();
                 self.fail(
                     self.spec.coordinates[i].loc,

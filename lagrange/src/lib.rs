@@ -20,6 +20,7 @@
 
 pub mod ast;
 pub mod calculus;
+pub mod chain;
 pub mod error;
 pub mod expr;
 pub mod lagrange;
@@ -27,6 +28,7 @@ pub mod lower;
 pub mod parse;
 pub mod print;
 pub mod rational;
+pub mod seed;
 pub mod series;
 pub mod spec;
 

@@ -1,6 +1,6 @@
 //! Lowering: surface syntax ([`Ast`]) to canonical expressions, resolving symbols.
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap as HashMap;
 
 use crate::ast::{Ast, AstKind, BinOp, Loc};
 use crate::error::{Error, ErrorKind};

@@ -1,4 +1,4 @@
-//! Exact rational numbers: `i128` fractions, promoted to big integers only on overflow.
+//! Exact rational numbers: `i64` fractions, promoted to big integers only on overflow.
 //!
 //! The representation is canonical (lowest terms, positive denominator, the small form
 //! whenever the value fits), so structural equality is numeric equality.
@@ -24,28 +24,32 @@ pub struct Rational(Repr);
 
 #[derive(Clone, PartialEq, Eq, Hash)]
 enum Repr {
-    Small(i128, i128),
+    Small(i64, i64),
     Big(Box<BigRational>),
 }
 
-fn gcd_i128(a: i128, b: i128) -> i128 {
+fn gcd_i64(a: i64, b: i64) -> i64 {
     a.gcd(&b)
 }
 
 impl Rational {
     /// `num/den` in lowest terms. Panics never: `den == 0` gives zero (callers check).
     pub fn new(num: i128, den: i128) -> Self {
-        Self::from_parts(num, den).unwrap_or_else(Self::zero)
+        match (i64::try_from(num), i64::try_from(den)) {
+            (Ok(n), Ok(d)) => Self::from_parts(n, d).unwrap_or_else(Self::zero),
+            _ if den == 0 => Self::zero(),
+            _ => Self::from_big(BigRational::new(num.into(), den.into())),
+        }
     }
 
-    fn from_parts(num: i128, den: i128) -> Option<Self> {
+    fn from_parts(num: i64, den: i64) -> Option<Self> {
         if den == 0 {
             return None;
         }
         if num == 0 {
             return Some(Self::zero());
         }
-        let g = gcd_i128(num, den);
+        let g = gcd_i64(num, den);
         let (mut n, mut d) = (num / g, den / g);
         if d < 0 {
             match (n.checked_neg(), d.checked_neg()) {
@@ -60,7 +64,7 @@ impl Rational {
     }
 
     fn from_big(b: BigRational) -> Self {
-        if let (Some(n), Some(d)) = (b.numer().to_i128(), b.denom().to_i128()) {
+        if let (Some(n), Some(d)) = (b.numer().to_i64(), b.denom().to_i64()) {
             return Rational(Repr::Small(n, d));
         }
         Rational(Repr::Big(Box::new(b)))
@@ -85,7 +89,7 @@ impl Rational {
 
     /// An integer.
     pub fn int(n: i64) -> Self {
-        Rational(Repr::Small(n as i128, 1))
+        Rational(Repr::Small(n, 1))
     }
 
     /// True for zero.
@@ -201,6 +205,18 @@ impl Rational {
         {
             return None;
         }
+        if exponent == 0 && int_part.len() + frac_part.len() <= 18 {
+            let digits_only = |t: &str| {
+                if t.is_empty() {
+                    Some(0)
+                } else {
+                    t.parse::<i64>().ok()
+                }
+            };
+            let (i, f) = (digits_only(int_part)?, digits_only(frac_part)?);
+            let scale = 10i64.pow(frac_part.len() as u32);
+            return Self::from_parts(i * scale + f, scale);
+        }
         let digits = format!("{int_part}{frac_part}");
         let n: BigInt = digits.parse().ok()?;
         let scale = exponent.checked_sub(i32::try_from(frac_part.len()).ok()?)?;
@@ -233,15 +249,19 @@ impl std::ops::Add for Rational {
     type Output = Rational;
     fn add(self, rhs: Rational) -> Rational {
         if let (Repr::Small(a, b), Repr::Small(c, d)) = (&self.0, &rhs.0) {
-            if b == d {
+            if *b == 1 && *d == 1 {
                 if let Some(n) = a.checked_add(*c) {
-                    return Rational::new(n, *b);
+                    return Rational(Repr::Small(n, 1));
+                }
+            } else if b == d {
+                if let Some(n) = a.checked_add(*c) {
+                    return Rational::from_parts(n, *b).unwrap_or_default();
                 }
             } else if let (Some(ad), Some(cb), Some(bd)) =
                 (a.checked_mul(*d), c.checked_mul(*b), b.checked_mul(*d))
                 && let Some(n) = ad.checked_add(cb)
             {
-                return Rational::new(n, bd);
+                return Rational::from_parts(n, bd).unwrap_or_default();
             }
         }
         Rational::from_big(self.to_big() + rhs.to_big())
@@ -262,9 +282,15 @@ impl std::ops::Mul for Rational {
             if *a == 0 || *c == 0 {
                 return Rational::zero();
             }
+            if *b == 1
+                && *d == 1
+                && let Some(n) = a.checked_mul(*c)
+            {
+                return Rational(Repr::Small(n, 1));
+            }
             // Cross-reduce first to keep the numbers small.
-            let g1 = gcd_i128(*a, *d);
-            let g2 = gcd_i128(*c, *b);
+            let g1 = gcd_i64(*a, *d);
+            let g2 = gcd_i64(*c, *b);
             if let (Some(n), Some(m)) = ((a / g1).checked_mul(c / g2), (b / g2).checked_mul(d / g1))
             {
                 return Rational(Repr::Small(n, m));
@@ -373,6 +399,10 @@ mod tests {
     #[test]
     fn overflow_promotes_and_demotes() {
         let big = Rational::int(i64::MAX) * Rational::int(i64::MAX) * Rational::int(i64::MAX);
+        assert!(matches!(
+            (Rational::int(i64::MAX) + Rational::int(1)).0,
+            Repr::Big(_)
+        ));
         assert!(matches!(big.0, Repr::Big(_)));
         let back = big.clone() * big.recip().unwrap();
         assert_eq!(back, Rational::one());

@@ -16,7 +16,7 @@
 //! assert_eq!(c, &Expr::one() - &(&(&x * &x) * &Expr::constant(rotorgen_lagrange::Rational::new(1, 2))));
 //! ```
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap as HashMap;
 
 use crate::error::ErrorKind;
 use crate::expr::{Atom, Expr, Monomial};

@@ -1,52 +1,14 @@
 //! The engine alone derives the 8-DOF rotor (approach (i)) and reproduces Eq. 2.18.
 
 use rotorgen_lagrange::parse::parse_expr;
-use rotorgen_lagrange::{BearingDecl, Decl, GyroscopicDecl, Loc, ModelSpec, derive_model};
+use rotorgen_lagrange::{Decl, Loc, ModelSpec, derive_model};
 
 fn d(name: &str) -> Decl {
     Decl::new(name, Loc(0))
 }
 
-pub fn eight_dof_spec() -> ModelSpec {
-    let coords = ["x1", "y1", "x2", "y2", "theta_x", "theta_y", "x3", "y3"];
-    let mut params: Vec<Decl> = ["m1", "m2", "m3", "it", "ip", "ei", "l"]
-        .iter()
-        .map(|s| d(s))
-        .collect();
-    for b in ["bearing1", "bearing2"] {
-        for f in BearingDecl::FIELDS {
-            params.push(d(&format!("{b}.{f}")));
-        }
-    }
-    ModelSpec {
-        name: "EightDof".into(),
-        coordinates: coords.iter().map(|s| d(s)).collect(),
-        params,
-        spin: Some(d("omega")),
-        kinetic: vec![parse_expr(
-            "0.5 * (m1 * (dot(x1).powi(2) + dot(y1).powi(2)) + m2 * (dot(x2).powi(2) + dot(y2).powi(2))
-             + it * (dot(theta_x).powi(2) + dot(theta_y).powi(2)) + m3 * (dot(x3).powi(2) + dot(y3).powi(2)))",
-        )
-        .unwrap()],
-        potential: vec![parse_expr(
-            "3 * ei / (2 * l.powi(3)) * (x1*x1 + 2*x2*x2 + x3*x3 - 2*x1*x2 - 2*x2*x3 + 2*l*x1*theta_y
-              - 2*l*x3*theta_y + 2*l*l*theta_y*theta_y
-              + y1*y1 + 2*y2*y2 + y3*y3 - 2*y1*y2 - 2*y2*y3 - 2*l*y1*theta_x + 2*l*y3*theta_x
-              + 2*l*l*theta_x*theta_x)",
-        )
-        .unwrap()],
-        bearings: vec![
-            BearingDecl::with_prefix(d("x1"), d("y1"), "bearing1", Loc(0)),
-            BearingDecl::with_prefix(d("x3"), d("y3"), "bearing2", Loc(0)),
-        ],
-        gyroscopic: vec![GyroscopicDecl {
-            theta_x: d("theta_x"),
-            theta_y: d("theta_y"),
-            polar_inertia: parse_expr("ip").unwrap(),
-            loc: Loc(0),
-        }],
-        ..ModelSpec::default()
-    }
+fn eight_dof_spec() -> ModelSpec {
+    rotorgen_lagrange::seed::try_eight_dof_spec().unwrap()
 }
 
 #[test]

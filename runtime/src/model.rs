@@ -23,6 +23,10 @@ pub struct MatrixEquations {
     pub text: &'static str,
     /// LaTeX (`pmatrix`).
     pub latex: &'static str,
+    /// Every nonzero entry `(row, col, canonical text)`, row-major: the engine's canonical
+    /// form printed by `rotorgen_lagrange::print::Names::text` (for a vector, `col` is 0).
+    /// Two equal expressions print identically, so tests compare these strings.
+    pub entries: &'static [(usize, usize, &'static str)],
 }
 
 /// The symbolic equations of motion `M q̈ + (C_b + Ω G) q̇ + K q = R(t)` of a model.
