@@ -14,6 +14,7 @@
 //! assert_eq!(diff(&f, &Atom::Coord(0)), expect);
 //! ```
 
+use crate::error::ErrorKind;
 use crate::expr::{Atom, Expr, Monomial};
 use crate::rational::Rational;
 
@@ -42,7 +43,7 @@ pub fn time_derivative(e: &Expr) -> Option<Expr> {
         Atom::Vel(i) => Some(Some(Expr::atom(Atom::Acc(*i)))),
         Atom::Acc(_) => Some(None),
         Atom::Time => Some(Some(Expr::one())),
-        Atom::Param(_) | Atom::Spin => Some(Some(Expr::zero())),
+        Atom::Param(_) | Atom::Spin | Atom::Var(_) => Some(Some(Expr::zero())),
         Atom::Sin(_) | Atom::Cos(_) => None,
     })
 }
@@ -91,6 +92,40 @@ fn derivative_checked(e: &Expr, base: &impl Fn(&Atom) -> Option<Option<Expr>>) -
     Some(&Expr::from_terms(simple) + &compound)
 }
 
+/// The definite integral `∫_lo^hi e d(var)` of a polynomial in `var` (any other atoms are
+/// constants). `var` may not appear inside a function, nor to the power −1.
+///
+/// ```
+/// use rotorgen_lagrange::{calculus::integrate, Atom, Expr};
+/// let z = Expr::atom(Atom::Var(0));
+/// let l = Expr::atom(Atom::Param(0));
+/// // ∫₀^L z² dz = L³/3
+/// let i = integrate(&(&z * &z), &Atom::Var(0), &Expr::zero(), &l).unwrap();
+/// assert_eq!(i, l.pow_u(3).scale(&rotorgen_lagrange::Rational::new(1, 3)));
+/// ```
+pub fn integrate(e: &Expr, var: &Atom, lo: &Expr, hi: &Expr) -> Result<Expr, ErrorKind> {
+    let mut antiderivative = Vec::with_capacity(e.len());
+    for (mono, coef) in e.terms() {
+        if mono
+            .factors()
+            .iter()
+            .any(|(a, _)| a.is_function() && a.depends_on(var))
+        {
+            return Err(ErrorKind::NonPolynomialIntegrand);
+        }
+        let n = mono.exponent(var);
+        if n == -1 {
+            return Err(ErrorKind::NonPolynomialIntegrand);
+        }
+        let k = Rational::int(i64::from(n) + 1);
+        let inv = k.recip().ok_or(ErrorKind::NonPolynomialIntegrand)?;
+        antiderivative.push((mono.with_exponent_delta(var, 1), coef.clone() * inv));
+    }
+    let f = Expr::from_terms(antiderivative);
+    let at = |bound: &Expr| f.map_atoms(&|a: &Atom| (a == var).then(|| bound.clone()));
+    Ok(&at(hi) - &at(lo))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -103,6 +138,30 @@ mod tests {
     }
     fn p(i: u32) -> Expr {
         Expr::atom(Atom::Param(i))
+    }
+
+    #[test]
+    fn definite_integrals_with_symbolic_bounds() {
+        let z = Expr::atom(Atom::Var(0));
+        let l = p(0);
+        let var = Atom::Var(0);
+        // ∫_L^{2L} (2L − z)² dz = L³/3
+        let two_l = &Expr::int(2) * &l;
+        let f = (&two_l - &z).pow_u(2);
+        let third = Rational::new(1, 3);
+        assert_eq!(
+            integrate(&f, &var, &l, &two_l).unwrap(),
+            l.pow_u(3).scale(&third)
+        );
+        // other atoms are constants: ∫₀^L a z dz = a L²/2
+        let f = &q(0) * &z;
+        let half = Rational::new(1, 2);
+        let expect = (&q(0) * &l.pow_u(2)).scale(&half);
+        assert_eq!(integrate(&f, &var, &Expr::zero(), &l).unwrap(), expect);
+        // not polynomial
+        assert!(integrate(&Expr::sin(&z), &var, &Expr::zero(), &l).is_err());
+        let inv = z.recip_monomial().unwrap();
+        assert!(integrate(&inv, &var, &Expr::one(), &l).is_err());
     }
 
     #[test]

@@ -200,6 +200,25 @@ pub enum ErrorKind {
         /// The entry, printed.
         entry: String,
     },
+    /// An integral the engine cannot do exactly.
+    #[error(
+        "`integrate` needs a polynomial in the integration variable (no division by it, and not inside sin/cos)"
+    )]
+    NonPolynomialIntegrand,
+    /// An integration variable used outside an integral.
+    #[error("the integration variable `{name}` is used outside `integrate(...)`")]
+    FreeVariable {
+        /// The variable.
+        name: String,
+    },
+    /// `integrate` over something that is not a declared variable.
+    #[error(
+        "the second argument of `integrate` must be a declared integration variable, and `{arg}` is not one"
+    )]
+    NotAVariable {
+        /// What was given.
+        arg: String,
+    },
     /// The spin speed is used but not declared.
     #[error("a gyroscopic term needs the spin speed: declare it with `spin = <name>`")]
     MissingSpin,

@@ -37,6 +37,8 @@ pub enum Atom {
     Spin,
     /// The time t.
     Time,
+    /// A declared integration variable (e.g. the axial position z), bound by `integrate`.
+    Var(u32),
     /// Generalized coordinate qᵢ.
     Coord(u32),
     /// Velocity q̇ᵢ.

@@ -211,6 +211,10 @@ impl<'a> Context<'a> {
             let r = symbols.set_spin(&d.name, d.loc);
             self.push(r);
         }
+        for d in &spec.variables {
+            let r = symbols.add_variable(&d.name, d.loc);
+            self.push(r);
+        }
         for def in &spec.definitions {
             let value = symbols.lower(&def.value);
             if let Some(v) = self.push(value) {
@@ -221,7 +225,7 @@ impl<'a> Context<'a> {
         let mut forces = Vec::new();
         for f in &spec.forces {
             let i = self.coordinate(&symbols, &f.coordinate);
-            let v = symbols.lower(&f.value);
+            let v = lower_bound(&symbols, &f.value);
             if let (Some(i), Some(v)) = (i, self.push(v)) {
                 forces.push(Force {
                     coordinate: i,
@@ -273,7 +277,7 @@ impl<'a> Context<'a> {
             if !symbols.has_spin() {
                 self.fail(g.loc, ErrorKind::MissingSpin);
             }
-            let ip = symbols.lower(&g.polar_inertia);
+            let ip = lower_bound(&symbols, &g.polar_inertia);
             let (Some(tx), Some(ty), Some(ip)) = (tx, ty, self.push(ip)) else {
                 continue;
             };
@@ -316,7 +320,7 @@ impl<'a> Context<'a> {
         }
         let mut lagrangian_terms: Vec<(Monomial, Rational)> = Vec::new();
         for ast in &spec.kinetic {
-            let lowered = symbols.lower(ast);
+            let lowered = lower_bound(symbols, ast);
             let Some(t) = self.push(lowered) else {
                 continue;
             };
@@ -330,7 +334,7 @@ impl<'a> Context<'a> {
             }
         }
         for ast in &spec.potential {
-            let lowered = symbols.lower(ast);
+            let lowered = lower_bound(symbols, ast);
             let Some(v) = self.push(lowered) else {
                 continue;
             };
@@ -426,7 +430,7 @@ impl<'a> Context<'a> {
             let Some(i) = self.coordinate(symbols, &eq.coordinate) else {
                 continue;
             };
-            let (lhs, rhs) = (symbols.lower(&eq.lhs), symbols.lower(&eq.rhs));
+            let (lhs, rhs) = (lower_bound(symbols, &eq.lhs), lower_bound(symbols, &eq.rhs));
             let (Some(lhs), Some(rhs)) = (self.push(lhs), self.push(rhs)) else {
                 continue;
             };
@@ -604,6 +608,29 @@ impl<'a> Context<'a> {
         };
         let loc = self.spec.coordinates.get(i).map(|d| d.loc);
         self.errors.push(Error { loc, kind });
+    }
+}
+
+/// Lowers an expression that must not contain a free integration variable.
+fn lower_bound(symbols: &Symbols, ast: &crate::ast::Ast) -> Result<Expr, Error> {
+    let e = symbols.lower(ast)?;
+    let free = e.terms().iter().find_map(|(m, _)| {
+        m.factors().iter().find_map(|(a, _)| match a {
+            Atom::Var(i) => Some(*i),
+            _ => None,
+        })
+    });
+    match free {
+        Some(i) => {
+            let name = symbols
+                .names()
+                .variables
+                .get(i as usize)
+                .cloned()
+                .unwrap_or_default();
+            Err(Error::at(ast.loc, ErrorKind::FreeVariable { name }))
+        }
+        None => Ok(e),
     }
 }
 

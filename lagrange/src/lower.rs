@@ -18,6 +18,7 @@ enum Meaning {
     Param(u32),
     Spin,
     Time,
+    Variable(u32),
     Definition(Expr),
 }
 
@@ -28,6 +29,7 @@ impl Meaning {
             Meaning::Param(_) => "a parameter",
             Meaning::Spin => "the spin speed",
             Meaning::Time => "the time",
+            Meaning::Variable(_) => "an integration variable",
             Meaning::Definition(_) => "a definition",
         }
     }
@@ -92,6 +94,14 @@ impl Symbols {
         Ok(())
     }
 
+    /// Declares an integration variable.
+    pub fn add_variable(&mut self, name: &str, loc: Loc) -> Result<u32, Error> {
+        let i = self.names.variables.len() as u32;
+        self.insert(name, Meaning::Variable(i), loc)?;
+        self.names.variables.push(name.to_string());
+        Ok(i)
+    }
+
     /// Binds a definition.
     pub fn define(&mut self, name: &str, value: Expr, loc: Loc) -> Result<(), Error> {
         self.insert(name, Meaning::Definition(value), loc)
@@ -151,6 +161,7 @@ impl Symbols {
                 Some(Meaning::Param(i)) => Ok(Expr::atom(Atom::Param(*i))),
                 Some(Meaning::Spin) => Ok(Expr::atom(Atom::Spin)),
                 Some(Meaning::Time) => Ok(Expr::atom(Atom::Time)),
+                Some(Meaning::Variable(i)) => Ok(Expr::atom(Atom::Var(*i))),
                 Some(Meaning::Definition(e)) => Ok(e.clone()),
                 None => Err(at(ErrorKind::UnknownSymbol {
                     name: name.clone(),
@@ -261,6 +272,28 @@ impl Symbols {
                     return Err(Error::at(loc, ErrorKind::TooLarge { limit: MAX_TERMS }));
                 }
                 Ok(base.pow_u(n.unsigned_abs()))
+            }
+            "integrate" => {
+                arity(4)?;
+                let var = match &args[1].kind {
+                    AstKind::Symbol(s) => match self.table.get(strip_self(s)) {
+                        Some(Meaning::Variable(i)) => Some(Atom::Var(*i)),
+                        _ => None,
+                    },
+                    _ => None,
+                };
+                let Some(var) = var else {
+                    let arg = match &args[1].kind {
+                        AstKind::Symbol(s) => s.clone(),
+                        _ => "an expression".to_string(),
+                    };
+                    return Err(Error::at(args[1].loc, ErrorKind::NotAVariable { arg }));
+                };
+                let f = self.lower(&args[0])?;
+                let lo = self.lower(&args[2])?;
+                let hi = self.lower(&args[3])?;
+                crate::calculus::integrate(&f, &var, &lo, &hi)
+                    .map_err(|k| Error::at(args[0].loc, k))
             }
             _ => Err(Error::at(
                 loc,

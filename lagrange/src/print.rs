@@ -20,6 +20,8 @@ pub struct Names {
     pub spin: String,
     /// The time symbol.
     pub time: String,
+    /// Integration variables, by index.
+    pub variables: Vec<String>,
 }
 
 impl Names {
@@ -34,6 +36,7 @@ impl Names {
             Atom::Param(i) => get(&self.params, *i),
             Atom::Spin => self.spin.clone(),
             Atom::Time => self.time.clone(),
+            Atom::Var(i) => get(&self.variables, *i),
             Atom::Coord(i) => get(&self.coordinates, *i),
             Atom::Vel(i) => format!("dot({})", get(&self.coordinates, *i)),
             Atom::Acc(i) => format!("ddot({})", get(&self.coordinates, *i)),

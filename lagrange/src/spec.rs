@@ -109,6 +109,9 @@ pub struct ModelSpec {
     pub spin: Option<Decl>,
     /// The name of the time variable (default `t`).
     pub time: Option<Decl>,
+    /// Integration variables (e.g. the axial position `z`), bound by
+    /// `integrate(f, z, lo, hi)`.
+    pub variables: Vec<Decl>,
     /// Named sub-expressions, in order (each may use the earlier ones).
     pub definitions: Vec<Definition>,
     /// Kinetic energy terms (summed).

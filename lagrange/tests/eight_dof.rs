@@ -93,3 +93,44 @@ fn euler_angle_spin_energy_gives_the_same_matrices() {
     let c = derive_model(&spec).unwrap();
     assert_ne!(a.gyroscopic, c.gyroscopic);
 }
+
+/// V from the beam-deflection model (Eqs. 2.5–2.10): curvatures of the two half shafts,
+/// integrated exactly over [0, L] and [L, 2L], equal Eq. 2.11.
+#[test]
+fn potential_from_the_curvature_integral_equals_eq_2_11() {
+    let base = eight_dof_spec();
+    let mut spec = base.clone();
+    spec.variables = vec![d("z")];
+    let def = |name: &str, value: &str| rotorgen_lagrange::Definition {
+        name: d(name),
+        value: parse_expr(value).unwrap(),
+    };
+    spec.definitions = vec![
+        def("xl", "3 / l.powi(3) * (x1 - x2 + l * theta_y) * z"),
+        def("yl", "3 / l.powi(3) * (y1 - y2 - l * theta_x) * z"),
+        def(
+            "xr",
+            "3 / l.powi(3) * (x3 - x2 - l * theta_y) * (2 * l - z)",
+        ),
+        def(
+            "yr",
+            "3 / l.powi(3) * (y3 - y2 + l * theta_x) * (2 * l - z)",
+        ),
+    ];
+    spec.potential = vec![parse_expr(
+        "ei / 2 * (integrate(xl.powi(2) + yl.powi(2), z, 0, l) + integrate(xr.powi(2) + yr.powi(2), z, l, 2 * l))",
+    )
+    .unwrap()];
+    let a = derive_model(&base).unwrap();
+    let b = derive_model(&spec).unwrap();
+    assert_eq!(a.stiffness, b.stiffness);
+    assert_eq!(a.mass, b.mass);
+    // A free z outside the integral is an error that points at the expression.
+    spec.potential = vec![parse_expr("ei * xl.powi(2)").unwrap()];
+    let errs = derive_model(&spec).unwrap_err();
+    assert!(
+        errs[0].to_string().contains("integration variable `z`"),
+        "{}",
+        errs[0]
+    );
+}

@@ -53,6 +53,7 @@ fn value(a: &Atom) -> f64 {
         Atom::Param(i) => 1.3 + 0.5 * f64::from(*i),
         Atom::Spin => 0.7,
         Atom::Time => 0.45,
+        Atom::Var(_) => 0.8,
         Atom::Sin(_) | Atom::Cos(_) => f64::NAN,
     }
 }

@@ -100,7 +100,7 @@ pub fn state_matrix<R: Dim, S: Storage<f64, R, R>>(
     let min_pivot = (0..n)
         .map(|i| u[(i, i)].abs())
         .fold(f64::INFINITY, f64::min);
-    if n > 0 && (scale == 0.0 || !(min_pivot > scale * 1e-14)) {
+    if n > 0 && (scale == 0.0 || min_pivot.is_nan() || min_pivot <= scale * 1e-14) {
         return Err(ModelError::SingularMass);
     }
     let mut rhs = DMatrix::zeros(n, 2 * n);
