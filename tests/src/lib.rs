@@ -1,1 +1,3 @@
 //! seed models
+
+pub mod reference;
