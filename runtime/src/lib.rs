@@ -34,11 +34,13 @@
 
 mod bearing;
 mod error;
+pub mod file_model;
 mod model;
 mod state_space;
 
 pub use bearing::Bearing;
 pub use error::ModelError;
+pub use file_model::{DerivedModel, FileError, FileErrors};
 pub use model::{Equations, LinearModel, MatrixEquations, ModelInfo, ParamInfo};
 pub use rotorgen_derive::Model;
 pub use state_space::{DynMatrices, SystemMatrices, state_matrix};

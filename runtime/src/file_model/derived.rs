@@ -1,0 +1,387 @@
+//! [`DerivedModel`]: a model whose equations the engine derived at run time, with parameter
+//! values, evaluated into matrices on demand.
+
+use std::sync::Arc;
+
+use nalgebra::{Complex, DMatrix};
+use rotorgen_lagrange::{Atom, Derivation, Expr, ModelSpec, ParamConstraint, SparseMatrix};
+use serde::Serialize;
+
+use crate::error::ModelError;
+use crate::state_space::{DynMatrices, SystemMatrices};
+
+/// One parameter of a run-time model: its key, default value, unit and description.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ParamMeta {
+    /// The key (`m1`, or `bearing1.kxx` for a nested parameter).
+    pub key: String,
+    /// The default value (SI units).
+    pub default: f64,
+    /// The unit, free text (`kg`, `N/m`); empty when dimensionless or not given.
+    pub unit: String,
+    /// A one-line description; may be empty.
+    pub description: String,
+}
+
+impl ParamMeta {
+    /// A parameter with a default value and a unit.
+    pub fn new(key: impl Into<String>, default: f64, unit: impl Into<String>) -> Self {
+        ParamMeta {
+            key: key.into(),
+            default,
+            unit: unit.into(),
+            description: String::new(),
+        }
+    }
+
+    /// The same, with a description.
+    pub fn describe(mut self, description: impl Into<String>) -> Self {
+        self.description = description.into();
+        self
+    }
+}
+
+/// What an unbalance load acts on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum UnbalanceKind {
+    /// A rotating force on an x–y pair: `F_x = Ω² A e^{iφ}`, `F_y = −i Ω² A e^{iφ}`
+    /// (`f_x = Ω² A cos(Ωt + φ)`, `f_y = Ω² A sin(Ωt + φ)`).
+    Force,
+    /// A rotating moment on a tilt pair (θx, θy): `M_θy = Ω² A e^{iφ}`, `M_θx = i Ω² A e^{iφ}`
+    /// (`m_θx = −Ω² A sin(Ωt + φ)`, `m_θy = Ω² A cos(Ωt + φ)`), e.g. a dynamic (couple)
+    /// unbalance with `A = l·Ud`.
+    Moment,
+}
+
+/// One synchronous unbalance load; its amplitude and phase are functions of the parameters.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UnbalanceLoad {
+    /// Force or moment.
+    pub kind: UnbalanceKind,
+    /// Index of the x coordinate (force) or θx (moment).
+    pub first: usize,
+    /// Index of the y coordinate (force) or θy (moment).
+    pub second: usize,
+    /// The amount `A` (kg m for a force, kg m² for a moment), in the parameters.
+    pub amount: Expr,
+    /// The phase φ in degrees, in the parameters.
+    pub phase_deg: Expr,
+}
+
+/// An x–y station and its axial position (a function of the parameters).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StationPlace {
+    /// The station's name.
+    pub name: String,
+    /// Index of the x coordinate.
+    pub x: usize,
+    /// Index of the y coordinate.
+    pub y: usize,
+    /// The axial position z (m), when given.
+    pub z: Option<Expr>,
+}
+
+/// Why [`DerivedModel::from_spec`] failed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DeriveError {
+    /// The engine rejected the declaration (every error found).
+    #[error("{}", .0.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("; "))]
+    Engine(Vec<rotorgen_lagrange::Error>),
+    /// The parameter metadata does not match the declaration.
+    #[error(transparent)]
+    Params(#[from] ModelError),
+}
+
+/// A model derived at run time by the engine: `M q̈ + (C_b + Ω G) q̇ + K q = R(t)` with
+/// symbolic entries, evaluated at the current parameter values.
+///
+/// It gives the same matrices as the macro-generated model of the same declaration (one
+/// engine serves both).
+///
+/// ```
+/// use rotorgen::DynMatrices;
+/// use rotorgen::file_model::{DerivedModel, ParamMeta};
+/// let spec = rotorgen::lagrange::seed::eight_dof_spec();
+/// let mut meta: Vec<ParamMeta> = ["m1", "m2", "m3", "it", "ip", "ei", "l"]
+///     .iter().map(|k| ParamMeta::new(*k, 1.0, "")).collect();
+/// for b in ["bearing1", "bearing2"] {
+///     for f in rotorgen::Bearing::FIELDS {
+///         meta.push(ParamMeta::new(format!("{b}.{f}"), 1.0e6, "N/m"));
+///     }
+/// }
+/// let mut model = DerivedModel::from_spec(&spec, meta).unwrap();
+/// model.set_param("m2", 30.0)?;
+/// let m = model.matrices_at(0.0)?;
+/// assert_eq!(m.mass[(2, 2)], 30.0);
+/// assert_eq!(m.gyroscopic[(4, 5)], 1.0); // ip
+/// # Ok::<(), rotorgen::ModelError>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct DerivedModel {
+    derivation: Arc<Derivation>,
+    description: String,
+    meta: Vec<ParamMeta>,
+    values: Vec<f64>,
+    stations: Vec<StationPlace>,
+    unbalance: Vec<UnbalanceLoad>,
+}
+
+impl DerivedModel {
+    /// Derives `spec` and attaches the parameters `meta` (one per parameter of the spec, by
+    /// key, in any order; values start at the defaults).
+    pub fn from_spec(spec: &ModelSpec, meta: Vec<ParamMeta>) -> Result<Self, DeriveError> {
+        let derivation = rotorgen_lagrange::derive_model(spec).map_err(DeriveError::Engine)?;
+        Ok(DerivedModel::new(derivation, meta)?)
+    }
+
+    /// A model from a finished derivation and the metadata of its parameters. Every
+    /// parameter of the derivation needs an entry of `meta` with the same key.
+    pub fn new(derivation: Derivation, meta: Vec<ParamMeta>) -> Result<Self, ModelError> {
+        let mut ordered = Vec::with_capacity(derivation.names.params.len());
+        for key in &derivation.names.params {
+            match meta.iter().find(|m| &m.key == key) {
+                Some(m) => ordered.push(m.clone()),
+                None => {
+                    return Err(ModelError::UnknownParameter {
+                        name: key.clone(),
+                        known: meta
+                            .iter()
+                            .map(|m| m.key.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", "),
+                    });
+                }
+            }
+        }
+        let values = ordered.iter().map(|m| m.default).collect();
+        Ok(DerivedModel {
+            derivation: Arc::new(derivation),
+            description: String::new(),
+            meta: ordered,
+            values,
+            stations: Vec::new(),
+            unbalance: Vec::new(),
+        })
+    }
+
+    /// Sets the one-line description.
+    pub fn with_description(mut self, description: impl Into<String>) -> Self {
+        self.description = description.into();
+        self
+    }
+
+    /// Sets the stations and their axial positions.
+    pub fn with_stations(mut self, stations: Vec<StationPlace>) -> Self {
+        self.stations = stations;
+        self
+    }
+
+    /// Sets the unbalance loads.
+    pub fn with_unbalance(mut self, unbalance: Vec<UnbalanceLoad>) -> Self {
+        self.unbalance = unbalance;
+        self
+    }
+
+    /// The derivation (symbolic M, C_b, G, K, forcing and the symbol table).
+    pub fn derivation(&self) -> &Derivation {
+        &self.derivation
+    }
+
+    /// The model's name.
+    pub fn name(&self) -> &str {
+        &self.derivation.name
+    }
+
+    /// The one-line description (may be empty).
+    pub fn description(&self) -> &str {
+        &self.description
+    }
+
+    /// The coordinate names.
+    pub fn coordinates(&self) -> &[String] {
+        &self.derivation.names.coordinates
+    }
+
+    /// The spin-speed symbol, if declared.
+    pub fn spin_symbol(&self) -> Option<&str> {
+        self.derivation
+            .has_spin
+            .then_some(self.derivation.names.spin.as_str())
+    }
+
+    /// Every parameter, in declaration order.
+    pub fn params(&self) -> &[ParamMeta] {
+        &self.meta
+    }
+
+    /// The current values, in the order of [`DerivedModel::params`].
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+
+    /// The constraint of parameter `key` (positive for masses, nonzero for divisors).
+    pub fn constraint(&self, key: &str) -> Option<ParamConstraint> {
+        let i = self.index(key)?;
+        Some(
+            self.derivation
+                .constraints
+                .get(i)
+                .copied()
+                .unwrap_or_default(),
+        )
+    }
+
+    /// The unbalance loads.
+    pub fn unbalance(&self) -> &[UnbalanceLoad] {
+        &self.unbalance
+    }
+
+    /// The declared stations.
+    pub fn station_places(&self) -> &[StationPlace] {
+        &self.stations
+    }
+
+    fn index(&self, key: &str) -> Option<usize> {
+        self.meta.iter().position(|m| m.key == key)
+    }
+
+    fn unknown(&self, key: &str) -> ModelError {
+        ModelError::UnknownParameter {
+            name: key.to_string(),
+            known: self
+                .meta
+                .iter()
+                .map(|m| m.key.as_str())
+                .collect::<Vec<_>>()
+                .join(", "),
+        }
+    }
+
+    /// The value of parameter `key`.
+    pub fn param(&self, key: &str) -> Result<f64, ModelError> {
+        self.index(key)
+            .map(|i| self.values[i])
+            .ok_or_else(|| self.unknown(key))
+    }
+
+    /// Sets parameter `key`, checking the value: finite; positive for a mass or inertia;
+    /// nonzero for a divisor. On error the value is unchanged.
+    pub fn set_param(&mut self, key: &str, value: f64) -> Result<(), ModelError> {
+        let i = self.index(key).ok_or_else(|| self.unknown(key))?;
+        let c = self
+            .derivation
+            .constraints
+            .get(i)
+            .copied()
+            .unwrap_or_default();
+        check_value(key, value, c)?;
+        self.values[i] = value;
+        Ok(())
+    }
+
+    /// Checks every parameter against its constraint.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        for (i, m) in self.meta.iter().enumerate() {
+            let c = self
+                .derivation
+                .constraints
+                .get(i)
+                .copied()
+                .unwrap_or_default();
+            check_value(&m.key, self.values[i], c)?;
+        }
+        Ok(())
+    }
+
+    /// Evaluates an expression of the parameters at the current values (coordinates,
+    /// velocities, the spin and time evaluate to zero).
+    pub fn eval(&self, e: &Expr) -> f64 {
+        e.eval(&|a| match a {
+            Atom::Param(i) => self.values.get(*i as usize).copied().unwrap_or(f64::NAN),
+            _ => 0.0,
+        })
+    }
+
+    fn matrix(&self, m: &SparseMatrix) -> DMatrix<f64> {
+        let mut out = DMatrix::zeros(m.n, m.n);
+        for (i, j, e) in &m.entries {
+            out[(*i, *j)] = self.eval(e);
+        }
+        out
+    }
+
+    /// M, C_b, G and K at the current parameters (not validated).
+    pub fn system_matrices(&self) -> SystemMatrices {
+        let d = &self.derivation;
+        SystemMatrices {
+            mass: self.matrix(&d.mass),
+            damping: self.matrix(&d.damping),
+            gyroscopic: self.matrix(&d.gyroscopic),
+            stiffness: self.matrix(&d.stiffness),
+        }
+    }
+
+    /// The axial position (m) of each declared station, in declaration order.
+    pub fn station_positions(&self) -> Vec<Option<f64>> {
+        self.stations
+            .iter()
+            .map(|s| s.z.as_ref().map(|z| self.eval(z)))
+            .collect()
+    }
+
+    /// The complex amplitude `F` of the unbalance forcing `R(t) = Re(F e^{iΩt})` at spin
+    /// speed `spin` (rad/s), one entry per coordinate (see [`UnbalanceKind`]).
+    pub fn unbalance_forcing(&self, spin: f64) -> Vec<Complex<f64>> {
+        let mut f = vec![Complex::new(0.0, 0.0); self.coordinates().len()];
+        for u in &self.unbalance {
+            let a = spin * spin * self.eval(&u.amount);
+            let phase = self.eval(&u.phase_deg).to_radians();
+            let base = Complex::from_polar(a, phase);
+            let i = Complex::new(0.0, 1.0);
+            let (first, second) = match u.kind {
+                UnbalanceKind::Force => (base, -i * base),
+                UnbalanceKind::Moment => (i * base, base),
+            };
+            if let Some(x) = f.get_mut(u.first) {
+                *x += first;
+            }
+            if let Some(y) = f.get_mut(u.second) {
+                *y += second;
+            }
+        }
+        f
+    }
+}
+
+fn check_value(key: &str, value: f64, c: ParamConstraint) -> Result<(), ModelError> {
+    if !value.is_finite() {
+        return Err(ModelError::NonFinite {
+            name: key.to_string(),
+            value,
+        });
+    }
+    if c.positive && value <= 0.0 {
+        return Err(ModelError::NotPositive {
+            name: key.to_string(),
+            value,
+        });
+    }
+    if c.nonzero && value == 0.0 {
+        return Err(ModelError::Zero {
+            name: key.to_string(),
+        });
+    }
+    Ok(())
+}
+
+impl DynMatrices for DerivedModel {
+    fn dof_names(&self) -> Vec<String> {
+        self.coordinates().to_vec()
+    }
+
+    fn matrices_at(&self, _spin: f64) -> Result<SystemMatrices, ModelError> {
+        self.validate()?;
+        Ok(self.system_matrices())
+    }
+}

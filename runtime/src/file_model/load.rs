@@ -1,0 +1,725 @@
+//! Reading a model file into an engine declaration ([`ModelSpec`]) plus parameter metadata,
+//! stations and unbalance, then deriving it ([`load_model`]).
+
+use rotorgen_lagrange::lower::Symbols;
+use rotorgen_lagrange::parse::parse_expr_at;
+use rotorgen_lagrange::{
+    Ast, Atom, BearingDecl, Decl, Definition, ForceDecl, GyroscopicDecl, Loc, ModelSpec, NewtonDecl,
+};
+
+use super::derived::{DerivedModel, ParamMeta, StationPlace, UnbalanceKind, UnbalanceLoad};
+use super::error::{FileError, FileErrorKind, FileErrors};
+use super::walk::{Source, Table, Value};
+
+/// The top-level keys of a model file.
+pub const MODEL_KEYS: [&str; 16] = [
+    "name",
+    "description",
+    "coordinates",
+    "spin",
+    "time",
+    "variables",
+    "parameters",
+    "definitions",
+    "kinetic",
+    "potential",
+    "forces",
+    "bearings",
+    "gyroscopic",
+    "equations",
+    "unbalance",
+    "stations",
+];
+
+/// Units of the bearing coefficients, in the order of [`BearingDecl::FIELDS`].
+const BEARING_UNITS: [&str; 8] = [
+    "N/m", "N/m", "N/m", "N/m", "N s/m", "N s/m", "N s/m", "N s/m",
+];
+
+/// A station as declared, before lowering.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StationDecl {
+    /// The station's name.
+    pub name: String,
+    /// The x coordinate.
+    pub x: Decl,
+    /// The y coordinate.
+    pub y: Decl,
+    /// The axial position, if given.
+    pub z: Option<Ast>,
+}
+
+/// An unbalance load as declared, before lowering.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UnbalanceDecl {
+    /// Force (on x, y) or moment (on θx, θy).
+    pub kind: UnbalanceKind,
+    /// x or θx.
+    pub first: Decl,
+    /// y or θy.
+    pub second: Decl,
+    /// The amount.
+    pub amount: Ast,
+    /// The phase in degrees.
+    pub phase_deg: Option<Ast>,
+}
+
+/// A parsed model file: the engine declaration and everything the engine does not need.
+#[derive(Debug, Clone)]
+pub struct ModelFile {
+    /// The engine declaration.
+    pub spec: ModelSpec,
+    /// The one-line description.
+    pub description: String,
+    /// Every parameter with its default, unit and description (bearing coefficients
+    /// included), in file order.
+    pub params: Vec<ParamMeta>,
+    /// Where each parameter's default is written (byte offset), parallel to `params`.
+    pub param_offsets: Vec<usize>,
+    /// Stations.
+    pub stations: Vec<StationDecl>,
+    /// Unbalance loads.
+    pub unbalance: Vec<UnbalanceDecl>,
+    file: String,
+    text: String,
+    regions: Vec<(usize, usize, String)>,
+}
+
+/// Reads and derives a model file. `file` names it in errors; `text` is its content.
+///
+/// ```
+/// let text = r#"
+/// coordinates = ["x"]
+/// kinetic = "0.5 * m * dot(x).powi(2)"
+/// potential = "0.5 * k * x.powi(2)"
+/// [parameters]
+/// m = { value = 2.0, unit = "kg" }
+/// k = { value = 800.0, unit = "N/m" }
+/// "#;
+/// let model = rotorgen::file_model::load_model("osc.toml", text).unwrap();
+/// assert_eq!(model.system_matrices().stiffness[(0, 0)], 800.0);
+/// let bad = text.replace("0.5 * k", "0.5 * kk");
+/// let err = rotorgen::file_model::load_model("osc.toml", &bad).unwrap_err();
+/// assert!(err.to_string().starts_with("osc.toml:4:20: potential: unknown symbol `kk`"), "{err}");
+/// ```
+pub fn load_model(file: &str, text: &str) -> Result<DerivedModel, FileErrors> {
+    ModelFile::parse(file, text)?.derive()
+}
+
+/// `eight_dof` → `EightDof` (a type name from a file stem).
+pub fn type_name_from_stem(stem: &str) -> String {
+    let mut out = String::new();
+    for part in stem.split(|c: char| !c.is_ascii_alphanumeric()) {
+        let mut chars = part.chars();
+        if let Some(c) = chars.next() {
+            out.push(c.to_ascii_uppercase());
+            out.extend(chars);
+        }
+    }
+    if out.is_empty() || out.starts_with(|c: char| c.is_ascii_digit()) {
+        out.insert_str(0, "Model");
+    }
+    out
+}
+
+fn is_ident(s: &str) -> bool {
+    let mut chars = s.chars();
+    chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
+fn loc(offset: usize) -> Loc {
+    Loc(u32::try_from(offset).unwrap_or(u32::MAX))
+}
+
+struct Reader<'s> {
+    src: Source<'s>,
+    file: ModelFile,
+}
+
+impl ModelFile {
+    /// Parses a model file (no derivation yet). The model's name defaults to the file stem
+    /// in CamelCase.
+    pub fn parse(file: &str, text: &str) -> Result<ModelFile, FileErrors> {
+        let src = Source { file, text };
+        let doc = src.parse()?;
+        let stem = std::path::Path::new(file)
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or("model");
+        let mut r = Reader {
+            src,
+            file: ModelFile {
+                spec: ModelSpec {
+                    name: type_name_from_stem(stem),
+                    ..ModelSpec::default()
+                },
+                description: String::new(),
+                params: Vec::new(),
+                param_offsets: Vec::new(),
+                stations: Vec::new(),
+                unbalance: Vec::new(),
+                file: file.to_string(),
+                text: text.to_string(),
+                regions: Vec::new(),
+            },
+        };
+        let root = Table::new(src, doc.get_ref(), String::new(), doc.span());
+        let mut errors = Vec::new();
+        let mut step = |res: Result<(), FileError>| {
+            if let Err(e) = res {
+                errors.push(e);
+            }
+        };
+        step(r.header(&root));
+        step(r.parameters(&root));
+        step(r.bearings(&root));
+        step(r.expressions(&root));
+        step(r.forces(&root));
+        step(r.gyroscopic(&root));
+        step(r.equations(&root));
+        step(r.unbalance(&root));
+        step(r.stations(&root));
+        step(root.finish(&MODEL_KEYS));
+        if errors.is_empty() {
+            Ok(r.file)
+        } else {
+            Err(FileErrors(errors))
+        }
+    }
+
+    /// The file's name.
+    pub fn file(&self) -> &str {
+        &self.file
+    }
+
+    /// An error at byte `offset`, keyed by the innermost declared region around it.
+    fn located(&self, offset: usize, kind: FileErrorKind) -> FileError {
+        let src = Source {
+            file: &self.file,
+            text: &self.text,
+        };
+        let key = self
+            .regions
+            .iter()
+            .filter(|(s, end, _)| *s <= offset && offset <= *end)
+            .min_by_key(|(s, end, _)| end - s)
+            .map(|(_, _, k)| k.as_str());
+        src.error(offset, key, kind)
+    }
+
+    fn engine_error(&self, e: &rotorgen_lagrange::Error) -> FileError {
+        let kind = FileErrorKind::Engine(e.kind.clone());
+        match e.loc {
+            Some(Loc(offset)) => self.located(offset as usize, kind),
+            None => Source {
+                file: &self.file,
+                text: &self.text,
+            }
+            .error_nowhere(None, kind),
+        }
+    }
+
+    /// Derives the model and lowers stations and unbalance.
+    pub fn derive(&self) -> Result<DerivedModel, FileErrors> {
+        let derivation = rotorgen_lagrange::derive_model(&self.spec)
+            .map_err(|es| FileErrors(es.iter().map(|e| self.engine_error(e)).collect()))?;
+        let symbols = self.param_symbols();
+        let mut errors = Vec::new();
+        let mut lower = |ast: &Ast| match symbols.lower(ast) {
+            Ok(e) if e.contains_any(&|a: &Atom| !matches!(a, Atom::Param(_))) => {
+                errors.push(self.located(
+                    ast.loc.0 as usize,
+                    FileErrorKind::Invalid(
+                        "this value may depend on the parameters only (not on coordinates, the spin or time)"
+                            .into(),
+                    ),
+                ));
+                None
+            }
+            Ok(e) => Some(e),
+            Err(e) => {
+                errors.push(self.engine_error(&e));
+                None
+            }
+        };
+        let coord = |d: &Decl| {
+            derivation
+                .names
+                .coordinates
+                .iter()
+                .position(|c| *c == d.name)
+        };
+        let mut stations = Vec::new();
+        for s in &self.stations {
+            let z = s.z.as_ref().map(&mut lower);
+            if let (Some(x), Some(y)) = (coord(&s.x), coord(&s.y)) {
+                stations.push(StationPlace {
+                    name: s.name.clone(),
+                    x,
+                    y,
+                    z: z.flatten(),
+                });
+            }
+        }
+        let mut unbalance = Vec::new();
+        for u in &self.unbalance {
+            let amount = lower(&u.amount);
+            let phase = match &u.phase_deg {
+                Some(p) => lower(p),
+                None => Some(rotorgen_lagrange::Expr::zero()),
+            };
+            if let (Some(first), Some(second), Some(amount), Some(phase_deg)) =
+                (coord(&u.first), coord(&u.second), amount, phase)
+            {
+                unbalance.push(UnbalanceLoad {
+                    kind: u.kind,
+                    first,
+                    second,
+                    amount,
+                    phase_deg,
+                });
+            }
+        }
+        for d in self
+            .stations
+            .iter()
+            .flat_map(|s| [&s.x, &s.y])
+            .chain(self.unbalance.iter().flat_map(|u| [&u.first, &u.second]))
+        {
+            if coord(d).is_none() {
+                errors.push(self.located(
+                    d.loc.0 as usize,
+                    FileErrorKind::Engine(rotorgen_lagrange::ErrorKind::NotDeclaredCoordinate {
+                        name: d.name.clone(),
+                    }),
+                ));
+            }
+        }
+        let model = match DerivedModel::new(derivation, self.params.clone()) {
+            Ok(m) => m,
+            Err(e) => {
+                let src = Source {
+                    file: &self.file,
+                    text: &self.text,
+                };
+                errors.push(src.error_nowhere(None, FileErrorKind::Param(e)));
+                return Err(FileErrors(errors));
+            }
+        };
+        // Defaults must satisfy the constraints the derivation found.
+        for (meta, offset) in self.params.iter().zip(&self.param_offsets) {
+            if let Err(e) = model.clone().set_param(&meta.key, meta.default) {
+                let src = Source {
+                    file: &self.file,
+                    text: &self.text,
+                };
+                errors.push(src.error(
+                    *offset,
+                    Some(&format!("parameters.{}", meta.key)),
+                    FileErrorKind::Param(e),
+                ));
+            }
+        }
+        if !errors.is_empty() {
+            return Err(FileErrors(errors));
+        }
+        Ok(model
+            .with_description(self.description.clone())
+            .with_stations(stations)
+            .with_unbalance(unbalance))
+    }
+
+    /// A symbol table with the coordinates, parameters, spin and time (to lower station and
+    /// unbalance expressions; only parameters are accepted in them).
+    fn param_symbols(&self) -> Symbols {
+        let spec = &self.spec;
+        let mut s = Symbols::new(spec.time.as_ref().map_or("t", |d| d.name.as_str()));
+        for d in &spec.coordinates {
+            let _ = s.add_coordinate(&d.name, d.loc);
+        }
+        for d in &spec.params {
+            let _ = s.add_param(&d.name, d.loc);
+        }
+        if let Some(d) = &spec.spin {
+            let _ = s.set_spin(&d.name, d.loc);
+        }
+        s
+    }
+}
+
+impl<'s> Reader<'s> {
+    fn region(&mut self, start: usize, len: usize, key: &str) {
+        self.file
+            .regions
+            .push((start, start + len, key.to_string()));
+    }
+
+    /// An expression at `v` (a string), parsed with file offsets.
+    fn expr_str(&mut self, text: &str, offset: usize, key: &str) -> Result<Ast, FileError> {
+        self.region(offset, text.len(), key);
+        parse_expr_at(text, offset).map_err(|e| {
+            self.src
+                .error(e.offset, Some(key), FileErrorKind::Expression(e.message))
+        })
+    }
+
+    fn expr(&mut self, v: Value<'_, 's>) -> Result<Ast, FileError> {
+        let (text, offset) = v.as_str()?;
+        self.expr_str(text, offset, v.path)
+    }
+
+    /// A name (a string that is an identifier) as a declaration.
+    fn name(&mut self, v: Value<'_, 's>) -> Result<Decl, FileError> {
+        let (text, offset) = v.as_str()?;
+        if !is_ident(text) {
+            return Err(v.error(FileErrorKind::Invalid(format!(
+                "`{text}` is not a valid name (letters, digits and `_`, not starting with a digit)"
+            ))));
+        }
+        self.region(offset, text.len(), v.path);
+        Ok(Decl::new(text, loc(offset)))
+    }
+
+    fn names(&mut self, v: Value<'_, 's>) -> Result<Vec<Decl>, FileError> {
+        let items = v.as_array()?;
+        let mut out = Vec::with_capacity(items.len());
+        for (i, item) in items.iter().enumerate() {
+            let path = format!("{}[{i}]", v.path);
+            out.push(self.name(Value {
+                src: self.src,
+                path: &path,
+                v: item,
+            })?);
+        }
+        Ok(out)
+    }
+
+    fn header(&mut self, root: &Table<'_, 's>) -> Result<(), FileError> {
+        if let Some((name, _)) = root.string("name")? {
+            if !is_ident(&name) {
+                return root
+                    .with("name", |v| {
+                        Err::<(), _>(v.error(FileErrorKind::Invalid(format!(
+                            "`{name}` is not a valid type name"
+                        ))))
+                    })
+                    .map(|_| ());
+            }
+            self.file.spec.name = name;
+        }
+        if let Some((d, _)) = root.string("description")? {
+            self.file.description = d;
+        }
+        self.file.spec.coordinates = root.required("coordinates", |v| self.names(v))?;
+        self.file.spec.spin = root.with("spin", |v| self.name(v))?;
+        self.file.spec.time = root.with("time", |v| self.name(v))?;
+        self.file.spec.variables = root
+            .with("variables", |v| self.names(v))?
+            .unwrap_or_default();
+        Ok(())
+    }
+
+    fn add_param(&mut self, meta: ParamMeta, offset: usize) {
+        self.file
+            .spec
+            .params
+            .push(Decl::new(&meta.key, loc(offset)));
+        self.region(offset, 0, &format!("parameters.{}", meta.key));
+        self.file.params.push(meta);
+        self.file.param_offsets.push(offset);
+    }
+
+    fn parameters(&mut self, root: &Table<'_, 's>) -> Result<(), FileError> {
+        root.with("parameters", |v| {
+            let t = v.as_table()?;
+            self.param_group(&t, "")
+        })
+        .map(|_| ())
+    }
+
+    fn param_group(&mut self, t: &Table<'_, 's>, prefix: &str) -> Result<(), FileError> {
+        for (key, key_offset, value) in t.entries() {
+            let path = t.key_path(key);
+            let v = Value {
+                src: self.src,
+                path: &path,
+                v: value,
+            };
+            let full = format!("{prefix}{key}");
+            if !is_ident(key) {
+                return Err(self.src.error(
+                    key_offset,
+                    Some(&path),
+                    FileErrorKind::Invalid(format!("`{key}` is not a valid parameter name")),
+                ));
+            }
+            if v.is_number() {
+                let x = v.as_number()?;
+                self.add_param(ParamMeta::new(full, x, ""), v.span().start);
+            } else if v.is_table() {
+                let sub = v.as_table()?;
+                let is_leaf = sub.with("value", |_| Ok(()))?.is_some();
+                if is_leaf {
+                    let mut offset = 0;
+                    let x = sub.required("value", |v| {
+                        offset = v.span().start;
+                        v.as_number()
+                    })?;
+                    let unit = sub.string("unit")?.map(|s| s.0).unwrap_or_default();
+                    let description = sub.string("description")?.map(|s| s.0).unwrap_or_default();
+                    sub.finish(&["value", "unit", "description"])?;
+                    self.add_param(ParamMeta::new(full, x, unit).describe(description), offset);
+                } else {
+                    self.param_group(&sub, &format!("{full}."))?;
+                }
+            } else {
+                return Err(v.error(FileErrorKind::Type {
+                    expected: "a number, a table { value, unit, description } or a group of parameters",
+                    found: super::walk::type_name(value.get_ref()),
+                }));
+            }
+        }
+        Ok(())
+    }
+
+    /// Each element of an array of tables at `key`.
+    fn each_table(
+        &mut self,
+        root: &Table<'_, 's>,
+        key: &str,
+        mut f: impl FnMut(&mut Self, &Table<'_, 's>) -> Result<(), FileError>,
+    ) -> Result<(), FileError> {
+        root.with(key, |v| {
+            for (i, item) in v.as_array()?.iter().enumerate() {
+                let path = format!("{key}[{i}]");
+                let t = Value {
+                    src: self.src,
+                    path: &path,
+                    v: item,
+                }
+                .as_table()?;
+                f(self, &t)?;
+            }
+            Ok(())
+        })
+        .map(|_| ())
+    }
+
+    fn bearings(&mut self, root: &Table<'_, 's>) -> Result<(), FileError> {
+        self.each_table(root, "bearings", |r, t| {
+            let name = t.required("name", |v| r.name(v))?;
+            let x = t.required("x", |v| r.name(v))?;
+            let y = t.required("y", |v| r.name(v))?;
+            let description = t.string("description")?.map(|s| s.0).unwrap_or_default();
+            for (field, unit) in BearingDecl::FIELDS.iter().zip(BEARING_UNITS) {
+                let mut offset = t.span().start;
+                let value = t
+                    .with(field, |v| {
+                        offset = v.span().start;
+                        v.as_number()
+                    })?
+                    .unwrap_or(0.0);
+                let what = if field.starts_with('k') {
+                    "stiffness"
+                } else {
+                    "damping"
+                };
+                let desc = format!("{} {what} {}", name.name, &field[1..]);
+                r.add_param(
+                    ParamMeta::new(format!("{}.{field}", name.name), value, unit).describe(desc),
+                    offset,
+                );
+            }
+            let mut known = vec!["name", "x", "y", "description"];
+            known.extend(BearingDecl::FIELDS);
+            let span = t.span();
+            r.region(span.start, span.len(), t.path());
+            t.finish(&known)?;
+            let _ = description;
+            r.file
+                .spec
+                .bearings
+                .push(BearingDecl::with_prefix(x, y, &name.name, loc(span.start)));
+            Ok(())
+        })
+    }
+
+    fn expressions(&mut self, root: &Table<'_, 's>) -> Result<(), FileError> {
+        for (key, is_kinetic) in [("kinetic", true), ("potential", false)] {
+            let terms = root.with(key, |v| {
+                let mut out = Vec::new();
+                for (i, (text, offset)) in v.as_strings()?.into_iter().enumerate() {
+                    let path = if v.as_array().is_ok() {
+                        format!("{key}[{i}]")
+                    } else {
+                        key.to_string()
+                    };
+                    out.push(self.expr_str(text, offset, &path)?);
+                }
+                Ok(out)
+            })?;
+            let terms = terms.unwrap_or_default();
+            if is_kinetic {
+                self.file.spec.kinetic = terms;
+            } else {
+                self.file.spec.potential = terms;
+            }
+        }
+        root.with("definitions", |v| {
+            let t = v.as_table()?;
+            for (key, key_offset, value) in t.entries() {
+                let path = t.key_path(key);
+                let v = Value {
+                    src: self.src,
+                    path: &path,
+                    v: value,
+                };
+                let ast = self.expr(v)?;
+                self.region(key_offset, key.len(), &path);
+                self.file.spec.definitions.push(Definition {
+                    name: Decl::new(key, loc(key_offset)),
+                    value: ast,
+                });
+            }
+            Ok(())
+        })?;
+        Ok(())
+    }
+
+    fn forces(&mut self, root: &Table<'_, 's>) -> Result<(), FileError> {
+        root.with("forces", |v| {
+            let t = v.as_table()?;
+            for (key, key_offset, value) in t.entries() {
+                let path = t.key_path(key);
+                let v = Value {
+                    src: self.src,
+                    path: &path,
+                    v: value,
+                };
+                self.region(key_offset, key.len(), &path);
+                for (text, offset) in v.as_strings()? {
+                    let ast = self.expr_str(text, offset, &path)?;
+                    self.file.spec.forces.push(ForceDecl {
+                        coordinate: Decl::new(key, loc(key_offset)),
+                        value: ast,
+                    });
+                }
+            }
+            Ok(())
+        })
+        .map(|_| ())
+    }
+
+    fn gyroscopic(&mut self, root: &Table<'_, 's>) -> Result<(), FileError> {
+        self.each_table(root, "gyroscopic", |r, t| {
+            let theta_x = t.required("theta_x", |v| r.name(v))?;
+            let theta_y = t.required("theta_y", |v| r.name(v))?;
+            let polar_inertia = t.required("polar_inertia", |v| r.expr(v))?;
+            let span = t.span();
+            r.region(span.start, span.len(), t.path());
+            t.finish(&["theta_x", "theta_y", "polar_inertia"])?;
+            r.file.spec.gyroscopic.push(GyroscopicDecl {
+                theta_x,
+                theta_y,
+                polar_inertia,
+                loc: loc(span.start),
+            });
+            Ok(())
+        })
+    }
+
+    fn equations(&mut self, root: &Table<'_, 's>) -> Result<(), FileError> {
+        root.with("equations", |v| {
+            let t = v.as_table()?;
+            for (key, key_offset, value) in t.entries() {
+                let path = t.key_path(key);
+                let v = Value {
+                    src: self.src,
+                    path: &path,
+                    v: value,
+                };
+                let (text, offset) = v.as_str()?;
+                let Some(eq) = text.find('=') else {
+                    return Err(v.error(FileErrorKind::Expression(
+                        "a direct equation is written `inertia = forces`, e.g. `m * ddot(x) = -k * x`"
+                            .into(),
+                    )));
+                };
+                let lhs = self.expr_str(&text[..eq], offset, &path)?;
+                let rhs = self.expr_str(&text[eq + 1..], offset + eq + 1, &path)?;
+                self.region(key_offset, key.len(), &path);
+                self.file.spec.newton.push(NewtonDecl {
+                    coordinate: Decl::new(key, loc(key_offset)),
+                    lhs,
+                    rhs,
+                });
+            }
+            Ok(())
+        })
+        .map(|_| ())
+    }
+
+    fn unbalance(&mut self, root: &Table<'_, 's>) -> Result<(), FileError> {
+        self.each_table(root, "unbalance", |r, t| {
+            let has = |k: &str| t.with(k, |_| Ok(())).map(|o| o.is_some());
+            let (kind, a, b) = if has("theta_x")? || has("theta_y")? {
+                (UnbalanceKind::Moment, "theta_x", "theta_y")
+            } else {
+                (UnbalanceKind::Force, "x", "y")
+            };
+            let first = t.required(a, |v| r.name(v))?;
+            let second = t.required(b, |v| r.name(v))?;
+            let amount = t.required("amount", |v| r.number_or_expr(v))?;
+            let phase_deg = t.with("phase_deg", |v| r.number_or_expr(v))?;
+            t.finish(&[a, b, "amount", "phase_deg"])?;
+            r.file.unbalance.push(UnbalanceDecl {
+                kind,
+                first,
+                second,
+                amount,
+                phase_deg,
+            });
+            Ok(())
+        })
+    }
+
+    /// A number, or an expression string in the parameters.
+    fn number_or_expr(&mut self, v: Value<'_, 's>) -> Result<Ast, FileError> {
+        if v.is_number() {
+            let x = v.as_number()?;
+            // `{:e}` prints the shortest decimal that round-trips, which the engine reads exactly.
+            return Ok(Ast::number(format!("{x:e}"), loc(v.span().start)));
+        }
+        self.expr(v)
+    }
+
+    fn stations(&mut self, root: &Table<'_, 's>) -> Result<(), FileError> {
+        self.each_table(root, "stations", |r, t| {
+            let x = t.required("x", |v| r.name(v))?;
+            let y = t.required("y", |v| r.name(v))?;
+            let z = t.with("z", |v| r.number_or_expr(v))?;
+            let name = match t.string("name")? {
+                Some((n, _)) => n,
+                None => x.name.strip_prefix('x').unwrap_or(&x.name).to_string(),
+            };
+            t.finish(&["x", "y", "z", "name"])?;
+            r.file.stations.push(StationDecl { name, x, y, z });
+            Ok(())
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stem_to_type_name() {
+        assert_eq!(type_name_from_stem("eight_dof"), "EightDof");
+        assert_eq!(type_name_from_stem("double-pendulum"), "DoublePendulum");
+        assert_eq!(type_name_from_stem("3x"), "Model3x");
+    }
+}
