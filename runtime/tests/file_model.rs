@@ -138,3 +138,39 @@ fn every_shipped_example_loads() {
     }
     let _ = FileErrorKind::Missing(String::new());
 }
+
+#[test]
+fn the_three_eight_dof_files_agree() {
+    let a = load_model_path(&example("eight_dof.toml")).unwrap();
+    let text = |m: &rotorgen::DerivedModel| {
+        let d = m.derivation();
+        [&d.mass, &d.damping, &d.gyroscopic, &d.stiffness]
+            .iter()
+            .map(|s| {
+                s.entries
+                    .iter()
+                    .map(|(i, j, e)| format!("{i},{j}:{}", d.names.text(e)))
+                    .collect::<Vec<_>>()
+            })
+            .collect::<Vec<_>>()
+    };
+    for other in ["eight_dof_euler.toml", "eight_dof_newton.toml"] {
+        let b = load_model_path(&example(other)).unwrap();
+        assert_eq!(text(&a), text(&b), "{other}");
+        assert_eq!(a.params(), b.params(), "{other}");
+    }
+}
+
+#[test]
+fn double_pendulum_matches_the_closed_form() {
+    let m = load_model_path(&example("double_pendulum.toml"))
+        .unwrap()
+        .matrices_at(0.0)
+        .unwrap();
+    assert_eq!(m.mass[(0, 0)], 2.0);
+    assert_eq!(m.mass[(0, 1)], 1.0);
+    assert_eq!(m.mass[(1, 1)], 1.0);
+    assert!((m.stiffness[(0, 0)] - 2.0 * 9.81).abs() < 1e-12);
+    assert!((m.stiffness[(1, 1)] - 9.81).abs() < 1e-12);
+    assert_eq!(m.stiffness[(0, 1)], 0.0);
+}

@@ -1,0 +1,135 @@
+//! The built-in models: `eight-dof` (approach (i)), `eight-dof-euler` (approach (ii)),
+//! `eight-dof-newton` (F = m a), `jeffcott`, `double-pendulum` and `chain` (N stations).
+//!
+//! Each is backed by one [`Backend`](crate::model::Backend) constructor. Until the
+//! macro-compiled models exist, they are derived at run time from the model files shipped
+//! in `examples/models/` (embedded here) and from `rotorgen_lagrange::chain::chain_spec`;
+//! swapping a model to its compiled form changes one line of [`load_builtin`].
+
+mod chain;
+
+use crate::error::{CliError, Result};
+use crate::model::Backend;
+
+/// A built-in model's name and one-line description.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Builtin {
+    /// The name on the command line.
+    pub name: &'static str,
+    /// One line.
+    pub description: &'static str,
+}
+
+/// Every built-in model.
+pub const BUILTINS: [Builtin; 6] = [
+    Builtin {
+        name: "eight-dof",
+        description: "8-DOF rotor of Adams sec. 2.2.3, gyroscopic moments as generalized forces (approach (i))",
+    },
+    Builtin {
+        name: "eight-dof-euler",
+        description: "the same rotor, spin energy through Euler angles in full trigonometric form (approach (ii))",
+    },
+    Builtin {
+        name: "eight-dof-newton",
+        description: "the same rotor, direct Newton-Euler equations (F = m a)",
+    },
+    Builtin {
+        name: "jeffcott",
+        description: "Jeffcott rotor: point mass on a massless isotropic shaft, viscous damping",
+    },
+    Builtin {
+        name: "double-pendulum",
+        description: "planar double pendulum, linearized about the hanging equilibrium (not a rotor)",
+    },
+    Builtin {
+        name: "chain",
+        description: "N-station beam rotor on two bearings (`chain:N` or --stations N, default 5)",
+    },
+];
+
+/// The embedded model files of the file-backed built-ins.
+const FILES: [(&str, &str, &str); 5] = [
+    (
+        "eight-dof",
+        "eight_dof.toml",
+        include_str!("../../../examples/models/eight_dof.toml"),
+    ),
+    (
+        "eight-dof-euler",
+        "eight_dof_euler.toml",
+        include_str!("../../../examples/models/eight_dof_euler.toml"),
+    ),
+    (
+        "eight-dof-newton",
+        "eight_dof_newton.toml",
+        include_str!("../../../examples/models/eight_dof_newton.toml"),
+    ),
+    (
+        "jeffcott",
+        "jeffcott.toml",
+        include_str!("../../../examples/models/jeffcott.toml"),
+    ),
+    (
+        "double-pendulum",
+        "double_pendulum.toml",
+        include_str!("../../../examples/models/double_pendulum.toml"),
+    ),
+];
+
+/// The default number of stations of `chain`.
+pub const CHAIN_DEFAULT_STATIONS: usize = 5;
+
+/// The comma-separated names of the built-ins.
+pub fn known_names() -> String {
+    BUILTINS
+        .iter()
+        .map(|b| b.name)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The embedded model file of a file-backed built-in: (file name, text).
+pub fn embedded_file(name: &str) -> Option<(&'static str, &'static str)> {
+    FILES
+        .iter()
+        .find(|(n, _, _)| *n == name)
+        .map(|(_, f, t)| (*f, *t))
+}
+
+/// Loads built-in `name` (`chain` takes `stations`). `None` when there is no such built-in.
+pub fn load_builtin(name: &str, stations: Option<usize>) -> Option<Result<Backend>> {
+    let from_file = |name: &str| -> Result<Backend> {
+        let (file, text) = embedded_file(name)
+            .ok_or_else(|| CliError::Builtin(name.to_string(), "no embedded file".into()))?;
+        let model = rotorgen::file_model::load_model(file, text)
+            .map_err(|e| CliError::Builtin(name.to_string(), e.to_string()))?;
+        Ok(Backend::Derived(model))
+    };
+    let (base, n) = match name.split_once(':') {
+        Some((b, n)) => (b, Some(n)),
+        None => (name, None),
+    };
+    Some(match base {
+        "eight-dof" | "eight-dof-euler" | "eight-dof-newton" | "jeffcott" | "double-pendulum"
+            if n.is_none() =>
+        {
+            from_file(base)
+        }
+        "chain" => {
+            let n = match n {
+                Some(text) => match text.parse::<usize>() {
+                    Ok(n) => Some(n),
+                    Err(_) => {
+                        return Some(Err(CliError::Argument(format!(
+                            "`{name}`: the number of stations after `chain:` must be an integer"
+                        ))));
+                    }
+                },
+                None => stations,
+            };
+            chain::load(n.unwrap_or(CHAIN_DEFAULT_STATIONS)).map(Backend::Derived)
+        }
+        _ => return None,
+    })
+}

@@ -1,0 +1,61 @@
+//! The `rotorgen` command line: built-in models, model files derived at run time, parameter
+//! files, the symbolic and numeric matrices, and (with the analyses) the report.
+//!
+//! The binary is a thin wrapper around [`run`], which returns the text for stdout, so tests
+//! and benchmarks drive it in-process.
+
+pub mod args;
+pub mod builtin;
+pub mod commands;
+pub mod error;
+pub mod model;
+pub mod output;
+
+use std::ffi::OsString;
+
+use clap::Parser;
+
+use args::{Cli, Command};
+pub use error::{CliError, Result};
+
+/// Parses `args` (program name first) and runs the command; returns what goes to stdout.
+/// Usage errors are returned as clap errors.
+pub fn run_cli(cli: Cli) -> Result<String> {
+    let json = cli.json;
+    match cli.command {
+        Command::Models => commands::models::run(json),
+        Command::Params { model } => {
+            let m = load(&model)?;
+            commands::params::run(&m, json)
+        }
+        Command::Equations { model, format } => {
+            let m = load(&model)?;
+            commands::equations::run(&m, format, json)
+        }
+        Command::Generated { model } => {
+            let m = load(&model)?;
+            Err(CliError::Unsupported(format!(
+                "{}: code generation needs the engine's code generator, which this build does not have yet",
+                m.label
+            )))
+        }
+        Command::Matrices { model, speed_rpm } => {
+            let m = load(&model)?;
+            commands::matrices::run(&m, speed_rpm, json)
+        }
+    }
+}
+
+fn load(a: &args::ModelArgs) -> Result<model::Loaded> {
+    model::resolve(&a.model, a.stations, a.params.as_deref())
+}
+
+/// Parses and runs; `Err(clap::Error)` for usage errors (help and version included).
+pub fn run<I, T>(args: I) -> std::result::Result<Result<String>, clap::Error>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    let cli = Cli::try_parse_from(args)?;
+    Ok(run_cli(cli))
+}

@@ -1,0 +1,115 @@
+//! Plain-text tables and number formatting for the human output.
+
+use std::fmt::Write;
+
+/// A table with a header row, columns aligned (numbers right, text left).
+pub fn table(headers: &[&str], rows: &[Vec<String>]) -> String {
+    let n = headers.len();
+    let mut width: Vec<usize> = headers.iter().map(|h| h.chars().count()).collect();
+    for r in rows {
+        for (i, c) in r.iter().enumerate().take(n) {
+            width[i] = width[i].max(c.chars().count());
+        }
+    }
+    let numeric: Vec<bool> = (0..n)
+        .map(|i| {
+            !rows.is_empty()
+                && rows.iter().all(|r| {
+                    r.get(i)
+                        .is_some_and(|c| c.parse::<f64>().is_ok() || c == "-" || c.is_empty())
+                })
+        })
+        .collect();
+    let mut out = String::new();
+    let line = |out: &mut String, cells: &mut dyn Iterator<Item = &str>| {
+        let mut s = String::new();
+        for (i, c) in cells.enumerate().take(n) {
+            if i > 0 {
+                s.push_str("  ");
+            }
+            let pad = width[i].saturating_sub(c.chars().count());
+            if numeric[i] {
+                s.push_str(&" ".repeat(pad));
+                s.push_str(c);
+            } else {
+                s.push_str(c);
+                s.push_str(&" ".repeat(pad));
+            }
+        }
+        let _ = writeln!(out, "{}", s.trim_end());
+    };
+    line(&mut out, &mut headers.iter().copied());
+    let rule: Vec<String> = width.iter().map(|w| "-".repeat(*w)).collect();
+    line(&mut out, &mut rule.iter().map(String::as_str));
+    for r in rows {
+        line(&mut out, &mut r.iter().map(String::as_str));
+    }
+    out
+}
+
+/// A number in 4 significant digits, scientific when very large or small.
+pub fn num(x: f64) -> String {
+    if x == 0.0 {
+        "0".into()
+    } else if !(1e-3..1e6).contains(&x.abs()) {
+        format!("{x:.4e}")
+    } else {
+        let digits = (3 - x.abs().log10().floor() as i32).max(0) as usize;
+        format!("{x:.digits$}")
+    }
+}
+
+/// A dense matrix as aligned rows.
+pub fn matrix(m: &nalgebra::DMatrix<f64>, labels: &[String]) -> String {
+    let headers: Vec<&str> = std::iter::once("")
+        .chain(labels.iter().map(String::as_str))
+        .collect();
+    let rows: Vec<Vec<String>> = (0..m.nrows())
+        .map(|i| {
+            std::iter::once(labels.get(i).cloned().unwrap_or_default())
+                .chain((0..m.ncols()).map(|j| num(m[(i, j)])))
+                .collect()
+        })
+        .collect();
+    table(&headers, &rows)
+}
+
+/// Rows of a matrix as nested vectors (the JSON form: a list of rows).
+pub fn rows(m: &nalgebra::DMatrix<f64>) -> Vec<Vec<f64>> {
+    (0..m.nrows())
+        .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
+        .collect()
+}
+
+/// Pretty JSON with a trailing newline.
+pub fn json(v: &impl serde::Serialize) -> String {
+    let mut s =
+        serde_json::to_string_pretty(v).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
+    s.push('\n');
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers() {
+        assert_eq!(num(0.0), "0");
+        assert_eq!(num(12.3456), "12.35");
+        assert_eq!(num(1.0e7), "1.0000e7");
+        assert_eq!(num(0.3375), "0.3375");
+    }
+
+    #[test]
+    fn aligned() {
+        let t = table(
+            &["a", "value"],
+            &[
+                vec!["x".into(), "1.5".into()],
+                vec!["long".into(), "10".into()],
+            ],
+        );
+        assert_eq!(t, "a     value\n----  -----\nx       1.5\nlong     10\n");
+    }
+}
