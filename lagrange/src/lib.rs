@@ -20,6 +20,7 @@
 
 pub mod ast;
 pub mod calculus;
+pub mod codegen;
 pub mod error;
 pub mod expr;
 pub mod lagrange;

@@ -1,13 +1,45 @@
-//! Printing expressions as plain text (and, for matrices, LaTeX).
+//! Printing expressions and matrices as plain text and LaTeX.
 //!
 //! Atoms print through [`Names`], the model's symbol table: coordinates by name, velocities
 //! as `dot(x)`, accelerations as `ddot(x)`, parameters by key, the spin speed and time by
 //! their declared names.
+//!
+//! There are three expression printers:
+//! - [`Names::text`]: the flat canonical form, one factor after the other with signed
+//!   exponents (`3*ei*l^-3`), used in error messages and tests;
+//! - [`Names::display`]: the form a person writes, negative powers as a denominator
+//!   (`3*ei/l^3`, `bearing1.kxx*l^3/(3*ei)`);
+//! - [`Names::latex`]: LaTeX (`\frac{3 \mathit{ei}}{l^{3}}`), with Greek names, subscripts
+//!   (`theta_x` → `\theta_{x}`, `m1` → `m_{1}`) and bearing keys as
+//!   `bearing1.kxx` → `k_{xx}^{(1)}`.
+//!
+//! Matrices ([`matrix_text`], [`matrix_latex`]) print in the layout of the book's Eq. 2.18:
+//! rows on lines, columns aligned, and a common factor pulled out in front when that makes
+//! the matrix simpler (see [`common_factor`]); entries the factor does not divide are written
+//! as quotients (`1 + bearing1.kxx*l^3/(3*ei)`).
+//!
+//! ```
+//! use rotorgen_lagrange::print::{latex_symbol, Names};
+//! use rotorgen_lagrange::{Atom, Expr, Monomial, Rational};
+//! let names = Names { params: vec!["ei".into(), "l".into()], ..Names::default() };
+//! let m = Monomial::from_factors(vec![(Atom::Param(0), 1), (Atom::Param(1), -3)]);
+//! let e = Expr::term(m, Rational::int(3));
+//! assert_eq!(names.text(&e), "3*ei*l^-3");
+//! assert_eq!(names.display(&e), "3*ei/l^3");
+//! assert_eq!(names.latex(&e), r"\frac{3 \mathit{ei}}{l^{3}}");
+//! assert_eq!(latex_symbol("bearing1.kxx"), "k_{xx}^{(1)}");
+//! ```
 
+use std::collections::HashMap;
 use std::fmt::Write;
 
 use crate::expr::{Atom, Expr, Monomial};
+use crate::lagrange::{Derivation, SparseMatrix};
 use crate::rational::Rational;
+
+/// Matrices up to this size print densely (every entry, in rows); larger ones as a list of
+/// their nonzero entries.
+pub const DENSE_LIMIT: usize = 16;
 
 /// The names atoms print as.
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
@@ -62,20 +94,709 @@ impl Names {
 
     /// Plain text of an expression: `m1 + 3*ei*l^-3 - kxx`.
     pub fn text(&self, e: &Expr) -> String {
-        if e.is_zero() {
-            return "0".to_string();
+        signed_sum(e, |m, c| self.monomial_text(m, c), " + ", " - ")
+    }
+
+    /// A monomial times a positive coefficient as a person writes it: negative powers and
+    /// the coefficient's denominator below a `/` (`3*ei*x1^2/(2*l^3)`).
+    pub fn display_monomial(&self, m: &Monomial, coef: &Rational) -> String {
+        let (num, den) = split_fraction(m, coef, |a| self.display_atom(a), |b, e| format!("{b}^{e}"));
+        let num = if num.is_empty() { "1".to_string() } else { num.join("*") };
+        match den.len() {
+            0 => num,
+            1 => format!("{num}/{}", den[0]),
+            _ => format!("{num}/({})", den.join("*")),
         }
-        let mut s = String::new();
-        for (i, (m, c)) in e.terms().iter().enumerate() {
-            let neg = c.is_negative();
-            match (i, neg) {
-                (0, true) => s.push('-'),
-                (0, false) => {}
-                (_, true) => s.push_str(" - "),
-                (_, false) => s.push_str(" + "),
+    }
+
+    /// An expression as a person writes it: `3*ei/l^3 + bearing1.kxx`.
+    pub fn display(&self, e: &Expr) -> String {
+        signed_sum(e, |m, c| self.display_monomial(m, c), " + ", " - ")
+    }
+
+    fn display_atom(&self, a: &Atom) -> String {
+        match a {
+            Atom::Sin(u) => format!("sin({})", self.display(u)),
+            Atom::Cos(u) => format!("cos({})", self.display(u)),
+            _ => self.atom_text(a),
+        }
+    }
+
+    /// The LaTeX of an atom: `x_{1}`, `\dot{\theta}_{x}`, `k_{xx}^{(1)}`, `\sin\left(\omega t\right)`.
+    pub fn atom_latex(&self, a: &Atom) -> String {
+        let name = |v: &Vec<String>, i: u32| v.get(i as usize).cloned().unwrap_or_else(|| format!("q{i}"));
+        match a {
+            Atom::Param(i) => latex_symbol(&name(&self.params, *i)),
+            Atom::Spin => latex_symbol(&self.spin),
+            Atom::Time => latex_symbol(&self.time),
+            Atom::Coord(i) => latex_symbol(&name(&self.coordinates, *i)),
+            Atom::Vel(i) => Symbol::parse(&name(&self.coordinates, *i)).render(Some("dot")),
+            Atom::Acc(i) => Symbol::parse(&name(&self.coordinates, *i)).render(Some("ddot")),
+            Atom::Sin(u) => format!("\\sin\\left({}\\right)", self.latex(u)),
+            Atom::Cos(u) => format!("\\cos\\left({}\\right)", self.latex(u)),
+        }
+    }
+
+    fn atom_power_latex(&self, a: &Atom, e: u32) -> String {
+        if e == 1 {
+            return self.atom_latex(a);
+        }
+        match a {
+            Atom::Sin(u) => format!("\\sin^{{{e}}}\\left({}\\right)", self.latex(u)),
+            Atom::Cos(u) => format!("\\cos^{{{e}}}\\left({}\\right)", self.latex(u)),
+            _ => {
+                let base = self.atom_latex(a);
+                if base.contains('^') {
+                    format!("\\left({base}\\right)^{{{e}}}")
+                } else {
+                    format!("{base}^{{{e}}}")
+                }
             }
-            s.push_str(&self.monomial_text(m, &c.abs()));
+        }
+    }
+
+    /// The LaTeX of a monomial times a positive coefficient: `\frac{3 \mathit{ei}}{l^{3}}`.
+    pub fn latex_monomial(&self, m: &Monomial, coef: &Rational) -> String {
+        let (num, den) = split_fraction_with(m, coef, |a, e| self.atom_power_latex(a, e));
+        let num = if num.is_empty() { "1".to_string() } else { num.join(" ") };
+        if den.is_empty() {
+            num
+        } else {
+            format!("\\frac{{{num}}}{{{}}}", den.join(" "))
+        }
+    }
+
+    /// The LaTeX of an expression.
+    pub fn latex(&self, e: &Expr) -> String {
+        signed_sum(e, |m, c| self.latex_monomial(m, c), " + ", " - ")
+    }
+}
+
+/// Joins the terms of `e` with their signs; zero prints as `0`.
+fn signed_sum(e: &Expr, term: impl Fn(&Monomial, &Rational) -> String, plus: &str, minus: &str) -> String {
+    if e.is_zero() {
+        return "0".to_string();
+    }
+    let mut s = String::new();
+    for (i, (m, c)) in e.terms().iter().enumerate() {
+        match (i, c.is_negative()) {
+            (0, true) => s.push('-'),
+            (0, false) => {}
+            (_, true) => s.push_str(minus),
+            (_, false) => s.push_str(plus),
+        }
+        s.push_str(&term(m, &c.abs()));
+    }
+    s
+}
+
+/// The factors of `coef × m` above and below the fraction bar, each printed by `power`
+/// (atom and positive exponent); the coefficient's numerator and denominator come first.
+fn split_fraction_with(
+    m: &Monomial,
+    coef: &Rational,
+    power: impl Fn(&Atom, u32) -> String,
+) -> (Vec<String>, Vec<String>) {
+    let (n, d) = coef.parts();
+    let mut num = Vec::new();
+    let mut den = Vec::new();
+    if n != "1" {
+        num.push(n);
+    }
+    if d != "1" {
+        den.push(d);
+    }
+    // Lower powers of parameters first (`kxx*l^3`, as books write it), then the rest.
+    let mut factors: Vec<&(Atom, i32)> = m.factors().iter().collect();
+    factors.sort_by_key(|(a, e)| match a {
+        Atom::Param(_) => (0, e.unsigned_abs()),
+        _ => (1, 0),
+    });
+    for (a, e) in factors {
+        let p = power(a, e.unsigned_abs());
+        if *e > 0 { num.push(p) } else { den.push(p) }
+    }
+    (num, den)
+}
+
+fn split_fraction(
+    m: &Monomial,
+    coef: &Rational,
+    atom: impl Fn(&Atom) -> String,
+    pow: impl Fn(&str, u32) -> String,
+) -> (Vec<String>, Vec<String>) {
+    split_fraction_with(m, coef, |a, e| {
+        let base = atom(a);
+        if e == 1 { base } else { pow(&base, e) }
+    })
+}
+
+/// A name split into LaTeX parts: base, subscript, superscript.
+struct Symbol {
+    base: String,
+    sub: Option<String>,
+    sup: Option<String>,
+}
+
+const GREEK: [&str; 35] = [
+    "alpha", "beta", "gamma", "delta", "epsilon", "varepsilon", "zeta", "eta", "theta", "vartheta",
+    "iota", "kappa", "lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau", "upsilon", "phi",
+    "varphi", "chi", "psi", "omega", "Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma",
+    "Phi", "Omega",
+];
+
+fn latex_head(head: &str) -> String {
+    if GREEK.contains(&head) {
+        format!("\\{head}")
+    } else if head.chars().count() == 1 {
+        head.to_string()
+    } else {
+        format!("\\mathit{{{head}}}")
+    }
+}
+
+impl Symbol {
+    fn parse(name: &str) -> Symbol {
+        let (prefix, field) = match name.rsplit_once('.') {
+            Some((p, f)) => (Some(p), f),
+            None => (None, name),
+        };
+        let sup = prefix.map(|p| {
+            let digits: String = p.chars().rev().take_while(char::is_ascii_digit).collect();
+            if digits.is_empty() {
+                format!("(\\mathrm{{{}}})", p.replace(['.', '_'], "\\_"))
+            } else {
+                format!("({})", digits.chars().rev().collect::<String>())
+            }
+        });
+        let bearing_like = field.len() == 3
+            && matches!(field.as_bytes()[0], b'k' | b'c')
+            && field.bytes().skip(1).all(|b| b == b'x' || b == b'y');
+        let trailing: String = field.chars().rev().take_while(char::is_ascii_digit).collect();
+        let (base, sub) = if let Some((head, tail)) = field.split_once('_').filter(|(h, t)| !h.is_empty() && !t.is_empty()) {
+            (latex_head(head), Some(tail.replace('_', ",")))
+        } else if bearing_like {
+            (field[..1].to_string(), Some(field[1..].to_string()))
+        } else if !trailing.is_empty() && trailing.len() < field.len() {
+            let head = &field[..field.len() - trailing.len()];
+            (latex_head(head), Some(trailing.chars().rev().collect()))
+        } else {
+            (latex_head(&field.replace('_', "\\_")), None)
+        };
+        Symbol { base, sub, sup }
+    }
+
+    fn render(&self, accent: Option<&str>) -> String {
+        let mut s = match accent {
+            Some(a) => format!("\\{a}{{{}}}", self.base),
+            None => self.base.clone(),
+        };
+        if let Some(sub) = &self.sub {
+            let _ = write!(s, "_{{{sub}}}");
+        }
+        if let Some(sup) = &self.sup {
+            let _ = write!(s, "^{{{sup}}}");
         }
         s
+    }
+}
+
+/// The LaTeX of a name: `theta_x` → `\theta_{x}`, `m1` → `m_{1}`, `ei` → `\mathit{ei}`,
+/// `omega` → `\omega`, `bearing1.kxx` → `k_{xx}^{(1)}`, `disk.m` → `m^{(\mathrm{disk})}`.
+pub fn latex_symbol(name: &str) -> String {
+    Symbol::parse(name).render(None)
+}
+
+/// A factor `coef × monomial` pulled out in front of a matrix.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Factor {
+    /// The monomial part (parameters and the spin speed only).
+    pub monomial: Monomial,
+    /// The positive rational part.
+    pub coef: Rational,
+}
+
+impl Factor {
+    /// The factor as an expression.
+    pub fn to_expr(&self) -> Expr {
+        Expr::term(self.monomial.clone(), self.coef.clone())
+    }
+
+    /// `e / factor`.
+    pub fn divide(&self, e: &Expr) -> Expr {
+        let inv = Monomial::from_factors(self.monomial.factors().iter().map(|(a, x)| (a.clone(), -x)).collect());
+        match self.coef.recip() {
+            Some(r) => e.mul_monomial(&inv, &r),
+            None => e.clone(),
+        }
+    }
+}
+
+/// How hard a term is to read: one point per factor (two for a power, three for a negative
+/// power) and per non-unit coefficient part.
+fn term_cost(m: &Monomial, coef: &Rational) -> usize {
+    let (n, d) = coef.parts();
+    let mut cost = usize::from(n != "1" && n != "-1") + usize::from(d != "1");
+    for (_, e) in m.factors() {
+        cost += match *e {
+            1 => 1,
+            e if e > 1 => 2,
+            _ => 3,
+        };
+    }
+    cost
+}
+
+/// The factor to pull out in front of a set of entries, if one makes them simpler.
+///
+/// Candidates are the most frequent monomials of parameters (and the spin speed) among the
+/// entries' terms, each with its most frequent coefficient. A candidate is taken when at
+/// least three terms are multiples of it and pulling it out cuts the printed complexity
+/// (one point per factor, more for powers and quotients) by at least a third; the best such
+/// candidate wins. For the 8-DOF rotor's K this is `3*ei/l^3`, as in Eq. 2.18.
+pub fn common_factor<'a>(entries: impl IntoIterator<Item = &'a Expr> + Clone) -> Option<Factor> {
+    let constant_atom = |a: &Atom| matches!(a, Atom::Param(_) | Atom::Spin);
+    let mut freq: HashMap<&Monomial, HashMap<Rational, usize>> = HashMap::new();
+    let mut baseline = 0usize;
+    let mut terms = 0usize;
+    for e in entries.clone() {
+        for (m, c) in e.terms() {
+            baseline += term_cost(m, c);
+            terms += 1;
+            if !m.is_one() && m.factors().iter().all(|(a, _)| constant_atom(a)) {
+                *freq.entry(m).or_default().entry(c.abs()).or_default() += 1;
+            }
+        }
+    }
+    if terms < 3 {
+        return None;
+    }
+    let mut candidates: Vec<(usize, &Monomial, Rational)> = freq
+        .into_iter()
+        .map(|(m, coefs)| {
+            let total = coefs.values().sum();
+            let best = coefs
+                .into_iter()
+                .max_by(|(c1, n1), (c2, n2)| n1.cmp(n2).then(c2.cmp(c1)))
+                .map(|(c, _)| c)
+                .unwrap_or_else(Rational::one);
+            (total, m, best)
+        })
+        .collect();
+    candidates.sort_by(|a, b| b.0.cmp(&a.0).then(a.1.cmp(b.1)));
+    candidates.truncate(8);
+    let mut best: Option<(usize, Factor)> = None;
+    for (_, m, c) in candidates {
+        let factor = Factor { monomial: m.clone(), coef: c };
+        let mut clean = 0;
+        let mut cost = term_cost(&factor.monomial, &factor.coef);
+        for e in entries.clone() {
+            for (mq, cq) in factor.divide(e).terms() {
+                cost += term_cost(mq, cq);
+                if mq.factors().iter().all(|(_, x)| *x > 0) {
+                    clean += 1;
+                }
+            }
+        }
+        if clean >= 3 && cost * 3 <= baseline * 2 && best.as_ref().is_none_or(|(b, _)| cost < *b) {
+            best = Some((cost, factor));
+        }
+    }
+    best.map(|(_, f)| f)
+}
+
+/// Pads the cells of each column to a common width. A column with a negative entry gets a
+/// space before its other entries, so the numbers line up.
+fn align(rows: &[Vec<String>]) -> Vec<String> {
+    let cols = rows.iter().map(Vec::len).max().unwrap_or(0);
+    let mut cells: Vec<Vec<String>> = rows.to_vec();
+    for j in 0..cols {
+        let negative = cells.iter().any(|r| r.get(j).is_some_and(|c| c.starts_with('-')));
+        if negative {
+            for r in cells.iter_mut() {
+                if let Some(c) = r.get_mut(j).filter(|c| !c.starts_with('-')) {
+                    c.insert(0, ' ');
+                }
+            }
+        }
+    }
+    let widths: Vec<usize> = (0..cols)
+        .map(|j| cells.iter().filter_map(|r| r.get(j)).map(|c| c.chars().count()).max().unwrap_or(0))
+        .collect();
+    cells
+        .iter()
+        .map(|r| {
+            let mut line = String::from("[");
+            for (j, c) in r.iter().enumerate() {
+                let pad = widths[j] - c.chars().count();
+                let _ = write!(line, " {c}{}", " ".repeat(pad));
+                if j + 1 < r.len() {
+                    line.push(' ');
+                }
+            }
+            line.push_str(" ]");
+            line
+        })
+        .collect()
+}
+
+/// A grid of entries: a matrix, or a vector (one column).
+struct Grid<'a> {
+    rows: usize,
+    cols: usize,
+    /// Nonzero entries `(row, col, value)`.
+    entries: Vec<(usize, usize, &'a Expr)>,
+}
+
+impl<'a> Grid<'a> {
+    fn matrix(m: &'a SparseMatrix) -> Self {
+        Grid { rows: m.n, cols: m.n, entries: m.entries.iter().map(|(i, j, e)| (*i, *j, e)).collect() }
+    }
+
+    fn vector(v: &'a [Expr]) -> Self {
+        Grid {
+            rows: v.len(),
+            cols: 1,
+            entries: v.iter().enumerate().filter(|(_, e)| !e.is_zero()).map(|(i, e)| (i, 0, e)).collect(),
+        }
+    }
+
+    fn factor(&self) -> Option<Factor> {
+        common_factor(self.entries.iter().map(|(_, _, e)| *e))
+    }
+
+    fn cells(&self, factor: Option<&Factor>, print: impl Fn(&Expr) -> String) -> Vec<(usize, usize, String)> {
+        self.entries
+            .iter()
+            .map(|(i, j, e)| {
+                let text = match factor {
+                    Some(f) => print(&f.divide(e)),
+                    None => print(e),
+                };
+                (*i, *j, text)
+            })
+            .collect()
+    }
+
+    fn dense(&self, cells: Vec<(usize, usize, String)>) -> Vec<Vec<String>> {
+        let mut rows = vec![vec!["0".to_string(); self.cols]; self.rows];
+        for (i, j, c) in cells {
+            rows[i][j] = c;
+        }
+        rows
+    }
+
+    fn label(&self, names: &Names, i: usize, j: usize, latex: bool) -> String {
+        let name = |k: usize| {
+            let n = names.coordinates.get(k).cloned().unwrap_or_else(|| k.to_string());
+            if latex { latex_symbol(&n) } else { n }
+        };
+        if self.cols == 1 { name(i) } else { format!("({}, {})", name(i), name(j)) }
+    }
+
+    fn text(&self, names: &Names) -> String {
+        let factor = self.factor();
+        let cells = self.cells(factor.as_ref(), |e| names.display(e));
+        let mut out = String::new();
+        if let Some(f) = &factor {
+            let _ = writeln!(out, "{} *", names.display(&f.to_expr()));
+        }
+        if self.rows <= DENSE_LIMIT {
+            out.push_str(&align(&self.dense(cells)).join("\n"));
+        } else if cells.is_empty() {
+            out.push_str("0");
+        } else {
+            let lines: Vec<String> =
+                cells.into_iter().map(|(i, j, c)| format!("{}: {c}", self.label(names, i, j, false))).collect();
+            out.push_str(&lines.join("\n"));
+        }
+        out
+    }
+
+    fn latex(&self, names: &Names) -> String {
+        let factor = self.factor();
+        let cells = self.cells(factor.as_ref(), |e| names.latex(e));
+        let mut out = String::new();
+        if let Some(f) = &factor {
+            let _ = write!(out, "{} ", names.latex(&f.to_expr()));
+        }
+        if self.rows <= DENSE_LIMIT {
+            let rows = self.dense(cells);
+            let body: Vec<String> = rows.iter().map(|r| r.join(" & ")).collect();
+            if self.cols <= 10 {
+                let _ = write!(out, "\\begin{{pmatrix}} {} \\end{{pmatrix}}", body.join(" \\\\ "));
+            } else {
+                let spec = "c".repeat(self.cols);
+                let _ = write!(out, "\\left(\\begin{{array}}{{{spec}}} {} \\end{{array}}\\right)", body.join(" \\\\ "));
+            }
+        } else if cells.is_empty() {
+            out.push('0');
+        } else {
+            let lines: Vec<String> =
+                cells.into_iter().map(|(i, j, c)| format!("{} & {c}", self.label(names, i, j, true))).collect();
+            let _ = write!(out, "\\begin{{array}}{{ll}} {} \\end{{array}}", lines.join(" \\\\ "));
+        }
+        out
+    }
+}
+
+/// A matrix as plain text in the layout of Eq. 2.18: an optional common factor on its own
+/// line (`3*ei/l^3 *`), then one bracketed row per line, columns aligned. Matrices larger
+/// than [`DENSE_LIMIT`] print as one `(row, col): entry` line per nonzero entry.
+pub fn matrix_text(names: &Names, m: &SparseMatrix) -> String {
+    Grid::matrix(m).text(names)
+}
+
+/// A matrix as LaTeX: the common factor, then a `pmatrix` (an `array` past ten columns; a
+/// list of the nonzero entries past [`DENSE_LIMIT`]).
+pub fn matrix_latex(names: &Names, m: &SparseMatrix) -> String {
+    Grid::matrix(m).latex(names)
+}
+
+/// A column vector (the forcing) as plain text, one entry per line.
+pub fn vector_text(names: &Names, v: &[Expr]) -> String {
+    Grid::vector(v).text(names)
+}
+
+/// A column vector as LaTeX.
+pub fn vector_latex(names: &Names, v: &[Expr]) -> String {
+    Grid::vector(v).latex(names)
+}
+
+/// Plain text and LaTeX of one matrix or vector.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Printed {
+    /// Plain text (rows on lines).
+    pub text: String,
+    /// LaTeX.
+    pub latex: String,
+}
+
+/// The printed equations of motion `M q̈ + (C_b + Ω G) q̇ + K q = R(t)` of a derivation.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct PrintedEquations {
+    /// The mass matrix M.
+    pub mass: Printed,
+    /// The damping matrix C_b.
+    pub damping: Printed,
+    /// The gyroscopic matrix G.
+    pub gyroscopic: Printed,
+    /// The stiffness matrix K.
+    pub stiffness: Printed,
+    /// The forcing R(t).
+    pub forcing: Printed,
+    /// The coordinate vector, `q = [x1, y1, ...]`.
+    pub coordinates: String,
+}
+
+impl PrintedEquations {
+    /// Prints the matrices of a derivation.
+    pub fn new(d: &Derivation) -> Self {
+        let n = &d.names;
+        let matrix = |m: &SparseMatrix| Printed { text: matrix_text(n, m), latex: matrix_latex(n, m) };
+        PrintedEquations {
+            mass: matrix(&d.mass),
+            damping: matrix(&d.damping),
+            gyroscopic: matrix(&d.gyroscopic),
+            stiffness: matrix(&d.stiffness),
+            forcing: Printed { text: vector_text(n, &d.forcing), latex: vector_latex(n, &d.forcing) },
+            coordinates: format!("q = [{}]", n.coordinates.join(", ")),
+        }
+    }
+
+    /// All of it as one plain-text report: the equation, the coordinates, then each matrix
+    /// under its name.
+    pub fn to_text(&self, spin: &str) -> String {
+        let spin = if spin.is_empty() { "Ω" } else { spin };
+        let mut s = format!("M q'' + (C_b + {spin} G) q' + K q = R(t),  {}\n", self.coordinates);
+        for (name, p) in [
+            ("M", &self.mass),
+            ("C_b", &self.damping),
+            ("G", &self.gyroscopic),
+            ("K", &self.stiffness),
+            ("R(t)", &self.forcing),
+        ] {
+            let _ = write!(s, "\n{name} =\n{}\n", p.text);
+        }
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names() -> Names {
+        Names {
+            coordinates: vec!["x1".into(), "theta_x".into()],
+            params: vec!["ei".into(), "l".into(), "bearing1.kxx".into(), "m".into()],
+            spin: "omega".into(),
+            time: "t".into(),
+        }
+    }
+    fn p(i: u32) -> Expr {
+        Expr::atom(Atom::Param(i))
+    }
+    fn mono(f: &[(Atom, i32)]) -> Monomial {
+        Monomial::from_factors(f.to_vec())
+    }
+    /// c · ei · l^e
+    fn beam(c: i64, e: i32) -> Expr {
+        Expr::term(mono(&[(Atom::Param(0), 1), (Atom::Param(1), e)]), Rational::int(c))
+    }
+
+    #[test]
+    fn text_keeps_the_flat_canonical_form() {
+        let n = names();
+        assert_eq!(n.text(&beam(3, -3)), "3*ei*l^-3");
+        assert_eq!(n.text(&Expr::zero()), "0");
+        assert_eq!(n.text(&-&p(3)), "-m");
+    }
+
+    #[test]
+    fn display_writes_negative_powers_below_the_bar() {
+        let n = names();
+        assert_eq!(n.display(&beam(3, -3)), "3*ei/l^3");
+        assert_eq!(n.display(&beam(-6, -1)), "-6*ei/l");
+        let half = Expr::term(mono(&[(Atom::Param(0), 1), (Atom::Param(1), -3), (Atom::Coord(0), 2)]), Rational::new(3, 2));
+        assert_eq!(n.display(&half), "3*ei*x1^2/(2*l^3)");
+        let inv = Expr::term(mono(&[(Atom::Param(3), -1)]), Rational::one());
+        assert_eq!(n.display(&inv), "1/m");
+        assert_eq!(n.display(&Expr::constant(Rational::new(-1, 3))), "-1/3");
+        assert_eq!(n.display(&(&p(2) + &beam(3, -3))), "3*ei/l^3 + bearing1.kxx");
+        let vel = Expr::term(mono(&[(Atom::Vel(1), 2), (Atom::Param(3), 1)]), Rational::new(1, 2));
+        assert_eq!(n.display(&vel), "m*dot(theta_x)^2/2");
+    }
+
+    #[test]
+    fn latex_of_names() {
+        assert_eq!(latex_symbol("theta_x"), r"\theta_{x}");
+        assert_eq!(latex_symbol("m1"), "m_{1}");
+        assert_eq!(latex_symbol("x"), "x");
+        assert_eq!(latex_symbol("ei"), r"\mathit{ei}");
+        assert_eq!(latex_symbol("omega"), r"\omega");
+        assert_eq!(latex_symbol("Omega"), r"\Omega");
+        assert_eq!(latex_symbol("bearing1.kxx"), "k_{xx}^{(1)}");
+        assert_eq!(latex_symbol("bearing2.cyx"), "c_{yx}^{(2)}");
+        assert_eq!(latex_symbol("disk.m"), r"m^{(\mathrm{disk})}");
+        assert_eq!(latex_symbol("phi_d"), r"\phi_{d}");
+    }
+
+    #[test]
+    fn latex_of_expressions() {
+        let n = names();
+        assert_eq!(n.latex(&beam(3, -3)), r"\frac{3 \mathit{ei}}{l^{3}}");
+        assert_eq!(n.latex(&(&beam(3, -2) - &p(2))), r"\frac{3 \mathit{ei}}{l^{2}} - k_{xx}^{(1)}");
+        let vel = Expr::term(mono(&[(Atom::Vel(1), 2), (Atom::Param(3), 1)]), Rational::new(1, 2));
+        assert_eq!(n.latex(&vel), r"\frac{m \dot{\theta}_{x}^{2}}{2}");
+        let wt = &Expr::atom(Atom::Spin) * &Expr::atom(Atom::Time);
+        let s2 = Expr::sin(&wt).pow_u(2);
+        assert_eq!(n.latex(&s2), r"\sin^{2}\left(\omega t\right)");
+        let k2 = p(2).pow_u(2);
+        assert_eq!(n.latex(&k2), r"\left(k_{xx}^{(1)}\right)^{2}");
+        assert_eq!(n.latex(&Expr::constant(Rational::new(1, 3))), r"\frac{1}{3}");
+    }
+
+    /// The 8-DOF rotor's K: (3EI/L³) times Eq. 2.18's matrix, with bearings on (x1, y1)
+    /// and (x3, y3).
+    fn eight_dof_k() -> (Names, SparseMatrix) {
+        let coords = ["x1", "y1", "x2", "y2", "theta_x", "theta_y", "x3", "y3"];
+        let mut params: Vec<String> = vec!["ei".into(), "l".into()];
+        for b in ["bearing1", "bearing2"] {
+            for f in ["kxx", "kxy", "kyx", "kyy"] {
+                params.push(format!("{b}.{f}"));
+            }
+        }
+        let names = Names {
+            coordinates: coords.iter().map(|s| s.to_string()).collect(),
+            params,
+            spin: "omega".into(),
+            time: "t".into(),
+        };
+        // (row, col, coefficient, power of l) of the beam part, divided by 3EI/L³ · L^power
+        let beam_entries: [(usize, usize, i64, i32); 24] = [
+            (0, 0, 1, 0), (0, 2, -1, 0), (0, 5, 1, 1),
+            (1, 1, 1, 0), (1, 3, -1, 0), (1, 4, -1, 1),
+            (2, 0, -1, 0), (2, 2, 2, 0), (2, 6, -1, 0),
+            (3, 1, -1, 0), (3, 3, 2, 0), (3, 7, -1, 0),
+            (4, 1, -1, 1), (4, 4, 2, 2), (4, 7, 1, 1),
+            (5, 0, 1, 1), (5, 5, 2, 2), (5, 6, -1, 1),
+            (6, 2, -1, 0), (6, 5, -1, 1), (6, 6, 1, 0),
+            (7, 3, -1, 0), (7, 4, 1, 1), (7, 7, 1, 0),
+        ];
+        let mut entries: Vec<(usize, usize, Expr)> =
+            beam_entries.iter().map(|&(i, j, c, e)| (i, j, beam(3 * c, e - 3))).collect();
+        for (b, (x, y)) in [(0u32, (0usize, 1usize)), (1, (6, 7))] {
+            let k = |f: u32| p(2 + 4 * b + f);
+            entries.push((x, x, k(0)));
+            entries.push((x, y, k(1)));
+            entries.push((y, x, k(2)));
+            entries.push((y, y, k(3)));
+        }
+        (names, SparseMatrix::from_entries(8, entries))
+    }
+
+    #[test]
+    fn eq_2_18_factor_is_pulled_out() {
+        let (names, k) = eight_dof_k();
+        let f = common_factor(k.entries.iter().map(|(_, _, e)| e)).unwrap();
+        assert_eq!(names.display(&f.to_expr()), "3*ei/l^3");
+        let text = matrix_text(&names, &k);
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines[0], "3*ei/l^3 *");
+        assert_eq!(lines.len(), 9);
+        assert!(lines[1].starts_with("[  1 + bearing1.kxx*l^3/(3*ei)   bearing1.kxy*l^3/(3*ei)"), "{text}");
+        assert!(lines[5].contains("2*l^2"), "{text}");
+        // columns line up: every row has the same length
+        assert!(lines[1..].iter().all(|l| l.chars().count() == lines[1].chars().count()), "{text}");
+        let latex = matrix_latex(&names, &k);
+        assert!(latex.starts_with(r"\frac{3 \mathit{ei}}{l^{3}} \begin{pmatrix} 1 + \frac{k_{xx}^{(1)} l^{3}}{3 \mathit{ei}} & "), "{latex}");
+        assert!(latex.ends_with(r"\end{pmatrix}"));
+        assert_eq!(latex.matches(r" \\ ").count(), 7);
+    }
+
+    #[test]
+    fn no_factor_for_a_diagonal_of_different_masses() {
+        let names = names();
+        let m = SparseMatrix::from_entries(2, vec![(0, 0, p(3)), (1, 1, p(0))]);
+        assert_eq!(matrix_text(&names, &m), "[ m  0  ]\n[ 0  ei ]");
+        assert_eq!(matrix_latex(&names, &m), r"\begin{pmatrix} m & 0 \\ 0 & \mathit{ei} \end{pmatrix}");
+        // two equal entries are not worth a factor either
+        let g = SparseMatrix::from_entries(2, vec![(0, 1, p(3)), (1, 0, -&p(3))]);
+        assert_eq!(matrix_text(&names, &g), "[  0  m ]\n[ -m  0 ]");
+    }
+
+    #[test]
+    fn zero_matrix_and_vector() {
+        let names = names();
+        assert_eq!(matrix_text(&names, &SparseMatrix::zeros(2)), "[ 0  0 ]\n[ 0  0 ]");
+        assert_eq!(vector_text(&names, &[Expr::zero(), p(3)]), "[ 0 ]\n[ m ]");
+        assert_eq!(vector_latex(&names, &[Expr::zero(), p(3)]), r"\begin{pmatrix} 0 \\ m \end{pmatrix}");
+    }
+
+    #[test]
+    fn large_matrices_list_their_entries() {
+        let n = DENSE_LIMIT + 1;
+        let names = Names {
+            coordinates: (0..n).map(|i| format!("q{i}")).collect(),
+            params: vec!["m".into()],
+            ..Names::default()
+        };
+        let m = SparseMatrix::from_entries(n, (0..n).map(|i| (i, i, p(0))).collect());
+        let text = matrix_text(&names, &m);
+        assert_eq!(text.lines().count(), n + 1, "{text}");
+        assert_eq!(text.lines().next(), Some("m *"));
+        assert_eq!(text.lines().nth(1), Some("(q0, q0): 1"));
+        let latex = matrix_latex(&names, &m);
+        assert!(latex.starts_with(r"m \begin{array}{ll} (q_{0}, q_{0}) & 1 \\ "), "{latex}");
+    }
+
+    #[test]
+    fn factor_division_is_exact() {
+        let (_, k) = eight_dof_k();
+        let f = common_factor(k.entries.iter().map(|(_, _, e)| e)).unwrap();
+        for (_, _, e) in &k.entries {
+            assert_eq!(&f.divide(e) * &f.to_expr(), *e);
+        }
     }
 }
