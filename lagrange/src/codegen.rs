@@ -484,6 +484,7 @@ mod tests {
             params: vec!["m".into(), "ei".into(), "l".into(), "b.kxx".into()],
             spin: "omega".into(),
             time: "t".into(),
+            ..Names::default()
         };
         let k = SparseMatrix::from_entries(
             2,

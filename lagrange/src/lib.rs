@@ -20,6 +20,7 @@
 
 pub mod ast;
 pub mod calculus;
+pub mod chain;
 pub mod codegen;
 pub mod error;
 pub mod expr;
@@ -28,6 +29,7 @@ pub mod lower;
 pub mod parse;
 pub mod print;
 pub mod rational;
+pub mod seed;
 pub mod series;
 pub mod spec;
 

@@ -52,6 +52,8 @@ pub struct Names {
     pub spin: String,
     /// The time symbol.
     pub time: String,
+    /// Integration variables, by index.
+    pub variables: Vec<String>,
 }
 
 impl Names {
@@ -66,6 +68,7 @@ impl Names {
             Atom::Param(i) => get(&self.params, *i),
             Atom::Spin => self.spin.clone(),
             Atom::Time => self.time.clone(),
+            Atom::Var(i) => get(&self.variables, *i),
             Atom::Coord(i) => get(&self.coordinates, *i),
             Atom::Vel(i) => format!("dot({})", get(&self.coordinates, *i)),
             Atom::Acc(i) => format!("ddot({})", get(&self.coordinates, *i)),
@@ -129,6 +132,7 @@ impl Names {
             Atom::Param(i) => latex_symbol(&name(&self.params, *i)),
             Atom::Spin => latex_symbol(&self.spin),
             Atom::Time => latex_symbol(&self.time),
+            Atom::Var(i) => latex_symbol(&name(&self.variables, *i)),
             Atom::Coord(i) => latex_symbol(&name(&self.coordinates, *i)),
             Atom::Vel(i) => Symbol::parse(&name(&self.coordinates, *i)).render(Some("dot")),
             Atom::Acc(i) => Symbol::parse(&name(&self.coordinates, *i)).render(Some("ddot")),
@@ -632,6 +636,7 @@ mod tests {
             params: vec!["ei".into(), "l".into(), "bearing1.kxx".into(), "m".into()],
             spin: "omega".into(),
             time: "t".into(),
+            ..Names::default()
         }
     }
     fn p(i: u32) -> Expr {
@@ -712,6 +717,7 @@ mod tests {
             params,
             spin: "omega".into(),
             time: "t".into(),
+            ..Names::default()
         };
         // (row, col, coefficient, power of l) of the beam part, divided by 3EI/L³ · L^power
         let beam_entries: [(usize, usize, i64, i32); 24] = [
