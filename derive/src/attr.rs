@@ -13,9 +13,9 @@ use crate::symbol::{self, Symbol};
 
 /// One item of a struct-level `#[rotorgen(...)]`.
 pub enum Item {
-    /// `coordinates = [q1, q2, ...]`
-    Coordinates {
-        /// The `coordinates` key.
+    /// `coordinates = [q1, q2, ...]` or `variables = [z, ...]`.
+    List {
+        /// `coordinates` or `variables`.
         key: Ident,
         /// The names, in order.
         names: Vec<Ident>,
@@ -112,7 +112,11 @@ pub fn field_params(attr: &Attribute, errors: &mut Vec<syn::Error>) -> Vec<Vec<I
     })
 }
 
-fn parse_list<T>(attr: &Attribute, errors: &mut Vec<syn::Error>, item: impl Fn(ParseStream) -> syn::Result<T>) -> Vec<T> {
+fn parse_list<T>(
+    attr: &Attribute,
+    errors: &mut Vec<syn::Error>,
+    item: impl Fn(ParseStream) -> syn::Result<T>,
+) -> Vec<T> {
     let parser = |input: ParseStream| -> syn::Result<(Vec<T>, Vec<syn::Error>)> {
         let mut items = Vec::new();
         let mut errs = Vec::new();
@@ -167,19 +171,25 @@ fn skip_item(input: ParseStream) -> syn::Result<()> {
 fn unknown_key(key: &Ident, place: &str, keys: &[(Symbol, &str)]) -> syn::Error {
     syn::Error::new(
         key.span(),
-        format!("unknown key `{key}` in `#[rotorgen(...)]` {place}; expected one of: {}", symbol::accepted(keys)),
+        format!(
+            "unknown key `{key}` in `#[rotorgen(...)]` {place}; expected one of: {}",
+            symbol::accepted(keys)
+        ),
     )
 }
 
 fn struct_item(input: ParseStream) -> syn::Result<Item> {
     let key = input.call(Ident::parse_any)?;
     let k = &key;
-    if k == symbol::COORDINATES {
+    if k == symbol::COORDINATES || k == symbol::VARIABLES {
         input.parse::<Token![=]>()?;
         let content;
         bracketed!(content in input);
         let names = Punctuated::<Ident, Token![,]>::parse_terminated(&content)?;
-        Ok(Item::Coordinates { key, names: names.into_iter().collect() })
+        Ok(Item::List {
+            key,
+            names: names.into_iter().collect(),
+        })
     } else if k == symbol::SPIN || k == symbol::TIME {
         input.parse::<Token![=]>()?;
         let name: Ident = input.parse()?;
@@ -203,12 +213,26 @@ fn struct_item(input: ParseStream) -> syn::Result<Item> {
         let content;
         let paren = parenthesized!(content in input);
         let (x, y, field) = three(&content, "bearing(x, y, field)", |c| c.parse())?;
-        Ok(Item::Bearing { x, y, field, span: (key.span(), paren.span.close()) })
+        Ok(Item::Bearing {
+            x,
+            y,
+            field,
+            span: (key.span(), paren.span.close()),
+        })
     } else if k == symbol::GYROSCOPIC {
         let content;
         let paren = parenthesized!(content in input);
-        let (theta_x, theta_y, polar) = three(&content, "gyroscopic(theta_x, theta_y, polar_inertia)", |c| c.parse())?;
-        Ok(Item::Gyroscopic { theta_x, theta_y, polar, span: (key.span(), paren.span.close()) })
+        let (theta_x, theta_y, polar) = three(
+            &content,
+            "gyroscopic(theta_x, theta_y, polar_inertia)",
+            |c| c.parse(),
+        )?;
+        Ok(Item::Gyroscopic {
+            theta_x,
+            theta_y,
+            polar,
+            span: (key.span(), paren.span.close()),
+        })
     } else if k == symbol::DEFINE {
         let content;
         parenthesized!(content in input);
@@ -230,11 +254,17 @@ fn struct_item(input: ParseStream) -> syn::Result<Item> {
         input.parse::<Token![=]>()?;
         let lhs: Expr = input.parse()?;
         if !input.peek(Token![=>]) {
-            return Err(input.error("expected `=>` between the two sides: `equation(q) = lhs => rhs`"));
+            return Err(
+                input.error("expected `=>` between the two sides: `equation(q) = lhs => rhs`")
+            );
         }
         input.parse::<Token![=>]>()?;
         let rhs: Expr = input.parse()?;
-        Ok(Item::Equation { coordinate, lhs, rhs })
+        Ok(Item::Equation {
+            coordinate,
+            lhs,
+            rhs,
+        })
     } else if k == symbol::CRATE {
         input.parse::<Token![=]>()?;
         let path = input.call(syn::Path::parse_mod_style)?;
@@ -245,12 +275,20 @@ fn struct_item(input: ParseStream) -> syn::Result<Item> {
 }
 
 /// Three comma-separated parts: two coordinates and a third of type `T`.
-fn three<T>(content: ParseStream, syntax: &str, third: impl Fn(ParseStream) -> syn::Result<T>) -> syn::Result<(Ident, Ident, T)> {
+fn three<T>(
+    content: ParseStream,
+    syntax: &str,
+    third: impl Fn(ParseStream) -> syn::Result<T>,
+) -> syn::Result<(Ident, Ident, T)> {
     let expected = |c: ParseStream| c.error(format!("expected `{syntax}`"));
     let a: Ident = content.parse().map_err(|_| expected(content))?;
-    content.parse::<Token![,]>().map_err(|_| expected(content))?;
+    content
+        .parse::<Token![,]>()
+        .map_err(|_| expected(content))?;
     let b: Ident = content.parse().map_err(|_| expected(content))?;
-    content.parse::<Token![,]>().map_err(|_| expected(content))?;
+    content
+        .parse::<Token![,]>()
+        .map_err(|_| expected(content))?;
     let c = third(content)?;
     let _ = content.parse::<Option<Token![,]>>()?;
     if !content.is_empty() {

@@ -27,7 +27,9 @@ pub fn derive(input: &DeriveInput) -> TokenStream {
                 .map(|s| s.to_string())
                 .or_else(|| payload.downcast_ref::<String>().cloned())
                 .unwrap_or_default();
-            let message = format!("internal error in rotorgen, please report: the expansion of this model panicked ({what})");
+            let message = format!(
+                "internal error in rotorgen, please report: the expansion of this model panicked ({what})"
+            );
             syn::Error::new(input.ident.span(), message).to_compile_error()
         }
     }
@@ -37,7 +39,10 @@ pub fn derive(input: &DeriveInput) -> TokenStream {
 fn is_cascade(kind: &ErrorKind) -> bool {
     matches!(
         kind,
-        ErrorKind::NoKinetic | ErrorKind::NoInertia { .. } | ErrorKind::MissingEquation { .. } | ErrorKind::NoCoordinates
+        ErrorKind::NoKinetic
+            | ErrorKind::NoInertia { .. }
+            | ErrorKind::MissingEquation { .. }
+            | ErrorKind::NoCoordinates
     )
 }
 
@@ -83,8 +88,16 @@ fn expand(input: &DeriveInput) -> TokenStream {
     let names = Names {
         coordinates: spec.coordinates.iter().map(|d| d.name.clone()).collect(),
         params: spec.params.iter().map(|d| d.name.clone()).collect(),
-        spin: spec.spin.as_ref().map(|d| d.name.clone()).unwrap_or_default(),
-        time: spec.time.as_ref().map_or_else(|| "t".to_string(), |d| d.name.clone()),
+        spin: spec
+            .spin
+            .as_ref()
+            .map(|d| d.name.clone())
+            .unwrap_or_default(),
+        time: spec
+            .time
+            .as_ref()
+            .map_or_else(|| "t".to_string(), |d| d.name.clone()),
+        variables: spec.variables.iter().map(|d| d.name.clone()).collect(),
     };
     let stub = codegen::wrap(&codegen::stub(&names, &opts), "");
     if let Ok(stub) = stub.parse::<TokenStream>() {
@@ -96,7 +109,8 @@ fn expand(input: &DeriveInput) -> TokenStream {
 /// The generated impls as tokens, with their pretty-printed source embedded.
 fn emit(d: &Derivation, opts: &codegen::Options) -> Result<TokenStream, String> {
     let items = codegen::generate(d, opts).map_err(|e| e.to_string())?;
-    let file = syn::parse_file(&items).map_err(|e| format!("the generated code does not parse: {e}"))?;
+    let file =
+        syn::parse_file(&items).map_err(|e| format!("the generated code does not parse: {e}"))?;
     let pretty = prettyplease::unparse(&file);
     if let Some(dir) = std::env::var_os(DUMP_VAR) {
         dump(Path::new(&dir), d, &opts.type_name, &pretty);

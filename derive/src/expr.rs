@@ -27,7 +27,10 @@ pub struct Converter<'a> {
 impl<'a> Converter<'a> {
     /// A converter that records spans in `spans`.
     pub fn new(spans: &'a mut Spans) -> Self {
-        Converter { spans, errors: Vec::new() }
+        Converter {
+            spans,
+            errors: Vec::new(),
+        }
     }
 
     /// Converts one expression: the tree, or every error found in it.
@@ -56,7 +59,10 @@ impl<'a> Converter<'a> {
             Expr::Lit(lit) => match &lit.lit {
                 Lit::Int(i) => Some(self.node(e, AstKind::Number(i.to_string()))),
                 Lit::Float(f) => Some(self.node(e, AstKind::Number(f.to_string()))),
-                _ => self.fail(e, "expected a number: only numeric literals can appear in a model expression"),
+                _ => self.fail(
+                    e,
+                    "expected a number: only numeric literals can appear in a model expression",
+                ),
             },
             Expr::Path(_) | Expr::Field(_) => {
                 let name = self.name(e)?;
@@ -67,7 +73,13 @@ impl<'a> Converter<'a> {
                     let inner = self.expr(&u.expr)?;
                     Some(self.node(e, AstKind::Neg(Box::new(inner))))
                 }
-                _ => self.fail(&u.op, format!("unsupported operator `{}`: {ALLOWED}", u.op.to_token_stream())),
+                _ => self.fail(
+                    &u.op,
+                    format!(
+                        "unsupported operator `{}`: {ALLOWED}",
+                        u.op.to_token_stream()
+                    ),
+                ),
             },
             Expr::Binary(b) => {
                 use syn::BinOp as B;
@@ -83,7 +95,10 @@ impl<'a> Converter<'a> {
                 let Some(op) = op else {
                     let text = b.op.to_token_stream().to_string();
                     return if text == "^" {
-                        self.fail(&b.op, "`^` is exclusive or in Rust, not a power: write `x.powi(n)`")
+                        self.fail(
+                            &b.op,
+                            "`^` is exclusive or in Rust, not a power: write `x.powi(n)`",
+                        )
                     } else {
                         self.fail(&b.op, format!("unsupported operator `{text}`: {ALLOWED}"))
                     };
@@ -113,7 +128,9 @@ impl<'a> Converter<'a> {
             }
             Expr::Call(c) => {
                 let name = match &*c.func {
-                    Expr::Path(p) if p.qself.is_none() => p.path.get_ident().map(ToString::to_string),
+                    Expr::Path(p) if p.qself.is_none() => {
+                        p.path.get_ident().map(ToString::to_string)
+                    }
                     _ => None,
                 };
                 let Some(name) = name else {
@@ -129,7 +146,10 @@ impl<'a> Converter<'a> {
             ),
             other => {
                 let what = describe(other);
-                self.fail(other, format!("{what} cannot appear in a model expression: {ALLOWED}"))
+                self.fail(
+                    other,
+                    format!("{what} cannot appear in a model expression: {ALLOWED}"),
+                )
             }
         }
     }
@@ -151,7 +171,10 @@ impl<'a> Converter<'a> {
             }
             Expr::Field(f) => {
                 let Member::Named(member) = &f.member else {
-                    return self.fail(&f.member, "tuple fields cannot be parameters; name the field");
+                    return self.fail(
+                        &f.member,
+                        "tuple fields cannot be parameters; name the field",
+                    );
                 };
                 let base = match &*f.base {
                     Expr::Path(p) if p.path.is_ident("self") => None,
@@ -200,7 +223,9 @@ mod tests {
     fn convert(src: &str) -> Result<Ast, Vec<String>> {
         let e: Expr = syn::parse_str(src).unwrap();
         let mut spans = Spans::default();
-        Converter::new(&mut spans).convert(&e).map_err(|v| v.iter().map(ToString::to_string).collect())
+        Converter::new(&mut spans)
+            .convert(&e)
+            .map_err(|v| v.iter().map(ToString::to_string).collect())
     }
 
     fn shape(a: &Ast) -> String {
@@ -217,18 +242,27 @@ mod tests {
                 };
                 format!("({} {op} {})", shape(l), shape(r))
             }
-            AstKind::Call(f, args) => format!("{f}[{}]", args.iter().map(shape).collect::<Vec<_>>().join(", ")),
+            AstKind::Call(f, args) => format!(
+                "{f}[{}]",
+                args.iter().map(shape).collect::<Vec<_>>().join(", ")
+            ),
         }
     }
 
     #[test]
     fn accepted_syntax() {
         let ok = |s: &str| shape(&convert(s).unwrap());
-        assert_eq!(ok("0.5 * m * dot(x).powi(2)"), "((0.5 * m) * powi[dot[x], 2])");
+        assert_eq!(
+            ok("0.5 * m * dot(x).powi(2)"),
+            "((0.5 * m) * powi[dot[x], 2])"
+        );
         assert_eq!(ok("-(a + b) / 2.0_f64"), "((-(a + b)) / 2.0_f64)");
         assert_eq!(ok("self.bearing1.kxx * x"), "(bearing1.kxx * x)");
         assert_eq!(ok("self.m1"), "m1");
-        assert_eq!(ok("(omega * t).sin() + cos(u)"), "(sin[(omega * t)] + cos[u])");
+        assert_eq!(
+            ok("(omega * t).sin() + cos(u)"),
+            "(sin[(omega * t)] + cos[u])"
+        );
         assert_eq!(ok("l.powf(3)"), "powf[l, 3]");
     }
 

@@ -52,7 +52,12 @@ const BEARING_FIELDS: [&str; 8] = rotorgen_lagrange::BearingDecl::FIELDS;
 
 /// Reads the struct; every problem is pushed to `errors` and reading goes on.
 pub fn parse(input: &DeriveInput, errors: &mut Vec<syn::Error>) -> Input {
-    let mut out = Input { ident: input.ident.clone(), params: Vec::new(), fields: Vec::new(), items: Vec::new() };
+    let mut out = Input {
+        ident: input.ident.clone(),
+        params: Vec::new(),
+        fields: Vec::new(),
+        items: Vec::new(),
+    };
     let generics = &input.generics;
     if !generics.params.is_empty() || generics.where_clause.is_some() {
         errors.push(syn::Error::new_spanned(
@@ -89,7 +94,13 @@ pub fn parse(input: &DeriveInput, errors: &mut Vec<syn::Error>) -> Input {
     out
 }
 
-fn field(out: &mut Input, name: &Ident, ty: &Type, attrs: &[syn::Attribute], errors: &mut Vec<syn::Error>) {
+fn field(
+    out: &mut Input,
+    name: &Ident,
+    ty: &Type,
+    attrs: &[syn::Attribute],
+    errors: &mut Vec<syn::Error>,
+) {
     let mut nested: Option<Vec<Ident>> = None;
     for a in attrs.iter().filter(|a| attr::is_ours(a)) {
         for list in attr::field_params(a, errors) {
@@ -101,12 +112,20 @@ fn field(out: &mut Input, name: &Ident, ty: &Type, attrs: &[syn::Attribute], err
     let field_name = raw.trim_start_matches("r#").to_string();
     let kind = match (classify(ty), nested) {
         (Some(FieldKind::Scalar), None) => {
-            out.params.push(Param { access: format!("self.{raw}"), key: field_name, span });
+            out.params.push(Param {
+                access: format!("self.{raw}"),
+                key: field_name,
+                span,
+            });
             FieldKind::Scalar
         }
         (Some(FieldKind::Bearing | FieldKind::Nested), None) => {
             for f in BEARING_FIELDS {
-                out.params.push(Param { key: format!("{field_name}.{f}"), span, access: format!("self.{raw}.{f}") });
+                out.params.push(Param {
+                    key: format!("{field_name}.{f}"),
+                    span,
+                    access: format!("self.{raw}.{f}"),
+                });
             }
             FieldKind::Bearing
         }
@@ -141,7 +160,10 @@ fn field(out: &mut Input, name: &Ident, ty: &Type, attrs: &[syn::Attribute], err
             return;
         }
     };
-    out.fields.push(Field { name: name.clone(), kind });
+    out.fields.push(Field {
+        name: name.clone(),
+        kind,
+    });
 }
 
 /// `f64` or `Bearing` (`Bearing`, `rotorgen::Bearing`, `::rotorgen::Bearing`).
@@ -150,11 +172,21 @@ fn classify(ty: &Type) -> Option<FieldKind> {
         Type::Group(g) => classify(&g.elem),
         Type::Paren(p) => classify(&p.elem),
         Type::Path(p) if p.qself.is_none() => {
-            let segments: Vec<String> = p.path.segments.iter().map(|s| s.ident.to_string()).collect();
+            let segments: Vec<String> = p
+                .path
+                .segments
+                .iter()
+                .map(|s| s.ident.to_string())
+                .collect();
             if p.path.segments.iter().any(|s| !s.arguments.is_none()) {
                 return None;
             }
-            match segments.iter().map(String::as_str).collect::<Vec<_>>().as_slice() {
+            match segments
+                .iter()
+                .map(String::as_str)
+                .collect::<Vec<_>>()
+                .as_slice()
+            {
                 ["f64"] if p.path.leading_colon.is_none() => Some(FieldKind::Scalar),
                 ["Bearing"] if p.path.leading_colon.is_none() => Some(FieldKind::Bearing),
                 ["rotorgen", "Bearing"] => Some(FieldKind::Bearing),

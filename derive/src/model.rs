@@ -1,7 +1,9 @@
 //! The typed input to the engine's [`ModelSpec`].
 
 use quote::ToTokens;
-use rotorgen_lagrange::{Ast, BearingDecl, Decl, Definition, ForceDecl, GyroscopicDecl, ModelSpec, NewtonDecl};
+use rotorgen_lagrange::{
+    Ast, BearingDecl, Decl, Definition, ForceDecl, GyroscopicDecl, ModelSpec, NewtonDecl,
+};
 use syn::{Expr, Ident};
 
 use crate::attr::Item;
@@ -33,7 +35,10 @@ pub struct Errors {
 
 /// Builds the engine's model declaration; every problem is recorded in `errors`.
 pub fn build(input: &Input, spans: &mut Spans, errors: &mut Errors) -> Model {
-    let mut spec = ModelSpec { name: input.ident.to_string(), ..ModelSpec::default() };
+    let mut spec = ModelSpec {
+        name: input.ident.to_string(),
+        ..ModelSpec::default()
+    };
     let mut crate_path: Option<String> = None;
     let mut coordinates_key: Option<&Ident> = None;
     for p in &input.params {
@@ -42,10 +47,14 @@ pub fn build(input: &Input, spans: &mut Spans, errors: &mut Errors) -> Model {
     }
     let param_access = input.params.iter().map(|p| p.access.clone()).collect();
     let decl = |spans: &mut Spans, id: &Ident| Decl::new(id.to_string(), spans.span(id.span()));
-    let twice = |key: &Ident, what: &str| syn::Error::new(key.span(), format!("{what} is declared twice"));
+    let twice =
+        |key: &Ident, what: &str| syn::Error::new(key.span(), format!("{what} is declared twice"));
     for item in &input.items {
         match item {
-            Item::Coordinates { key, names } => {
+            Item::List { key, names } if key == symbol::VARIABLES => {
+                spec.variables.extend(names.iter().map(|n| decl(spans, n)));
+            }
+            Item::List { key, names } => {
                 if coordinates_key.is_some() {
                     errors.declarations.push(syn::Error::new(
                         key.span(),
@@ -55,12 +64,19 @@ pub fn build(input: &Input, spans: &mut Spans, errors: &mut Errors) -> Model {
                 }
                 coordinates_key = Some(key);
                 if names.is_empty() {
-                    errors.declarations.push(syn::Error::new(key.span(), "`coordinates = []` declares no coordinates"));
+                    errors.declarations.push(syn::Error::new(
+                        key.span(),
+                        "`coordinates = []` declares no coordinates",
+                    ));
                 }
                 spec.coordinates = names.iter().map(|n| decl(spans, n)).collect();
             }
             Item::Name { key, name } => {
-                let slot = if key == symbol::SPIN { &mut spec.spin } else { &mut spec.time };
+                let slot = if key == symbol::SPIN {
+                    &mut spec.spin
+                } else {
+                    &mut spec.time
+                };
                 if slot.is_some() {
                     errors.declarations.push(twice(key, &format!("`{key}`")));
                     continue;
@@ -83,7 +99,11 @@ pub fn build(input: &Input, spans: &mut Spans, errors: &mut Errors) -> Model {
                 }
             }
             Item::Bearing { x, y, field, span } => {
-                let kind = input.fields.iter().find(|f| f.name == *field).map(|f| f.kind);
+                let kind = input
+                    .fields
+                    .iter()
+                    .find(|f| f.name == *field)
+                    .map(|f| f.kind);
                 match kind {
                     Some(FieldKind::Bearing) => {}
                     Some(_) => {
@@ -103,13 +123,28 @@ pub fn build(input: &Input, spans: &mut Spans, errors: &mut Errors) -> Model {
                 }
                 let loc = spans.range(span.0, span.1);
                 let (x, y) = (decl(spans, x), decl(spans, y));
-                spec.bearings.push(BearingDecl::with_prefix(x, y, field.to_string().trim_start_matches("r#"), loc));
+                spec.bearings.push(BearingDecl::with_prefix(
+                    x,
+                    y,
+                    field.to_string().trim_start_matches("r#"),
+                    loc,
+                ));
             }
-            Item::Gyroscopic { theta_x, theta_y, polar, span } => {
+            Item::Gyroscopic {
+                theta_x,
+                theta_y,
+                polar,
+                span,
+            } => {
                 let loc = spans.range(span.0, span.1);
                 let (theta_x, theta_y) = (decl(spans, theta_x), decl(spans, theta_y));
                 if let Some(polar_inertia) = convert(spans, polar, &mut errors.expressions) {
-                    spec.gyroscopic.push(GyroscopicDecl { theta_x, theta_y, polar_inertia, loc });
+                    spec.gyroscopic.push(GyroscopicDecl {
+                        theta_x,
+                        theta_y,
+                        polar_inertia,
+                        loc,
+                    });
                 }
             }
             Item::Define { name, value } => {
@@ -119,12 +154,20 @@ pub fn build(input: &Input, spans: &mut Spans, errors: &mut Errors) -> Model {
                     spec.definitions.push(Definition { name, value });
                 }
             }
-            Item::Equation { coordinate, lhs, rhs } => {
+            Item::Equation {
+                coordinate,
+                lhs,
+                rhs,
+            } => {
                 let coordinate = decl(spans, coordinate);
                 let lhs = convert(spans, lhs, &mut errors.expressions);
                 let rhs = convert(spans, rhs, &mut errors.expressions);
                 if let (Some(lhs), Some(rhs)) = (lhs, rhs) {
-                    spec.newton.push(NewtonDecl { coordinate, lhs, rhs });
+                    spec.newton.push(NewtonDecl {
+                        coordinate,
+                        lhs,
+                        rhs,
+                    });
                 }
             }
             Item::Crate { key, path } => {
@@ -143,7 +186,11 @@ pub fn build(input: &Input, spans: &mut Spans, errors: &mut Errors) -> Model {
             "the model declares no coordinates: add `#[rotorgen(coordinates = [q1, q2, ...])]`",
         ));
     }
-    Model { spec, crate_path: crate_path.unwrap_or_else(|| "::rotorgen".to_string()), param_access }
+    Model {
+        spec,
+        crate_path: crate_path.unwrap_or_else(|| "::rotorgen".to_string()),
+        param_access,
+    }
 }
 
 fn convert(spans: &mut Spans, e: &Expr, errors: &mut Vec<syn::Error>) -> Option<Ast> {

@@ -34,7 +34,12 @@ impl Spans {
     }
 
     /// An error at `loc`, or at `fallback` when there is none (or it is unknown).
-    pub fn error(&self, loc: Option<Loc>, fallback: Span, message: impl std::fmt::Display) -> syn::Error {
+    pub fn error(
+        &self,
+        loc: Option<Loc>,
+        fallback: Span,
+        message: impl std::fmt::Display,
+    ) -> syn::Error {
         let (first, last) = loc
             .and_then(|l| self.spans.get(l.0 as usize).copied())
             .unwrap_or((fallback, fallback));
@@ -56,6 +61,8 @@ pub fn error_range(first: Span, last: Span, message: impl std::fmt::Display) -> 
     a.set_span(first);
     let mut b = Punct::new('#', Spacing::Alone);
     b.set_span(last);
-    let tokens: TokenStream = [TokenTree::Punct(a), TokenTree::Punct(b)].into_iter().collect();
+    let tokens: TokenStream = [TokenTree::Punct(a), TokenTree::Punct(b)]
+        .into_iter()
+        .collect();
     syn::Error::new_spanned(tokens, message)
 }

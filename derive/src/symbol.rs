@@ -13,6 +13,8 @@ pub const ROTORGEN: Symbol = Symbol("rotorgen");
 
 /// `coordinates = [q1, q2, ...]`
 pub const COORDINATES: Symbol = Symbol("coordinates");
+/// `variables = [z]`
+pub const VARIABLES: Symbol = Symbol("variables");
 /// `spin = omega`
 pub const SPIN: Symbol = Symbol("spin");
 /// `time = t`
@@ -38,8 +40,9 @@ pub const PARAMS: Symbol = Symbol("params");
 
 /// The keys accepted on the struct, with their syntax, in the order they are listed in
 /// error messages.
-pub const STRUCT_KEYS: [(Symbol, &str); 11] = [
+pub const STRUCT_KEYS: [(Symbol, &str); 12] = [
     (COORDINATES, "coordinates = [q1, q2, ...]"),
+    (VARIABLES, "variables = [z, ...]"),
     (SPIN, "spin = omega"),
     (TIME, "time = t"),
     (KINETIC, "kinetic = expr"),
@@ -57,7 +60,10 @@ pub const FIELD_KEYS: [(Symbol, &str); 1] = [(PARAMS, "params(a, b, ...)")];
 
 /// `expected one of: `a`, `b`, ...` for an error message.
 pub fn accepted(keys: &[(Symbol, &str)]) -> String {
-    keys.iter().map(|(_, s)| format!("`{s}`")).collect::<Vec<_>>().join(", ")
+    keys.iter()
+        .map(|(_, s)| format!("`{s}`"))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 impl PartialEq<Symbol> for Ident {

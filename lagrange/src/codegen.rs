@@ -79,7 +79,9 @@ impl Options {
 pub enum CodegenError {
     /// A matrix entry contains an atom other than a parameter (the engine should have
     /// rejected the model).
-    #[error("the {matrix} entry ({row}, {col}) contains `{atom}`, which generated code cannot evaluate")]
+    #[error(
+        "the {matrix} entry ({row}, {col}) contains `{atom}`, which generated code cannot evaluate"
+    )]
     UnsupportedAtom {
         /// Which matrix.
         matrix: &'static str,
@@ -100,7 +102,11 @@ pub fn generate(d: &Derivation, opts: &Options) -> Result<String, CodegenError> 
     let krate = &opts.crate_path;
     let mut out = String::new();
     let _ = writeln!(out, "#[automatically_derived]");
-    let _ = writeln!(out, "impl {krate}::LinearModel<{n}> for {} {{", opts.type_name);
+    let _ = writeln!(
+        out,
+        "impl {krate}::LinearModel<{n}> for {} {{",
+        opts.type_name
+    );
     for (fname, label, matrix) in [
         ("mass", "M", &d.mass),
         ("damping", "C_b", &d.damping),
@@ -124,7 +130,11 @@ pub fn stub(names: &Names, opts: &Options) -> String {
     let krate = &opts.crate_path;
     let mut out = String::new();
     let _ = writeln!(out, "#[automatically_derived]");
-    let _ = writeln!(out, "impl {krate}::LinearModel<{n}> for {} {{", opts.type_name);
+    let _ = writeln!(
+        out,
+        "impl {krate}::LinearModel<{n}> for {} {{",
+        opts.type_name
+    );
     for f in ["mass", "damping", "gyroscopic", "stiffness"] {
         let _ = writeln!(
             out,
@@ -135,7 +145,11 @@ pub fn stub(names: &Names, opts: &Options) -> String {
     let spin = (!names.spin.is_empty()).then_some(names.spin.as_str());
     out.push_str(&model_info(names, spin, None, opts));
     let missing = "(not derived: the model declaration has errors)".to_string();
-    let printed = crate::print::Printed { text: missing.clone(), latex: missing.clone() };
+    let printed = crate::print::Printed {
+        text: missing.clone(),
+        latex: missing,
+        entries: Vec::new(),
+    };
     let eq = PrintedEquations {
         mass: printed.clone(),
         damping: printed.clone(),
@@ -158,9 +172,9 @@ pub fn wrap(items: &str, source: &str) -> String {
 const KEYWORDS: [&str; 52] = [
     "as", "break", "const", "continue", "crate", "else", "enum", "extern", "false", "fn", "for",
     "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut", "pub", "ref", "return",
-    "self", "Self", "static", "struct", "super", "trait", "true", "type", "unsafe", "use",
-    "where", "while", "async", "await", "dyn", "abstract", "become", "box", "do", "final",
-    "macro", "override", "priv", "typeof", "unsized", "virtual", "yield", "try", "gen",
+    "self", "Self", "static", "struct", "super", "trait", "true", "type", "unsafe", "use", "where",
+    "while", "async", "await", "dyn", "abstract", "become", "box", "do", "final", "macro",
+    "override", "priv", "typeof", "unsized", "virtual", "yield", "try", "gen",
 ];
 
 /// Local names the generated functions use for themselves.
@@ -168,11 +182,23 @@ const RESERVED: [&str; 4] = ["mat", "key", "value", "_"];
 
 /// A fresh identifier based on `want`, not in `used`; records it.
 fn fresh(used: &mut HashSet<String>, want: &str) -> String {
-    let mut name: String = want.chars().map(|c| if c.is_ascii_alphanumeric() || c == '_' { c } else { '_' }).collect();
+    let mut name: String = want
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
     if name.is_empty() || name.starts_with(|c: char| c.is_ascii_digit()) {
         name.insert_str(0, "p_");
     }
-    while KEYWORDS.contains(&name.as_str()) || RESERVED.contains(&name.as_str()) || used.contains(&name) {
+    while KEYWORDS.contains(&name.as_str())
+        || RESERVED.contains(&name.as_str())
+        || used.contains(&name)
+    {
         name.push('_');
     }
     used.insert(name.clone());
@@ -226,7 +252,12 @@ struct Cse<'a> {
 }
 
 impl<'a> Cse<'a> {
-    fn new(matrix: &SparseMatrix, label: &'static str, names: &Names, locals: &'a [String]) -> Result<Self, CodegenError> {
+    fn new(
+        matrix: &SparseMatrix,
+        label: &'static str,
+        names: &Names,
+        locals: &'a [String],
+    ) -> Result<Self, CodegenError> {
         let mut params = BTreeSet::new();
         let mut pows = BTreeSet::new();
         let mut uses: HashMap<&Monomial, usize> = HashMap::new();
@@ -260,9 +291,20 @@ impl<'a> Cse<'a> {
         let mut used: HashSet<String> = locals.iter().cloned().collect();
         let powers = pows
             .into_iter()
-            .map(|(p, x)| ((p, x), fresh(&mut used, &format!("{}_pow{x}", locals[p as usize]))))
+            .map(|(p, x)| {
+                (
+                    (p, x),
+                    fresh(&mut used, &format!("{}_pow{x}", locals[p as usize])),
+                )
+            })
             .collect();
-        let mut cse = Cse { locals, params, powers, hoisted: Vec::new(), names_of: HashMap::new() };
+        let mut cse = Cse {
+            locals,
+            params,
+            powers,
+            hoisted: Vec::new(),
+            names_of: HashMap::new(),
+        };
         let mut k = 0;
         for m in order {
             if uses[m] >= 2 {
@@ -295,7 +337,11 @@ impl<'a> Cse<'a> {
                 if *x > 0 { num.push(f) } else { den.push(f) }
             }
         }
-        let num = if num.is_empty() { "1.0".to_string() } else { num.join(" * ") };
+        let num = if num.is_empty() {
+            "1.0".to_string()
+        } else {
+            num.join(" * ")
+        };
         match den.len() {
             0 => num,
             1 => format!("{num} / {}", den[0]),
@@ -305,13 +351,21 @@ impl<'a> Cse<'a> {
 
     /// The monomial as used in an entry: a hoisted name, or computed in place.
     fn monomial(&self, m: &Monomial) -> String {
-        self.names_of.get(m).cloned().unwrap_or_else(|| self.compute(m))
+        self.names_of
+            .get(m)
+            .cloned()
+            .unwrap_or_else(|| self.compute(m))
     }
 
     fn lets(&self, names: &Names, opts: &Options) -> String {
         let mut s = String::new();
         for p in &self.params {
-            let _ = writeln!(s, "let {} = {};", self.locals[*p as usize], opts.access(*p as usize, names));
+            let _ = writeln!(
+                s,
+                "let {} = {};",
+                self.locals[*p as usize],
+                opts.access(*p as usize, names)
+            );
         }
         for ((p, x), name) in &self.powers {
             let _ = writeln!(s, "let {name} = {}.powi({x});", self.locals[*p as usize]);
@@ -376,18 +430,32 @@ fn str_lit(s: &str) -> String {
     format!("{s:?}")
 }
 
-fn model_info(names: &Names, spin: Option<&str>, constraints: Option<&[ParamConstraint]>, opts: &Options) -> String {
+fn model_info(
+    names: &Names,
+    spin: Option<&str>,
+    constraints: Option<&[ParamConstraint]>,
+    opts: &Options,
+) -> String {
     let krate = &opts.crate_path;
     let ty = &opts.type_name;
     let np = names.params.len();
     let mut s = String::new();
-    let _ = writeln!(s, "#[automatically_derived]\nimpl {krate}::ModelInfo for {ty} {{");
+    let _ = writeln!(
+        s,
+        "#[automatically_derived]\nimpl {krate}::ModelInfo for {ty} {{"
+    );
     let _ = writeln!(s, "fn name(&self) -> &'static str {{ {} }}", str_lit(ty));
-    let _ = writeln!(s, "fn dof_names(&self) -> &'static [&'static str] {{ &Self::DOF_NAMES }}");
+    let _ = writeln!(
+        s,
+        "fn dof_names(&self) -> &'static [&'static str] {{ &Self::DOF_NAMES }}"
+    );
     let _ = writeln!(s, "fn params(&self) -> &'static [{krate}::ParamInfo] {{");
     let _ = writeln!(s, "static PARAMS: [{krate}::ParamInfo; {np}] = [");
     for (i, key) in names.params.iter().enumerate() {
-        let c = constraints.and_then(|c| c.get(i)).copied().unwrap_or_default();
+        let c = constraints
+            .and_then(|c| c.get(i))
+            .copied()
+            .unwrap_or_default();
         let _ = writeln!(
             s,
             "{krate}::ParamInfo {{ key: {}, positive: {}, nonzero: {} }},",
@@ -399,21 +467,42 @@ fn model_info(names: &Names, spin: Option<&str>, constraints: Option<&[ParamCons
     s.push_str("];\n&PARAMS\n}\n");
     match spin {
         Some(w) => {
-            let _ = writeln!(s, "fn spin_symbol(&self) -> ::core::option::Option<&'static str> {{ ::core::option::Option::Some({}) }}", str_lit(w));
+            let _ = writeln!(
+                s,
+                "fn spin_symbol(&self) -> ::core::option::Option<&'static str> {{ ::core::option::Option::Some({}) }}",
+                str_lit(w)
+            );
         }
         None => {
-            let _ = writeln!(s, "fn spin_symbol(&self) -> ::core::option::Option<&'static str> {{ ::core::option::Option::None }}");
+            let _ = writeln!(
+                s,
+                "fn spin_symbol(&self) -> ::core::option::Option<&'static str> {{ ::core::option::Option::None }}"
+            );
         }
     }
-    let _ = writeln!(s, "fn equations(&self) -> &'static {krate}::Equations {{ {ty}::equations() }}");
-    let _ = writeln!(s, "fn generated_source(&self) -> &'static str {{ {ty}::generated_source() }}");
+    let _ = writeln!(
+        s,
+        "fn equations(&self) -> &'static {krate}::Equations {{ {ty}::equations() }}"
+    );
+    let _ = writeln!(
+        s,
+        "fn generated_source(&self) -> &'static str {{ {ty}::generated_source() }}"
+    );
     let known = str_lit(&names.params.join(", "));
     let unknown = format!(
         "_ => ::core::result::Result::Err({krate}::ModelError::UnknownParameter {{ name: ::std::string::ToString::to_string(key), known: ::std::string::ToString::to_string({known}) }}),"
     );
-    let _ = writeln!(s, "fn param(&self, key: &str) -> ::core::result::Result<f64, {krate}::ModelError> {{\nmatch key {{");
+    let _ = writeln!(
+        s,
+        "fn param(&self, key: &str) -> ::core::result::Result<f64, {krate}::ModelError> {{\nmatch key {{"
+    );
     for (i, key) in names.params.iter().enumerate() {
-        let _ = writeln!(s, "{} => ::core::result::Result::Ok({}),", str_lit(key), opts.access(i, names));
+        let _ = writeln!(
+            s,
+            "{} => ::core::result::Result::Ok({}),",
+            str_lit(key),
+            opts.access(i, names)
+        );
     }
     let _ = writeln!(s, "{unknown}\n}}\n}}");
     let _ = writeln!(
@@ -421,7 +510,12 @@ fn model_info(names: &Names, spin: Option<&str>, constraints: Option<&[ParamCons
         "fn set_param(&mut self, key: &str, value: f64) -> ::core::result::Result<(), {krate}::ModelError> {{\nmatch key {{"
     );
     for (i, key) in names.params.iter().enumerate() {
-        let _ = writeln!(s, "{} => {{ {} = value; ::core::result::Result::Ok(()) }}", str_lit(key), opts.access(i, names));
+        let _ = writeln!(
+            s,
+            "{} => {{ {} = value; ::core::result::Result::Ok(()) }}",
+            str_lit(key),
+            opts.access(i, names)
+        );
     }
     let _ = writeln!(s, "{unknown}\n}}\n}}");
     let _ = writeln!(
@@ -439,10 +533,20 @@ fn inherent(names: &Names, eq: &PrintedEquations, opts: &Options) -> String {
     let _ = writeln!(s, "#[automatically_derived]\nimpl {} {{", opts.type_name);
     let dofs: Vec<String> = names.coordinates.iter().map(|c| str_lit(c)).collect();
     let _ = writeln!(s, "/// The generalized coordinates, in order.");
-    let _ = writeln!(s, "pub const DOF_NAMES: [&'static str; {n}] = [{}];", dofs.join(", "));
-    let _ = writeln!(s, "/// The symbolic matrices M, C_b, G, K and the forcing R(t), as derived at compile time.");
+    let _ = writeln!(
+        s,
+        "pub const DOF_NAMES: [&'static str; {n}] = [{}];",
+        dofs.join(", ")
+    );
+    let _ = writeln!(
+        s,
+        "/// The symbolic matrices M, C_b, G, K and the forcing R(t), as derived at compile time."
+    );
     let _ = writeln!(s, "pub fn equations() -> &'static {krate}::Equations {{");
-    let _ = writeln!(s, "static EQUATIONS: {krate}::Equations = {krate}::Equations {{");
+    let _ = writeln!(
+        s,
+        "static EQUATIONS: {krate}::Equations = {krate}::Equations {{"
+    );
     for (field, p) in [
         ("mass", &eq.mass),
         ("damping", &eq.damping),
@@ -450,16 +554,28 @@ fn inherent(names: &Names, eq: &PrintedEquations, opts: &Options) -> String {
         ("stiffness", &eq.stiffness),
         ("forcing", &eq.forcing),
     ] {
+        let entries: Vec<String> = p
+            .entries
+            .iter()
+            .map(|(i, j, t)| format!("({i}, {j}, {})", str_lit(t)))
+            .collect();
         let _ = writeln!(
             s,
-            "{field}: {krate}::MatrixEquations {{ text: {}, latex: {} }},",
+            "{field}: {krate}::MatrixEquations {{ text: {}, latex: {}, entries: &[{}] }},",
             str_lit(&p.text),
-            str_lit(&p.latex)
+            str_lit(&p.latex),
+            entries.join(", ")
         );
     }
     s.push_str("};\n&EQUATIONS\n}\n");
-    let _ = writeln!(s, "/// The Rust source generated for this model, pretty-printed.");
-    let _ = writeln!(s, "pub fn generated_source() -> &'static str {{ {SOURCE_CONST} }}");
+    let _ = writeln!(
+        s,
+        "/// The Rust source generated for this model, pretty-printed."
+    );
+    let _ = writeln!(
+        s,
+        "pub fn generated_source() -> &'static str {{ {SOURCE_CONST} }}"
+    );
     s.push_str("}\n");
     s
 }
@@ -473,7 +589,10 @@ mod tests {
         Expr::atom(Atom::Param(i))
     }
     fn term(f: &[(u32, i32)], c: Rational) -> Expr {
-        Expr::term(Monomial::from_factors(f.iter().map(|&(p, x)| (Atom::Param(p), x)).collect()), c)
+        Expr::term(
+            Monomial::from_factors(f.iter().map(|&(p, x)| (Atom::Param(p), x)).collect()),
+            c,
+        )
     }
 
     /// A two-coordinate model with the shapes that matter: a shared `ei/l^3`, a power, a
@@ -499,15 +618,27 @@ mod tests {
             name: "Two".into(),
             names,
             has_spin: true,
-            mass: SparseMatrix::from_entries(2, vec![(0, 0, p(0)), (1, 1, term(&[(0, 1), (2, 2)], Rational::new(1, 12)))]),
+            mass: SparseMatrix::from_entries(
+                2,
+                vec![
+                    (0, 0, p(0)),
+                    (1, 1, term(&[(0, 1), (2, 2)], Rational::new(1, 12))),
+                ],
+            ),
             damping: SparseMatrix::zeros(2),
             gyroscopic: SparseMatrix::from_entries(2, vec![(0, 1, p(0)), (1, 0, -&p(0))]),
             stiffness: k,
             forcing: vec![Expr::zero(), Expr::zero()],
             constraints: vec![
-                ParamConstraint { positive: true, nonzero: false },
+                ParamConstraint {
+                    positive: true,
+                    nonzero: false,
+                },
                 ParamConstraint::default(),
-                ParamConstraint { positive: false, nonzero: true },
+                ParamConstraint {
+                    positive: false,
+                    nonzero: true,
+                },
                 ParamConstraint::default(),
             ],
         }
@@ -532,7 +663,10 @@ mod tests {
         assert_eq!(float_literal(&Rational::new(1, 3)), "(1.0 / 3.0)");
         assert_eq!(float_literal(&Rational::new(1, 10)), "(1.0 / 10.0)");
         assert_eq!(float_literal(&Rational::int(10_000_000)), "10000000.0");
-        assert_eq!(float_literal(&Rational::parse_decimal("1e30").unwrap()), "1e30");
+        assert_eq!(
+            float_literal(&Rational::parse_decimal("1e30").unwrap()),
+            "1e30"
+        );
     }
 
     #[test]
@@ -560,11 +694,17 @@ mat";
     fn single_use_monomials_stay_inline_and_empty_matrices_are_zeros() {
         let code = generated();
         let m = function(&code, "mass");
-        assert!(m.contains("mat[(1, 1)] = (1.0 / 12.0) * m * l_pow2;"), "{m}");
+        assert!(
+            m.contains("mat[(1, 1)] = (1.0 / 12.0) * m * l_pow2;"),
+            "{m}"
+        );
         assert!(!m.contains("let t0"), "{m}");
         assert!(!m.contains("let ei"), "{m}");
         let c = function(&code, "damping");
-        assert_eq!(c, "fn damping(&self) -> ::rotorgen::nalgebra::SMatrix<f64, 2, 2> {\n::rotorgen::nalgebra::SMatrix::<f64, 2, 2>::zeros()");
+        assert_eq!(
+            c,
+            "fn damping(&self) -> ::rotorgen::nalgebra::SMatrix<f64, 2, 2> {\n::rotorgen::nalgebra::SMatrix::<f64, 2, 2>::zeros()"
+        );
         let g = function(&code, "gyroscopic");
         assert!(g.contains("mat[(1, 0)] = -m;"), "{g}");
     }
@@ -572,10 +712,16 @@ mat";
     #[test]
     fn model_info_lists_parameters_and_keys() {
         let code = generated();
-        assert!(code.contains(r#"::rotorgen::ParamInfo { key: "m", positive: true, nonzero: false },"#));
-        assert!(code.contains(r#"::rotorgen::ParamInfo { key: "l", positive: false, nonzero: true },"#));
+        assert!(
+            code.contains(r#"::rotorgen::ParamInfo { key: "m", positive: true, nonzero: false },"#)
+        );
+        assert!(
+            code.contains(r#"::rotorgen::ParamInfo { key: "l", positive: false, nonzero: true },"#)
+        );
         assert!(code.contains(r#""b.kxx" => ::core::result::Result::Ok(self.b.kxx),"#));
-        assert!(code.contains(r#""b.kxx" => { self.b.kxx = value; ::core::result::Result::Ok(()) }"#));
+        assert!(
+            code.contains(r#""b.kxx" => { self.b.kxx = value; ::core::result::Result::Ok(()) }"#)
+        );
         assert!(code.contains(r#"known: ::std::string::ToString::to_string("m, ei, l, b.kxx")"#));
         assert!(code.contains(r#"::core::option::Option::Some("omega")"#));
         assert!(code.contains(r#"pub const DOF_NAMES: [&'static str; 2] = ["x", "theta"];"#));
@@ -585,13 +731,28 @@ mat";
     #[test]
     fn equations_are_embedded_as_literals() {
         let code = generated();
-        assert!(code.contains(r#"stiffness: ::rotorgen::MatrixEquations { text: "[ 3*ei/l^3 + b.kxx"#), "{code}");
+        assert!(
+            code.contains(r#"stiffness: ::rotorgen::MatrixEquations { text: "[ 3*ei/l^3 + b.kxx"#),
+            "{code}"
+        );
     }
 
     #[test]
     fn locals_avoid_keywords_and_collisions() {
-        let names = Names { params: vec!["type".into(), "a.b".into(), "a_b".into(), "mat".into(), "1x".into()], ..Names::default() };
-        assert_eq!(param_locals(&names), ["type_", "a_b", "a_b_", "mat_", "p_1x"]);
+        let names = Names {
+            params: vec![
+                "type".into(),
+                "a.b".into(),
+                "a_b".into(),
+                "mat".into(),
+                "1x".into(),
+            ],
+            ..Names::default()
+        };
+        assert_eq!(
+            param_locals(&names),
+            ["type_", "a_b", "a_b_", "mat_", "p_1x"]
+        );
     }
 
     #[test]
@@ -610,7 +771,10 @@ mat";
         let mut d = derivation();
         d.stiffness = SparseMatrix::from_entries(2, vec![(0, 0, Expr::atom(Atom::Spin))]);
         let err = generate(&d, &Options::new("Two", &d.names)).unwrap_err();
-        assert!(err.to_string().contains("K entry (0, 0) contains `omega`"), "{err}");
+        assert!(
+            err.to_string().contains("K entry (0, 0) contains `omega`"),
+            "{err}"
+        );
     }
 
     #[test]
@@ -621,7 +785,9 @@ mat";
         assert_eq!(code.matches("::zeros()").count(), 4);
         assert!(code.contains("not derived"));
         let wrapped = wrap(&code, "src \"quoted\"");
-        assert!(wrapped.starts_with("const _: () = {\nconst GENERATED_SOURCE: &str = \"src \\\"quoted\\\"\";\n"));
+        assert!(wrapped.starts_with(
+            "const _: () = {\nconst GENERATED_SOURCE: &str = \"src \\\"quoted\\\"\";\n"
+        ));
         assert!(wrapped.ends_with("};\n"));
     }
 

@@ -103,8 +103,13 @@ impl Names {
     /// A monomial times a positive coefficient as a person writes it: negative powers and
     /// the coefficient's denominator below a `/` (`3*ei*x1^2/(2*l^3)`).
     pub fn display_monomial(&self, m: &Monomial, coef: &Rational) -> String {
-        let (num, den) = split_fraction(m, coef, |a| self.display_atom(a), |b, e| format!("{b}^{e}"));
-        let num = if num.is_empty() { "1".to_string() } else { num.join("*") };
+        let (num, den) =
+            split_fraction(m, coef, |a| self.display_atom(a), |b, e| format!("{b}^{e}"));
+        let num = if num.is_empty() {
+            "1".to_string()
+        } else {
+            num.join("*")
+        };
         match den.len() {
             0 => num,
             1 => format!("{num}/{}", den[0]),
@@ -127,7 +132,11 @@ impl Names {
 
     /// The LaTeX of an atom: `x_{1}`, `\dot{\theta}_{x}`, `k_{xx}^{(1)}`, `\sin\left(\omega t\right)`.
     pub fn atom_latex(&self, a: &Atom) -> String {
-        let name = |v: &Vec<String>, i: u32| v.get(i as usize).cloned().unwrap_or_else(|| format!("q{i}"));
+        let name = |v: &Vec<String>, i: u32| {
+            v.get(i as usize)
+                .cloned()
+                .unwrap_or_else(|| format!("q{i}"))
+        };
         match a {
             Atom::Param(i) => latex_symbol(&name(&self.params, *i)),
             Atom::Spin => latex_symbol(&self.spin),
@@ -162,7 +171,11 @@ impl Names {
     /// The LaTeX of a monomial times a positive coefficient: `\frac{3 \mathit{ei}}{l^{3}}`.
     pub fn latex_monomial(&self, m: &Monomial, coef: &Rational) -> String {
         let (num, den) = split_fraction_with(m, coef, |a, e| self.atom_power_latex(a, e));
-        let num = if num.is_empty() { "1".to_string() } else { num.join(" ") };
+        let num = if num.is_empty() {
+            "1".to_string()
+        } else {
+            num.join(" ")
+        };
         if den.is_empty() {
             num
         } else {
@@ -177,7 +190,12 @@ impl Names {
 }
 
 /// Joins the terms of `e` with their signs; zero prints as `0`.
-fn signed_sum(e: &Expr, term: impl Fn(&Monomial, &Rational) -> String, plus: &str, minus: &str) -> String {
+fn signed_sum(
+    e: &Expr,
+    term: impl Fn(&Monomial, &Rational) -> String,
+    plus: &str,
+    minus: &str,
+) -> String {
     if e.is_zero() {
         return "0".to_string();
     }
@@ -243,10 +261,41 @@ struct Symbol {
 }
 
 const GREEK: [&str; 35] = [
-    "alpha", "beta", "gamma", "delta", "epsilon", "varepsilon", "zeta", "eta", "theta", "vartheta",
-    "iota", "kappa", "lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau", "upsilon", "phi",
-    "varphi", "chi", "psi", "omega", "Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma",
-    "Phi", "Omega",
+    "alpha",
+    "beta",
+    "gamma",
+    "delta",
+    "epsilon",
+    "varepsilon",
+    "zeta",
+    "eta",
+    "theta",
+    "vartheta",
+    "iota",
+    "kappa",
+    "lambda",
+    "mu",
+    "nu",
+    "xi",
+    "pi",
+    "rho",
+    "sigma",
+    "tau",
+    "upsilon",
+    "phi",
+    "varphi",
+    "chi",
+    "psi",
+    "omega",
+    "Gamma",
+    "Delta",
+    "Theta",
+    "Lambda",
+    "Xi",
+    "Pi",
+    "Sigma",
+    "Phi",
+    "Omega",
 ];
 
 fn latex_head(head: &str) -> String {
@@ -276,8 +325,15 @@ impl Symbol {
         let bearing_like = field.len() == 3
             && matches!(field.as_bytes()[0], b'k' | b'c')
             && field.bytes().skip(1).all(|b| b == b'x' || b == b'y');
-        let trailing: String = field.chars().rev().take_while(char::is_ascii_digit).collect();
-        let (base, sub) = if let Some((head, tail)) = field.split_once('_').filter(|(h, t)| !h.is_empty() && !t.is_empty()) {
+        let trailing: String = field
+            .chars()
+            .rev()
+            .take_while(char::is_ascii_digit)
+            .collect();
+        let (base, sub) = if let Some((head, tail)) = field
+            .split_once('_')
+            .filter(|(h, t)| !h.is_empty() && !t.is_empty())
+        {
             (latex_head(head), Some(tail.replace('_', ",")))
         } else if bearing_like {
             (field[..1].to_string(), Some(field[1..].to_string()))
@@ -328,7 +384,13 @@ impl Factor {
 
     /// `e / factor`.
     pub fn divide(&self, e: &Expr) -> Expr {
-        let inv = Monomial::from_factors(self.monomial.factors().iter().map(|(a, x)| (a.clone(), -x)).collect());
+        let inv = Monomial::from_factors(
+            self.monomial
+                .factors()
+                .iter()
+                .map(|(a, x)| (a.clone(), -x))
+                .collect(),
+        );
         match self.coef.recip() {
             Some(r) => e.mul_monomial(&inv, &r),
             None => e.clone(),
@@ -391,7 +453,10 @@ pub fn common_factor<'a>(entries: impl IntoIterator<Item = &'a Expr> + Clone) ->
     candidates.truncate(8);
     let mut best: Option<(usize, Factor)> = None;
     for (_, m, c) in candidates {
-        let factor = Factor { monomial: m.clone(), coef: c };
+        let factor = Factor {
+            monomial: m.clone(),
+            coef: c,
+        };
         let mut clean = 0;
         let mut cost = term_cost(&factor.monomial, &factor.coef);
         for e in entries.clone() {
@@ -415,7 +480,9 @@ fn align(rows: &[Vec<String>]) -> Vec<String> {
     let cols = rows.iter().map(Vec::len).max().unwrap_or(0);
     let mut cells: Vec<Vec<String>> = rows.to_vec();
     for j in 0..cols {
-        let negative = cells.iter().any(|r| r.get(j).is_some_and(|c| c.starts_with('-')));
+        let negative = cells
+            .iter()
+            .any(|r| r.get(j).is_some_and(|c| c.starts_with('-')));
         if negative {
             for r in cells.iter_mut() {
                 if let Some(c) = r.get_mut(j).filter(|c| !c.starts_with('-')) {
@@ -425,7 +492,14 @@ fn align(rows: &[Vec<String>]) -> Vec<String> {
         }
     }
     let widths: Vec<usize> = (0..cols)
-        .map(|j| cells.iter().filter_map(|r| r.get(j)).map(|c| c.chars().count()).max().unwrap_or(0))
+        .map(|j| {
+            cells
+                .iter()
+                .filter_map(|r| r.get(j))
+                .map(|c| c.chars().count())
+                .max()
+                .unwrap_or(0)
+        })
         .collect();
     cells
         .iter()
@@ -454,14 +528,23 @@ struct Grid<'a> {
 
 impl<'a> Grid<'a> {
     fn matrix(m: &'a SparseMatrix) -> Self {
-        Grid { rows: m.n, cols: m.n, entries: m.entries.iter().map(|(i, j, e)| (*i, *j, e)).collect() }
+        Grid {
+            rows: m.n,
+            cols: m.n,
+            entries: m.entries.iter().map(|(i, j, e)| (*i, *j, e)).collect(),
+        }
     }
 
     fn vector(v: &'a [Expr]) -> Self {
         Grid {
             rows: v.len(),
             cols: 1,
-            entries: v.iter().enumerate().filter(|(_, e)| !e.is_zero()).map(|(i, e)| (i, 0, e)).collect(),
+            entries: v
+                .iter()
+                .enumerate()
+                .filter(|(_, e)| !e.is_zero())
+                .map(|(i, e)| (i, 0, e))
+                .collect(),
         }
     }
 
@@ -469,7 +552,11 @@ impl<'a> Grid<'a> {
         common_factor(self.entries.iter().map(|(_, _, e)| *e))
     }
 
-    fn cells(&self, factor: Option<&Factor>, print: impl Fn(&Expr) -> String) -> Vec<(usize, usize, String)> {
+    fn cells(
+        &self,
+        factor: Option<&Factor>,
+        print: impl Fn(&Expr) -> String,
+    ) -> Vec<(usize, usize, String)> {
         self.entries
             .iter()
             .map(|(i, j, e)| {
@@ -492,10 +579,18 @@ impl<'a> Grid<'a> {
 
     fn label(&self, names: &Names, i: usize, j: usize, latex: bool) -> String {
         let name = |k: usize| {
-            let n = names.coordinates.get(k).cloned().unwrap_or_else(|| k.to_string());
+            let n = names
+                .coordinates
+                .get(k)
+                .cloned()
+                .unwrap_or_else(|| k.to_string());
             if latex { latex_symbol(&n) } else { n }
         };
-        if self.cols == 1 { name(i) } else { format!("({}, {})", name(i), name(j)) }
+        if self.cols == 1 {
+            name(i)
+        } else {
+            format!("({}, {})", name(i), name(j))
+        }
     }
 
     fn text(&self, names: &Names) -> String {
@@ -508,10 +603,12 @@ impl<'a> Grid<'a> {
         if self.rows <= DENSE_LIMIT {
             out.push_str(&align(&self.dense(cells)).join("\n"));
         } else if cells.is_empty() {
-            out.push_str("0");
+            out.push('0');
         } else {
-            let lines: Vec<String> =
-                cells.into_iter().map(|(i, j, c)| format!("{}: {c}", self.label(names, i, j, false))).collect();
+            let lines: Vec<String> = cells
+                .into_iter()
+                .map(|(i, j, c)| format!("{}: {c}", self.label(names, i, j, false)))
+                .collect();
             out.push_str(&lines.join("\n"));
         }
         out
@@ -528,17 +625,31 @@ impl<'a> Grid<'a> {
             let rows = self.dense(cells);
             let body: Vec<String> = rows.iter().map(|r| r.join(" & ")).collect();
             if self.cols <= 10 {
-                let _ = write!(out, "\\begin{{pmatrix}} {} \\end{{pmatrix}}", body.join(" \\\\ "));
+                let _ = write!(
+                    out,
+                    "\\begin{{pmatrix}} {} \\end{{pmatrix}}",
+                    body.join(" \\\\ ")
+                );
             } else {
                 let spec = "c".repeat(self.cols);
-                let _ = write!(out, "\\left(\\begin{{array}}{{{spec}}} {} \\end{{array}}\\right)", body.join(" \\\\ "));
+                let _ = write!(
+                    out,
+                    "\\left(\\begin{{array}}{{{spec}}} {} \\end{{array}}\\right)",
+                    body.join(" \\\\ ")
+                );
             }
         } else if cells.is_empty() {
             out.push('0');
         } else {
-            let lines: Vec<String> =
-                cells.into_iter().map(|(i, j, c)| format!("{} & {c}", self.label(names, i, j, true))).collect();
-            let _ = write!(out, "\\begin{{array}}{{ll}} {} \\end{{array}}", lines.join(" \\\\ "));
+            let lines: Vec<String> = cells
+                .into_iter()
+                .map(|(i, j, c)| format!("{} & {c}", self.label(names, i, j, true)))
+                .collect();
+            let _ = write!(
+                out,
+                "\\begin{{array}}{{ll}} {} \\end{{array}}",
+                lines.join(" \\\\ ")
+            );
         }
         out
     }
@@ -574,6 +685,9 @@ pub struct Printed {
     pub text: String,
     /// LaTeX.
     pub latex: String,
+    /// Every nonzero entry `(row, col, canonical text)` (see [`Names::text`]), row-major;
+    /// `col` is 0 for a vector.
+    pub entries: Vec<(usize, usize, String)>,
 }
 
 /// The printed equations of motion `M q̈ + (C_b + Ω G) q̇ + K q = R(t)` of a derivation.
@@ -597,13 +711,31 @@ impl PrintedEquations {
     /// Prints the matrices of a derivation.
     pub fn new(d: &Derivation) -> Self {
         let n = &d.names;
-        let matrix = |m: &SparseMatrix| Printed { text: matrix_text(n, m), latex: matrix_latex(n, m) };
+        let matrix = |m: &SparseMatrix| Printed {
+            text: matrix_text(n, m),
+            latex: matrix_latex(n, m),
+            entries: m
+                .entries
+                .iter()
+                .map(|(i, j, e)| (*i, *j, n.text(e)))
+                .collect(),
+        };
         PrintedEquations {
             mass: matrix(&d.mass),
             damping: matrix(&d.damping),
             gyroscopic: matrix(&d.gyroscopic),
             stiffness: matrix(&d.stiffness),
-            forcing: Printed { text: vector_text(n, &d.forcing), latex: vector_latex(n, &d.forcing) },
+            forcing: Printed {
+                text: vector_text(n, &d.forcing),
+                latex: vector_latex(n, &d.forcing),
+                entries: d
+                    .forcing
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, e)| !e.is_zero())
+                    .map(|(i, e)| (i, 0, n.text(e)))
+                    .collect(),
+            },
             coordinates: format!("q = [{}]", n.coordinates.join(", ")),
         }
     }
@@ -612,7 +744,10 @@ impl PrintedEquations {
     /// under its name.
     pub fn to_text(&self, spin: &str) -> String {
         let spin = if spin.is_empty() { "Ω" } else { spin };
-        let mut s = format!("M q'' + (C_b + {spin} G) q' + K q = R(t),  {}\n", self.coordinates);
+        let mut s = format!(
+            "M q'' + (C_b + {spin} G) q' + K q = R(t),  {}\n",
+            self.coordinates
+        );
         for (name, p) in [
             ("M", &self.mass),
             ("C_b", &self.damping),
@@ -647,7 +782,10 @@ mod tests {
     }
     /// c · ei · l^e
     fn beam(c: i64, e: i32) -> Expr {
-        Expr::term(mono(&[(Atom::Param(0), 1), (Atom::Param(1), e)]), Rational::int(c))
+        Expr::term(
+            mono(&[(Atom::Param(0), 1), (Atom::Param(1), e)]),
+            Rational::int(c),
+        )
     }
 
     #[test]
@@ -663,13 +801,26 @@ mod tests {
         let n = names();
         assert_eq!(n.display(&beam(3, -3)), "3*ei/l^3");
         assert_eq!(n.display(&beam(-6, -1)), "-6*ei/l");
-        let half = Expr::term(mono(&[(Atom::Param(0), 1), (Atom::Param(1), -3), (Atom::Coord(0), 2)]), Rational::new(3, 2));
+        let half = Expr::term(
+            mono(&[
+                (Atom::Param(0), 1),
+                (Atom::Param(1), -3),
+                (Atom::Coord(0), 2),
+            ]),
+            Rational::new(3, 2),
+        );
         assert_eq!(n.display(&half), "3*ei*x1^2/(2*l^3)");
         let inv = Expr::term(mono(&[(Atom::Param(3), -1)]), Rational::one());
         assert_eq!(n.display(&inv), "1/m");
         assert_eq!(n.display(&Expr::constant(Rational::new(-1, 3))), "-1/3");
-        assert_eq!(n.display(&(&p(2) + &beam(3, -3))), "3*ei/l^3 + bearing1.kxx");
-        let vel = Expr::term(mono(&[(Atom::Vel(1), 2), (Atom::Param(3), 1)]), Rational::new(1, 2));
+        assert_eq!(
+            n.display(&(&p(2) + &beam(3, -3))),
+            "3*ei/l^3 + bearing1.kxx"
+        );
+        let vel = Expr::term(
+            mono(&[(Atom::Vel(1), 2), (Atom::Param(3), 1)]),
+            Rational::new(1, 2),
+        );
         assert_eq!(n.display(&vel), "m*dot(theta_x)^2/2");
     }
 
@@ -691,15 +842,24 @@ mod tests {
     fn latex_of_expressions() {
         let n = names();
         assert_eq!(n.latex(&beam(3, -3)), r"\frac{3 \mathit{ei}}{l^{3}}");
-        assert_eq!(n.latex(&(&beam(3, -2) - &p(2))), r"\frac{3 \mathit{ei}}{l^{2}} - k_{xx}^{(1)}");
-        let vel = Expr::term(mono(&[(Atom::Vel(1), 2), (Atom::Param(3), 1)]), Rational::new(1, 2));
+        assert_eq!(
+            n.latex(&(&beam(3, -2) - &p(2))),
+            r"\frac{3 \mathit{ei}}{l^{2}} - k_{xx}^{(1)}"
+        );
+        let vel = Expr::term(
+            mono(&[(Atom::Vel(1), 2), (Atom::Param(3), 1)]),
+            Rational::new(1, 2),
+        );
         assert_eq!(n.latex(&vel), r"\frac{m \dot{\theta}_{x}^{2}}{2}");
         let wt = &Expr::atom(Atom::Spin) * &Expr::atom(Atom::Time);
         let s2 = Expr::sin(&wt).pow_u(2);
         assert_eq!(n.latex(&s2), r"\sin^{2}\left(\omega t\right)");
         let k2 = p(2).pow_u(2);
         assert_eq!(n.latex(&k2), r"\left(k_{xx}^{(1)}\right)^{2}");
-        assert_eq!(n.latex(&Expr::constant(Rational::new(1, 3))), r"\frac{1}{3}");
+        assert_eq!(
+            n.latex(&Expr::constant(Rational::new(1, 3))),
+            r"\frac{1}{3}"
+        );
     }
 
     /// The 8-DOF rotor's K: (3EI/L³) times Eq. 2.18's matrix, with bearings on (x1, y1)
@@ -720,6 +880,7 @@ mod tests {
             ..Names::default()
         };
         // (row, col, coefficient, power of l) of the beam part, divided by 3EI/L³ · L^power
+        #[rustfmt::skip]
         let beam_entries: [(usize, usize, i64, i32); 24] = [
             (0, 0, 1, 0), (0, 2, -1, 0), (0, 5, 1, 1),
             (1, 1, 1, 0), (1, 3, -1, 0), (1, 4, -1, 1),
@@ -730,8 +891,10 @@ mod tests {
             (6, 2, -1, 0), (6, 5, -1, 1), (6, 6, 1, 0),
             (7, 3, -1, 0), (7, 4, 1, 1), (7, 7, 1, 0),
         ];
-        let mut entries: Vec<(usize, usize, Expr)> =
-            beam_entries.iter().map(|&(i, j, c, e)| (i, j, beam(3 * c, e - 3))).collect();
+        let mut entries: Vec<(usize, usize, Expr)> = beam_entries
+            .iter()
+            .map(|&(i, j, c, e)| (i, j, beam(3 * c, e - 3)))
+            .collect();
         for (b, (x, y)) in [(0u32, (0usize, 1usize)), (1, (6, 7))] {
             let k = |f: u32| p(2 + 4 * b + f);
             entries.push((x, x, k(0)));
@@ -751,10 +914,18 @@ mod tests {
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(lines[0], "3*ei/l^3 *");
         assert_eq!(lines.len(), 9);
-        assert!(lines[1].starts_with("[  1 + bearing1.kxx*l^3/(3*ei)   bearing1.kxy*l^3/(3*ei)"), "{text}");
+        assert!(
+            lines[1].starts_with("[  1 + bearing1.kxx*l^3/(3*ei)   bearing1.kxy*l^3/(3*ei)"),
+            "{text}"
+        );
         assert!(lines[5].contains("2*l^2"), "{text}");
         // columns line up: every row has the same length
-        assert!(lines[1..].iter().all(|l| l.chars().count() == lines[1].chars().count()), "{text}");
+        assert!(
+            lines[1..]
+                .iter()
+                .all(|l| l.chars().count() == lines[1].chars().count()),
+            "{text}"
+        );
         let latex = matrix_latex(&names, &k);
         assert!(latex.starts_with(r"\frac{3 \mathit{ei}}{l^{3}} \begin{pmatrix} 1 + \frac{k_{xx}^{(1)} l^{3}}{3 \mathit{ei}} & "), "{latex}");
         assert!(latex.ends_with(r"\end{pmatrix}"));
@@ -766,7 +937,10 @@ mod tests {
         let names = names();
         let m = SparseMatrix::from_entries(2, vec![(0, 0, p(3)), (1, 1, p(0))]);
         assert_eq!(matrix_text(&names, &m), "[ m  0  ]\n[ 0  ei ]");
-        assert_eq!(matrix_latex(&names, &m), r"\begin{pmatrix} m & 0 \\ 0 & \mathit{ei} \end{pmatrix}");
+        assert_eq!(
+            matrix_latex(&names, &m),
+            r"\begin{pmatrix} m & 0 \\ 0 & \mathit{ei} \end{pmatrix}"
+        );
         // two equal entries are not worth a factor either
         let g = SparseMatrix::from_entries(2, vec![(0, 1, p(3)), (1, 0, -&p(3))]);
         assert_eq!(matrix_text(&names, &g), "[  0  m ]\n[ -m  0 ]");
@@ -775,9 +949,15 @@ mod tests {
     #[test]
     fn zero_matrix_and_vector() {
         let names = names();
-        assert_eq!(matrix_text(&names, &SparseMatrix::zeros(2)), "[ 0  0 ]\n[ 0  0 ]");
+        assert_eq!(
+            matrix_text(&names, &SparseMatrix::zeros(2)),
+            "[ 0  0 ]\n[ 0  0 ]"
+        );
         assert_eq!(vector_text(&names, &[Expr::zero(), p(3)]), "[ 0 ]\n[ m ]");
-        assert_eq!(vector_latex(&names, &[Expr::zero(), p(3)]), r"\begin{pmatrix} 0 \\ m \end{pmatrix}");
+        assert_eq!(
+            vector_latex(&names, &[Expr::zero(), p(3)]),
+            r"\begin{pmatrix} 0 \\ m \end{pmatrix}"
+        );
     }
 
     #[test]
@@ -794,7 +974,10 @@ mod tests {
         assert_eq!(text.lines().next(), Some("m *"));
         assert_eq!(text.lines().nth(1), Some("(q0, q0): 1"));
         let latex = matrix_latex(&names, &m);
-        assert!(latex.starts_with(r"m \begin{array}{ll} (q_{0}, q_{0}) & 1 \\ "), "{latex}");
+        assert!(
+            latex.starts_with(r"m \begin{array}{ll} (q_{0}, q_{0}) & 1 \\ "),
+            "{latex}"
+        );
     }
 
     #[test]

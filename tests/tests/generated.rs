@@ -1,0 +1,150 @@
+//! The code `#[derive(Model)]` generates for the 8-DOF rotor: a snapshot of its source, and
+//! the behaviour of the generated impls (matrices, parameters, equations).
+//!
+//! The model is declared here exactly as a user would (approach (i) of the seed); the
+//! cross-check tests compare its matrices with the independent reference routes.
+
+use rotorgen::{Bearing, LinearModel, Model, ModelError, ModelInfo};
+
+/// The seed's 8-DOF rotor, approach (i): gyroscopic moments as generalized forces.
+#[derive(Model, Debug, Clone)]
+#[rotorgen(coordinates = [x1, y1, x2, y2, theta_x, theta_y, x3, y3], spin = omega)]
+#[rotorgen(kinetic = 0.5 * (m1 * (dot(x1).powi(2) + dot(y1).powi(2)) + m2 * (dot(x2).powi(2) + dot(y2).powi(2))
+    + it * (dot(theta_x).powi(2) + dot(theta_y).powi(2)) + m3 * (dot(x3).powi(2) + dot(y3).powi(2))))]
+#[rotorgen(potential = 1.5 * ei / l.powi(3) * (x1.powi(2) + 2.0 * x2.powi(2) + x3.powi(2)
+    - 2.0 * x1 * x2 - 2.0 * x2 * x3 + 2.0 * l * x1 * theta_y - 2.0 * l * x3 * theta_y + 2.0 * l.powi(2) * theta_y.powi(2)
+    + y1.powi(2) + 2.0 * y2.powi(2) + y3.powi(2) - 2.0 * y1 * y2 - 2.0 * y2 * y3
+    - 2.0 * l * y1 * theta_x + 2.0 * l * y3 * theta_x + 2.0 * l.powi(2) * theta_x.powi(2)))]
+#[rotorgen(bearing(x1, y1, bearing1), bearing(x3, y3, bearing2))]
+#[rotorgen(gyroscopic(theta_x, theta_y, ip))]
+pub struct EightDof {
+    pub m1: f64,
+    pub m2: f64,
+    pub m3: f64,
+    pub it: f64,
+    pub ip: f64,
+    pub ei: f64,
+    pub l: f64,
+    pub bearing1: Bearing,
+    pub bearing2: Bearing,
+}
+
+fn defaults() -> EightDof {
+    EightDof {
+        m1: 5.0,
+        m2: 30.0,
+        m3: 5.0,
+        it: 0.16875,
+        ip: 0.3375,
+        ei: 61359.23151542566,
+        l: 0.4,
+        bearing1: Bearing {
+            kxx: 1.0e7,
+            kxy: 2.0e6,
+            kyx: -2.0e6,
+            kyy: 1.5e7,
+            cxx: 2000.0,
+            cxy: 100.0,
+            cyx: 100.0,
+            cyy: 2500.0,
+        },
+        bearing2: Bearing {
+            kxx: 1.2e7,
+            kxy: 1.5e6,
+            kyx: -1.5e6,
+            kyy: 1.8e7,
+            cxx: 2500.0,
+            cxy: 50.0,
+            cyx: 50.0,
+            cyy: 3000.0,
+        },
+    }
+}
+
+#[test]
+fn eight_dof_generated_source() {
+    insta::assert_snapshot!(EightDof::generated_source());
+}
+
+#[test]
+fn eight_dof_equations_read_like_eq_2_18() {
+    insta::assert_snapshot!(
+        "eight_dof_stiffness_text",
+        EightDof::equations().stiffness.text
+    );
+    let eq = EightDof::equations();
+    assert_eq!(eq.mass.entries.len(), 8);
+    assert!(eq.stiffness.text.starts_with("3*ei/l^3 *\n"));
+    assert!(
+        eq.stiffness
+            .latex
+            .starts_with(r"\frac{3 \mathit{ei}}{l^{3}} \begin{pmatrix}")
+    );
+    assert!(eq.gyroscopic.entries.contains(&(4, 5, "ip")));
+    assert!(eq.gyroscopic.entries.contains(&(5, 4, "-ip")));
+    assert!(
+        eq.stiffness
+            .entries
+            .contains(&(0, 0, "3*ei*l^-3 + bearing1.kxx"))
+    );
+}
+
+#[test]
+fn matrices_at_the_default_parameters() {
+    let r = defaults();
+    let k = 3.0 * r.ei / r.l.powi(3);
+    let m = r.mass();
+    assert_eq!(
+        m,
+        nalgebra::SMatrix::<f64, 8, 8>::from_diagonal(&nalgebra::SVector::<f64, 8>::from([
+            5.0, 5.0, 30.0, 30.0, 0.16875, 0.16875, 5.0, 5.0
+        ]))
+    );
+    let s = r.stiffness();
+    assert!((s[(0, 0)] - (k + 1.0e7)).abs() <= 1e-9 * s[(0, 0)].abs());
+    assert!((s[(4, 4)] - 2.0 * k * r.l * r.l).abs() <= 1e-12 * s[(4, 4)].abs());
+    assert_eq!(s[(1, 0)], -2.0e6);
+    let g = r.gyroscopic();
+    assert_eq!((g[(4, 5)], g[(5, 4)]), (0.3375, -0.3375));
+    let c = r.damping_at(100.0);
+    assert_eq!(c[(4, 5)], 33.75);
+    assert_eq!(r.damping()[(7, 6)], 50.0);
+    assert_eq!(r.system_matrices().ndof(), 8);
+}
+
+#[test]
+fn model_info() {
+    let mut r = defaults();
+    assert_eq!(r.name(), "EightDof");
+    assert_eq!(EightDof::DOF_NAMES[4], "theta_x");
+    assert_eq!(r.dof_names(), &EightDof::DOF_NAMES);
+    assert_eq!(r.spin_symbol(), Some("omega"));
+    assert_eq!(r.params().len(), 7 + 16);
+    let info = |key: &str| *r.params().iter().find(|p| p.key == key).unwrap();
+    assert!(info("m1").positive && info("it").positive && !info("ip").positive);
+    assert!(info("l").nonzero && !info("bearing1.kxx").nonzero);
+    assert_eq!(r.param("bearing2.kyx"), Ok(-1.5e6));
+    r.set_param("bearing2.kyx", 7.0).unwrap();
+    assert_eq!(r.bearing2.kyx, 7.0);
+    assert_eq!(r.stiffness()[(7, 6)], 7.0);
+    let err = r.param("bearing3.kxx").unwrap_err();
+    assert!(
+        matches!(&err, ModelError::UnknownParameter { known, .. } if known.starts_with("m1, m2, m3, it, ip, ei, l, bearing1.kxx"))
+    );
+    assert!(r.set_param("nope", 1.0).is_err());
+    assert!(r.validate().is_ok());
+    r.m2 = -1.0;
+    assert!(matches!(r.validate(), Err(ModelError::NotPositive { .. })));
+    assert_eq!(r.equations(), EightDof::equations());
+    assert_eq!(
+        ModelInfo::generated_source(&r),
+        EightDof::generated_source()
+    );
+}
+
+#[test]
+fn usable_as_dyn_model_info() {
+    let r: Box<dyn ModelInfo> = Box::new(defaults());
+    assert_eq!(r.dof_names().len(), 8);
+    assert_eq!(r.system_matrices().stiffness[(1, 0)], -2.0e6);
+}
