@@ -99,8 +99,11 @@ fn expand(input: &DeriveInput) -> TokenStream {
             .map_or_else(|| "t".to_string(), |d| d.name.clone()),
         variables: spec.variables.iter().map(|d| d.name.clone()).collect(),
     };
+    // A generic struct is itself an error; stub impls without its generics would only add
+    // the compiler's own follow-on errors.
+    let generic = !input.generics.params.is_empty() || input.generics.where_clause.is_some();
     let stub = codegen::wrap(&codegen::stub(&names, &opts), "");
-    if let Ok(stub) = stub.parse::<TokenStream>() {
+    if let (false, Ok(stub)) = (generic, stub.parse::<TokenStream>()) {
         tokens.extend(stub);
     }
     tokens

@@ -1,0 +1,12 @@
+use rotorgen::Model;
+
+#[derive(Model)]
+#[rotorgen(coordinates = [x, y, x])]
+#[rotorgen(kinetic = 0.5 * m * (dot(x).powi(2) + dot(y).powi(2)))]
+#[rotorgen(potential = 0.5 * k * (x.powi(2) + y.powi(2)))]
+struct Rotor {
+    m: f64,
+    k: f64,
+}
+
+fn main() {}

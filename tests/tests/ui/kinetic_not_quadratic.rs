@@ -1,0 +1,13 @@
+use rotorgen::Model;
+
+#[derive(Model)]
+#[rotorgen(coordinates = [x])]
+#[rotorgen(kinetic = 0.5 * m * dot(x).powi(2) + c * dot(x).powi(3))]
+#[rotorgen(potential = 0.5 * k * x.powi(2))]
+struct Oscillator {
+    m: f64,
+    c: f64,
+    k: f64,
+}
+
+fn main() {}

@@ -1,0 +1,10 @@
+use rotorgen::Model;
+
+#[derive(Model)]
+#[rotorgen(coordinates = [x], spin omega, bearing(x), time = t)]
+#[rotorgen(kinetic = 0.5 * m * dot(x).powi(2))]
+struct Oscillator {
+    m: f64,
+}
+
+fn main() {}
