@@ -530,7 +530,7 @@ fn inherent(names: &Names, eq: &PrintedEquations, opts: &Options) -> String {
     let krate = &opts.crate_path;
     let n = names.coordinates.len();
     let mut s = String::new();
-    let _ = writeln!(s, "#[automatically_derived]\nimpl {} {{", opts.type_name);
+    let _ = writeln!(s, "impl {} {{", opts.type_name);
     let dofs: Vec<String> = names.coordinates.iter().map(|c| str_lit(c)).collect();
     let _ = writeln!(s, "/// The generalized coordinates, in order.");
     let _ = writeln!(

@@ -17,7 +17,11 @@ struct DirectJeffcott {
 
 #[test]
 fn direct_form() {
-    let j = DirectJeffcott { m: 2.0, k: 800.0, c: 4.0 };
+    let j = DirectJeffcott {
+        m: 2.0,
+        k: 800.0,
+        c: 4.0,
+    };
     assert_eq!(j.mass()[(1, 1)], 2.0);
     assert_eq!(j.stiffness()[(0, 0)], 800.0);
     assert_eq!(j.damping()[(1, 1)], 4.0);
@@ -51,7 +55,13 @@ struct WithDisk {
 
 #[test]
 fn nested_parameters_definitions_and_forcing() {
-    let d = WithDisk { disk: Disk { m: 3.0, it: 0.5 }, k: 10.0, kt: 4.0, a: 0.25, u: 1e-3 };
+    let d = WithDisk {
+        disk: Disk { m: 3.0, it: 0.5 },
+        k: 10.0,
+        kt: 4.0,
+        a: 0.25,
+        u: 1e-3,
+    };
     assert_eq!(d.mass()[(0, 0)], 3.0);
     assert_eq!(d.mass()[(1, 1)], 0.5);
     let k = d.stiffness();
@@ -64,9 +74,21 @@ fn nested_parameters_definitions_and_forcing() {
     assert!(d.params()[0].positive && d.params()[1].positive);
     let forcing = WithDisk::equations().forcing;
     assert_eq!(forcing.entries.len(), 1);
-    assert!(forcing.entries[0].2.contains("cos(w*tau)"), "{:?}", forcing.entries);
-    assert!(forcing.text.starts_with("[ u*w^2*cos(w*tau) ]"), "{}", forcing.text);
-    assert!(forcing.latex.contains(r"\cos\left(w \tau\right)"), "{}", forcing.latex);
+    assert!(
+        forcing.entries[0].2.contains("cos(w*tau)"),
+        "{:?}",
+        forcing.entries
+    );
+    assert!(
+        forcing.text.starts_with("[ u*w^2*cos(w*tau) ]"),
+        "{}",
+        forcing.text
+    );
+    assert!(
+        forcing.latex.contains(r"\cos\left(w \tau\right)"),
+        "{}",
+        forcing.latex
+    );
 }
 
 /// The potential as an integral over an integration variable.
@@ -82,7 +104,11 @@ struct Integrated {
 
 #[test]
 fn integration_variables() {
-    let s = Integrated { m: 1.0, k: 7.0, l: 0.3 };
+    let s = Integrated {
+        m: 1.0,
+        k: 7.0,
+        l: 0.3,
+    };
     // ∫₀ˡ (z/l)² dz = l/3
     assert_eq!(s.stiffness()[(0, 0)], 7.0);
 }
@@ -103,5 +129,9 @@ fn exact_coefficients() {
     assert_eq!(r.mass()[(0, 0)], 1.0);
     let expected = 2.0e7 / 3.0 + 4000.0;
     assert!((r.stiffness()[(0, 0)] - expected).abs() <= 1e-9 * expected);
-    assert!(Rationals::generated_source().contains("(20000000.0 / 3.0)"), "{}", Rationals::generated_source());
+    assert!(
+        Rationals::generated_source().contains("(20000000.0 / 3.0)"),
+        "{}",
+        Rationals::generated_source()
+    );
 }
