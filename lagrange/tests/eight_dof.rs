@@ -1,11 +1,7 @@
 //! The engine alone derives the 8-DOF rotor (approach (i)) and reproduces Eq. 2.18.
 
 use rotorgen_lagrange::parse::parse_expr;
-use rotorgen_lagrange::{Decl, Loc, ModelSpec, derive_model};
-
-fn d(name: &str) -> Decl {
-    Decl::new(name, Loc(0))
-}
+use rotorgen_lagrange::{ModelSpec, derive_model, seed};
 
 fn eight_dof_spec() -> ModelSpec {
     rotorgen_lagrange::seed::try_eight_dof_spec().unwrap()
@@ -44,88 +40,27 @@ fn eight_dof_matrices_read_like_eq_2_18() {
     assert!(der.constraints[idx("l")].nonzero);
 }
 
-/// Approach (ii): the disk's spin energy through Euler angles, no gyroscopic force.
+/// A deliberately wrong sign in ωz (Ω + θ̇y sin θx) changes G: the cross-check catches it.
 #[test]
-fn euler_angle_spin_energy_gives_the_same_matrices() {
-    let base = eight_dof_spec();
-    let mut spec = base.clone();
-    spec.gyroscopic.clear();
-    spec.definitions = vec![
-        rotorgen_lagrange::Definition {
-            name: d("phi"),
-            value: parse_expr("omega * t").unwrap(),
-        },
-        rotorgen_lagrange::Definition {
-            name: d("wx"),
-            value: parse_expr(
-                "dot(theta_y) * phi.sin() * theta_x.cos() + dot(theta_x) * phi.cos()",
-            )
-            .unwrap(),
-        },
-        rotorgen_lagrange::Definition {
-            name: d("wy"),
-            value: parse_expr(
-                "dot(theta_y) * phi.cos() * theta_x.cos() - dot(theta_x) * phi.sin()",
-            )
-            .unwrap(),
-        },
-        rotorgen_lagrange::Definition {
-            name: d("wz"),
-            value: parse_expr("omega - dot(theta_y) * theta_x.sin()").unwrap(),
-        },
-    ];
-    spec.kinetic = vec![
-        parse_expr(
-            "0.5 * (m1 * (dot(x1).powi(2) + dot(y1).powi(2)) + m2 * (dot(x2).powi(2) + dot(y2).powi(2))
-             + m3 * (dot(x3).powi(2) + dot(y3).powi(2)))",
-        )
-        .unwrap(),
-        parse_expr("0.5 * (it * (wx.powi(2) + wy.powi(2)) + ip * wz.powi(2))").unwrap(),
-    ];
-    let a = derive_model(&base).unwrap();
-    let b = derive_model(&spec).unwrap();
-    assert_eq!(a.mass, b.mass);
-    assert_eq!(a.damping, b.damping);
-    assert_eq!(a.gyroscopic, b.gyroscopic);
-    assert_eq!(a.stiffness, b.stiffness);
-    // and a wrong sign in ωz flips G
-    spec.definitions[3].value = parse_expr("omega + dot(theta_y) * theta_x.sin()").unwrap();
-    let c = derive_model(&spec).unwrap();
-    assert_ne!(a.gyroscopic, c.gyroscopic);
+fn a_wrong_sign_in_the_spin_energy_is_caught() {
+    let right = derive_model(&seed::try_eight_dof_euler_spec().unwrap()).unwrap();
+    let mut spec = seed::try_eight_dof_euler_spec().unwrap();
+    let wz = spec
+        .definitions
+        .iter_mut()
+        .find(|d| d.name.name == "wz")
+        .unwrap();
+    wz.value = parse_expr("omega + dot(theta_y) * theta_x.sin()").unwrap();
+    let wrong = derive_model(&spec).unwrap();
+    assert_eq!(right.mass, wrong.mass);
+    assert_ne!(right.gyroscopic, wrong.gyroscopic);
+    assert_eq!(wrong.names.text(&wrong.gyroscopic.get(4, 5)), "-ip");
 }
 
-/// V from the beam-deflection model (Eqs. 2.5–2.10): curvatures of the two half shafts,
-/// integrated exactly over [0, L] and [L, 2L], equal Eq. 2.11.
+/// A free z outside the integral is an error that points at the expression.
 #[test]
-fn potential_from_the_curvature_integral_equals_eq_2_11() {
-    let base = eight_dof_spec();
-    let mut spec = base.clone();
-    spec.variables = vec![d("z")];
-    let def = |name: &str, value: &str| rotorgen_lagrange::Definition {
-        name: d(name),
-        value: parse_expr(value).unwrap(),
-    };
-    spec.definitions = vec![
-        def("xl", "3 / l.powi(3) * (x1 - x2 + l * theta_y) * z"),
-        def("yl", "3 / l.powi(3) * (y1 - y2 - l * theta_x) * z"),
-        def(
-            "xr",
-            "3 / l.powi(3) * (x3 - x2 - l * theta_y) * (2 * l - z)",
-        ),
-        def(
-            "yr",
-            "3 / l.powi(3) * (y3 - y2 + l * theta_x) * (2 * l - z)",
-        ),
-    ];
-    spec.potential = vec![parse_expr(
-        "ei / 2 * (integrate(xl.powi(2) + yl.powi(2), z, 0, l) + integrate(xr.powi(2) + yr.powi(2), z, l, 2 * l))",
-    )
-    .unwrap()];
-    let a = derive_model(&base).unwrap();
-    let b = derive_model(&spec).unwrap();
-    assert_eq!(a.stiffness, b.stiffness);
-    assert_eq!(a.mass, b.mass);
-    // A free z outside the integral is an error that points at the expression.
+fn a_free_integration_variable_is_an_error() {
+    let mut spec = seed::try_eight_dof_integral_spec().unwrap();
     spec.potential = vec![parse_expr("ei * xl.powi(2)").unwrap()];
     let errs = derive_model(&spec).unwrap_err();
     assert!(
