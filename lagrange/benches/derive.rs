@@ -7,7 +7,8 @@ use std::hint::black_box;
 
 fn eight_dof(c: &mut Criterion) {
     let mut g = c.benchmark_group("eight_dof");
-    let forms: [(&str, fn() -> ModelSpec); 5] = [
+    type Build = fn() -> ModelSpec;
+    let forms: [(&str, Build); 5] = [
         ("(i) gyroscopic force", seed::eight_dof_spec),
         ("(ii) Euler angles, full trig", || {
             seed::try_eight_dof_euler_spec().unwrap_or_default()
