@@ -3,11 +3,11 @@
 //! The proc-macro front end of rotorgen: `#[derive(Model)]` with `#[rotorgen(...)]`
 //! attributes. A thin layer, in typed stages, one module each:
 //!
-//! 1. [`input`] and [`attr`]: the struct and its attributes to a typed [`input::Input`];
-//! 2. [`expr`]: each Rust expression of the declaration to the engine's [`Ast`](rotorgen_lagrange::Ast),
-//!    every node located by a [`spans::Spans`] table;
-//! 3. [`model`]: the typed input to the engine's [`ModelSpec`](rotorgen_lagrange::ModelSpec);
-//! 4. [`expand`]: the engine's derivation and code generator, and the tokens: the generated
+//! 1. `input` and `attr`: the struct and its attributes to a typed `Input`;
+//! 2. `expr`: each Rust expression of the declaration to the engine's `Ast`, every node
+//!    located by a `Spans` table (the engine's `Loc` is an index into it);
+//! 3. `model`: the typed input to the engine's `ModelSpec`;
+//! 4. `expand`: the engine's derivation and code generator, and the tokens: the generated
 //!    impls, or every error as a spanned `compile_error!` next to stub impls.
 //!
 //! All algebra is in `rotorgen-lagrange`; the user-facing documentation of the attribute

@@ -14,7 +14,7 @@
 //! - [`series`]: Taylor expansion and truncation about the equilibrium;
 //! - [`ast`], [`spec`], [`parse`], [`lower`]: the surface syntax and its lowering;
 //! - [`lagrange`]: the Lagrange operator, the direct form, and coefficient extraction;
-//! - [`print`]: plain text and LaTeX; [`codegen`]: Rust source for the runtime trait.
+//! - [`print`](mod@print): plain text and LaTeX; [`codegen`]: Rust source for the runtime trait.
 
 #![warn(missing_docs)]
 
