@@ -130,3 +130,67 @@ fn dump(dir: &Path, d: &Derivation, name: &str, source: &str) {
         .and_then(|()| std::fs::write(dir.join(format!("{name}.rs")), source))
         .and_then(|()| std::fs::write(dir.join(format!("{name}.equations.txt")), equations));
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn expand_str(src: &str) -> (syn::File, String) {
+        let input: DeriveInput = syn::parse_str(src).unwrap();
+        let tokens = derive(&input);
+        let text = tokens.to_string();
+        (syn::parse2(tokens).unwrap(), text)
+    }
+
+    const JEFFCOTT: &str = "
+        #[rotorgen(coordinates = [x, y])]
+        #[rotorgen(kinetic = 0.5 * m * (dot(x).powi(2) + dot(y).powi(2)))]
+        #[rotorgen(potential = 0.5 * k * (x.powi(2) + y.powi(2)))]
+        #[rotorgen(force(x) = -c * dot(x), force(y) = -c * dot(y))]
+        struct Jeffcott { m: f64, k: f64, c: f64 }";
+
+    #[test]
+    fn a_good_model_expands_to_the_impls_in_one_anonymous_const() {
+        let (file, text) = expand_str(JEFFCOTT);
+        assert_eq!(file.items.len(), 1);
+        assert!(matches!(&file.items[0], syn::Item::Const(c) if c.ident == "_"));
+        assert!(
+            text.contains(":: rotorgen :: LinearModel < 2 > for Jeffcott"),
+            "{text}"
+        );
+        assert!(!text.contains("compile_error"));
+        // the embedded source is the pretty-printed impls
+        assert!(
+            text.contains(r##"const GENERATED_SOURCE : & str = "#[automatically_derived]\nimpl ::rotorgen::LinearModel<2> for Jeffcott {\n"##),
+            "{text}"
+        );
+    }
+
+    #[test]
+    fn errors_come_with_stub_impls() {
+        let src = JEFFCOTT
+            .replace("-c * dot(y)", "-cc * dot(y)")
+            .replace("kinetic", "kinetik");
+        let (file, text) = expand_str(&src);
+        // an unknown key is a declaration error: reported, and the engine is not run
+        assert_eq!(text.matches("compile_error").count(), 1, "{text}");
+        assert!(text.contains("unknown key `kinetik`"));
+        assert!(text.contains("not derived"));
+        assert_eq!(file.items.len(), 2);
+        // expression errors leave the engine running on the other items
+        let src = JEFFCOTT
+            .replace("-c * dot(y)", "-cc * dot(y)")
+            .replace("x.powi(2) + y", "x.exp() + y");
+        let (_, text) = expand_str(&src);
+        assert_eq!(text.matches("compile_error").count(), 2, "{text}");
+        assert!(
+            text.contains("unsupported method `.exp()`") && text.contains("unknown symbol `cc`")
+        );
+    }
+
+    #[test]
+    fn not_a_struct() {
+        let (_, text) = expand_str("enum E { A }");
+        assert!(text.contains("not an enum"), "{text}");
+    }
+}

@@ -42,6 +42,11 @@ use proc_macro::TokenStream;
 /// `define(name = expr)`, `equation(q) = lhs => rhs` (the direct form) and
 /// `crate = path` (where the `rotorgen` crate is, default `::rotorgen`). On a field of a
 /// nested parameter struct: `#[rotorgen(params(a, b, ...))]`.
+///
+/// Errors are spanned at the sub-expression at fault, all of them in one build, next to
+/// stub impls (zero matrices) so the rest of the crate still type-checks. With the
+/// environment variable `ROTORGEN_DUMP=<dir>` set at build time, each expansion also writes
+/// `<dir>/<Name>.rs` (the generated source) and `<dir>/<Name>.equations.txt`.
 #[proc_macro_derive(Model, attributes(rotorgen))]
 pub fn derive_model(input: TokenStream) -> TokenStream {
     let input = syn::parse_macro_input!(input as syn::DeriveInput);
