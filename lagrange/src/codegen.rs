@@ -792,6 +792,19 @@ mat";
     }
 
     #[test]
+    fn chain_model_code_is_one_short_statement_per_entry() {
+        use crate::chain::{GyroForm, chain_spec};
+        let d = crate::derive_model(&chain_spec(10, GyroForm::Force)).unwrap();
+        let code = generate(&d, &Options::new("Chain10", &d.names)).unwrap();
+        let k = function(&code, "stiffness");
+        let statements = k.lines().filter(|l| l.starts_with("mat[")).count();
+        assert_eq!(statements, d.stiffness.entries.len());
+        assert!(k.lines().all(|l| l.len() < 120), "{k}");
+        // 3EI/L³-type monomials are computed once
+        assert_eq!(k.matches("/ le_pow3").count(), 1, "{k}");
+    }
+
+    #[test]
     fn output_is_deterministic() {
         assert_eq!(generated(), generated());
     }
