@@ -1,8 +1,54 @@
-//! Proc-macro front end of rotorgen (placeholder while the engine is built).
+//! # rotorgen-derive
+//!
+//! The proc-macro front end of rotorgen: `#[derive(Model)]` with `#[rotorgen(...)]`
+//! attributes. A thin layer, in typed stages, one module each:
+//!
+//! 1. `input` and `attr`: the struct and its attributes to a typed `Input`;
+//! 2. `expr`: each Rust expression of the declaration to the engine's `Ast`, every node
+//!    located by a `Spans` table (the engine's `Loc` is an index into it);
+//! 3. `model`: the typed input to the engine's `ModelSpec`;
+//! 4. `expand`: the engine's derivation and code generator, and the tokens: the generated
+//!    impls, or every error as a spanned `compile_error!` next to stub impls.
+//!
+//! All algebra is in `rotorgen-lagrange`; the user-facing documentation of the attribute
+//! syntax is on the re-export `rotorgen::Model`.
+
+mod attr;
+mod expand;
+mod expr;
+mod input;
+mod model;
+mod spans;
+mod symbol;
+
 use proc_macro::TokenStream;
 
-/// Derives the equations of motion of a model at compile time.
+/// Derives the linear equations of motion of a model at compile time.
+///
+/// ```ignore
+/// #[derive(rotorgen::Model)]
+/// #[rotorgen(coordinates = [x, y])]
+/// #[rotorgen(kinetic = 0.5 * m * (dot(x).powi(2) + dot(y).powi(2)))]
+/// #[rotorgen(potential = 0.5 * k * (x.powi(2) + y.powi(2)))]
+/// #[rotorgen(force(x) = -c * dot(x), force(y) = -c * dot(y))]
+/// struct Jeffcott { m: f64, k: f64, c: f64 }
+/// ```
+///
+/// Keys of `#[rotorgen(...)]` on the struct (any number of attributes, comma-separated
+/// items): `coordinates = [q1, q2, ...]`, `variables = [z, ...]` (integration variables of
+/// `integrate(f, z, lo, hi)`), `spin = ident`, `time = ident` (default `t`),
+/// `kinetic = expr`, `potential = expr` (each may repeat: the terms are summed),
+/// `force(q) = expr`, `bearing(x, y, field)`, `gyroscopic(theta_x, theta_y, polar_inertia)`,
+/// `define(name = expr)`, `equation(q) = lhs => rhs` (the direct form) and
+/// `crate = path` (where the `rotorgen` crate is, default `::rotorgen`). On a field of a
+/// nested parameter struct: `#[rotorgen(params(a, b, ...))]`.
+///
+/// Errors are spanned at the sub-expression at fault, all of them in one build, next to
+/// stub impls (zero matrices) so the rest of the crate still type-checks. With the
+/// environment variable `ROTORGEN_DUMP=<dir>` set at build time, each expansion also writes
+/// `<dir>/<Name>.rs` (the generated source) and `<dir>/<Name>.equations.txt`.
 #[proc_macro_derive(Model, attributes(rotorgen))]
-pub fn derive_model(_input: TokenStream) -> TokenStream {
-    TokenStream::new()
+pub fn derive_model(input: TokenStream) -> TokenStream {
+    let input = syn::parse_macro_input!(input as syn::DeriveInput);
+    expand::derive(&input).into()
 }
