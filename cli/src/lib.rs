@@ -34,10 +34,7 @@ pub fn run_cli(cli: Cli) -> Result<String> {
         }
         Command::Generated { model } => {
             let m = load(&model)?;
-            Err(CliError::Unsupported(format!(
-                "{}: code generation needs the engine's code generator, which this build does not have yet",
-                m.label
-            )))
+            commands::generated::run(&m, json)
         }
         Command::Matrices { model, speed_rpm } => {
             let m = load(&model)?;

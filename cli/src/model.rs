@@ -6,17 +6,83 @@ use std::path::Path;
 use nalgebra::Complex;
 use rotorgen::file_model::{DerivedModel, apply_param_file, load_model_path};
 use rotorgen::lagrange::Derivation;
-use rotorgen::{DynMatrices, SystemMatrices};
+use rotorgen::lagrange::print::{Printed, PrintedEquations};
+use rotorgen::{DynMatrices, MatrixEquations, ModelError, ModelInfo, SystemMatrices};
 
 use crate::builtin;
 use crate::error::{CliError, Result};
 
 /// The implementations behind a model. Every command goes through this enum, so a built-in
-/// can switch from its run-time derivation to its macro-compiled form in one place.
-#[derive(Debug, Clone)]
+/// can switch between its run-time derivation and its macro-compiled form in one place.
+#[derive(Debug)]
 pub enum Backend {
-    /// Derived at run time by the engine (model files, and built-ins until compiled).
+    /// Derived at run time by the engine (model files, `chain`).
     Derived(DerivedModel),
+    /// Compiled with `#[derive(Model)]` (the fixed built-ins).
+    Compiled(Compiled),
+}
+
+/// A macro-compiled model, used through its object-safe trait.
+pub trait CompiledModel: ModelInfo + Send + Sync + std::fmt::Debug {}
+impl<T: ModelInfo + Send + Sync + std::fmt::Debug> CompiledModel for T {}
+
+/// A macro-compiled model with the metadata of its model file (defaults, units,
+/// descriptions, unbalance, stations). Parameters are kept equal in both.
+#[derive(Debug)]
+pub struct Compiled {
+    model: Box<dyn CompiledModel>,
+    meta: DerivedModel,
+}
+
+impl Compiled {
+    /// Pairs a compiled model with its file's metadata, setting the file's defaults.
+    pub fn new(mut model: Box<dyn CompiledModel>, meta: DerivedModel) -> Result<Self, ModelError> {
+        for p in model.params() {
+            model.set_param(p.key, meta.param(p.key)?)?;
+        }
+        Ok(Compiled { model, meta })
+    }
+
+    /// The compiled model.
+    pub fn model(&self) -> &dyn CompiledModel {
+        self.model.as_ref()
+    }
+
+    /// Sets a parameter in both (the metadata model validates it first).
+    pub fn set_param(&mut self, key: &str, value: f64) -> Result<(), ModelError> {
+        self.meta.set_param(key, value)?;
+        if self.model.params().iter().any(|p| p.key == key) {
+            self.model.set_param(key, value)?;
+        }
+        Ok(())
+    }
+}
+
+impl DynMatrices for Compiled {
+    fn dof_names(&self) -> Vec<String> {
+        self.model
+            .dof_names()
+            .iter()
+            .map(|s| s.to_string())
+            .collect()
+    }
+
+    fn matrices_at(&self, _spin: f64) -> Result<SystemMatrices, ModelError> {
+        self.model.validate()?;
+        Ok(self.model.system_matrices())
+    }
+}
+
+fn owned(m: &MatrixEquations) -> Printed {
+    Printed {
+        text: m.text.to_string(),
+        latex: m.latex.to_string(),
+        entries: m
+            .entries
+            .iter()
+            .map(|(i, j, t)| (*i, *j, t.to_string()))
+            .collect(),
+    }
 }
 
 /// One parameter as the commands show it.
@@ -39,7 +105,7 @@ pub struct ParamEntry {
 }
 
 /// A model ready for the commands.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct Loaded {
     /// What the user called it (`eight-dof`, `examples/models/jeffcott.toml`).
     pub label: String,
@@ -48,17 +114,47 @@ pub struct Loaded {
 }
 
 impl Loaded {
+    /// The run-time model carrying the parameter metadata, unbalance and stations.
+    fn meta(&self) -> &DerivedModel {
+        match &self.backend {
+            Backend::Derived(m) => m,
+            Backend::Compiled(c) => &c.meta,
+        }
+    }
+
     /// The model's type name.
     pub fn name(&self) -> &str {
         match &self.backend {
             Backend::Derived(m) => m.name(),
+            Backend::Compiled(c) => c.model.name(),
         }
     }
 
     /// One line.
     pub fn description(&self) -> &str {
+        self.meta().description()
+    }
+
+    /// Whether the matrices come from macro-generated code.
+    pub fn is_compiled(&self) -> bool {
+        matches!(self.backend, Backend::Compiled(_))
+    }
+
+    /// The printed symbolic equations: the macro's, or printed from the run-time derivation.
+    pub fn equations(&self) -> Option<PrintedEquations> {
         match &self.backend {
-            Backend::Derived(m) => m.description(),
+            Backend::Derived(m) => Some(PrintedEquations::new(m.derivation())),
+            Backend::Compiled(c) => {
+                let e = c.model.equations();
+                Some(PrintedEquations {
+                    mass: owned(&e.mass),
+                    damping: owned(&e.damping),
+                    gyroscopic: owned(&e.gyroscopic),
+                    stiffness: owned(&e.stiffness),
+                    forcing: owned(&e.forcing),
+                    coordinates: format!("q = [{}]", c.model.dof_names().join(", ")),
+                })
+            }
         }
     }
 
@@ -71,6 +167,7 @@ impl Loaded {
     pub fn spin_symbol(&self) -> Option<&str> {
         match &self.backend {
             Backend::Derived(m) => m.spin_symbol(),
+            Backend::Compiled(c) => c.model.spin_symbol(),
         }
     }
 
@@ -78,21 +175,21 @@ impl Loaded {
     pub fn as_dyn(&self) -> &dyn DynMatrices {
         match &self.backend {
             Backend::Derived(m) => m,
+            Backend::Compiled(c) => c,
         }
     }
 
-    /// The symbolic derivation, when the model has one.
+    /// The run-time derivation (for a compiled model: of its model file, which gives the
+    /// same matrices).
     pub fn derivation(&self) -> Option<&Derivation> {
-        match &self.backend {
-            Backend::Derived(m) => Some(m.derivation()),
-        }
+        Some(self.meta().derivation())
     }
 
     /// Every parameter.
     pub fn params(&self) -> Vec<ParamEntry> {
-        match &self.backend {
-            Backend::Derived(m) => m
-                .params()
+        let m = self.meta();
+        {
+            m.params()
                 .iter()
                 .zip(m.values())
                 .map(|(p, v)| {
@@ -107,7 +204,7 @@ impl Loaded {
                         nonzero: c.nonzero,
                     }
                 })
-                .collect(),
+                .collect()
         }
     }
 
@@ -115,6 +212,7 @@ impl Loaded {
     pub fn set_param(&mut self, key: &str, value: f64) -> Result<(), rotorgen::ModelError> {
         match &mut self.backend {
             Backend::Derived(m) => m.set_param(key, value),
+            Backend::Compiled(c) => c.set_param(key, value),
         }
     }
 
@@ -130,22 +228,18 @@ impl Loaded {
 
     /// The complex unbalance forcing amplitude at `spin`, if the model declares unbalance.
     pub fn unbalance_forcing(&self, spin: f64) -> Option<Vec<Complex<f64>>> {
-        match &self.backend {
-            Backend::Derived(m) if !m.unbalance().is_empty() => Some(m.unbalance_forcing(spin)),
-            Backend::Derived(_) => None,
-        }
+        let m = self.meta();
+        (!m.unbalance().is_empty()).then(|| m.unbalance_forcing(spin))
     }
 
     /// Axial positions of the declared stations: (name, x index, y index, z).
     pub fn stations(&self) -> Vec<(String, usize, usize, Option<f64>)> {
-        match &self.backend {
-            Backend::Derived(m) => m
-                .station_places()
-                .iter()
-                .zip(m.station_positions())
-                .map(|(s, z)| (s.name.clone(), s.x, s.y, z))
-                .collect(),
-        }
+        let m = self.meta();
+        m.station_places()
+            .iter()
+            .zip(m.station_positions())
+            .map(|(s, z)| (s.name.clone(), s.x, s.y, z))
+            .collect()
     }
 }
 

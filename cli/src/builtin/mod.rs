@@ -1,15 +1,18 @@
 //! The built-in models: `eight-dof` (approach (i)), `eight-dof-euler` (approach (ii)),
 //! `eight-dof-newton` (F = m a), `jeffcott`, `double-pendulum` and `chain` (N stations).
 //!
-//! Each is backed by one [`Backend`](crate::model::Backend) constructor. Until the
-//! macro-compiled models exist, they are derived at run time from the model files shipped
-//! in `examples/models/` (embedded here) and from `rotorgen_lagrange::chain::chain_spec`;
-//! swapping a model to its compiled form changes one line of [`load_builtin`].
+//! Each is backed by one [`Backend`](crate::model::Backend) constructor in [`load_builtin`]:
+//! the fixed-size models are compiled with the macro ([`compiled`]), with defaults, units,
+//! unbalance and stations from their model files in `examples/models/` (embedded here);
+//! `chain` (any N) is derived at run time from `rotorgen_lagrange::chain::chain_spec`.
+//! Switching a model between its compiled and its run-time form is one line.
 
 mod chain;
+pub mod compiled;
 
 use crate::error::{CliError, Result};
-use crate::model::Backend;
+use crate::model::{Backend, Compiled};
+use compiled::{DoublePendulum, EightDof, EightDofEuler, EightDofNewton, Jeffcott};
 
 /// A built-in model's name and one-line description.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -99,23 +102,30 @@ pub fn embedded_file(name: &str) -> Option<(&'static str, &'static str)> {
 
 /// Loads built-in `name` (`chain` takes `stations`). `None` when there is no such built-in.
 pub fn load_builtin(name: &str, stations: Option<usize>) -> Option<Result<Backend>> {
-    let from_file = |name: &str| -> Result<Backend> {
+    let from_file = |name: &str| -> Result<rotorgen::DerivedModel> {
         let (file, text) = embedded_file(name)
             .ok_or_else(|| CliError::Builtin(name.to_string(), "no embedded file".into()))?;
-        let model = rotorgen::file_model::load_model(file, text)
-            .map_err(|e| CliError::Builtin(name.to_string(), e.to_string()))?;
-        Ok(Backend::Derived(model))
+        rotorgen::file_model::load_model(file, text)
+            .map_err(|e| CliError::Builtin(name.to_string(), e.to_string()))
+    };
+    let compiled = |name: &str, model: Box<dyn crate::model::CompiledModel>| -> Result<Backend> {
+        let meta = from_file(name)?;
+        Compiled::new(model, meta)
+            .map(Backend::Compiled)
+            .map_err(|e| CliError::Builtin(name.to_string(), e.to_string()))
     };
     let (base, n) = match name.split_once(':') {
         Some((b, n)) => (b, Some(n)),
         None => (name, None),
     };
     Some(match base {
-        "eight-dof" | "eight-dof-euler" | "eight-dof-newton" | "jeffcott" | "double-pendulum"
-            if n.is_none() =>
-        {
-            from_file(base)
-        }
+        _ if n.is_some() && base != "chain" => return None,
+        "eight-dof" => compiled(base, Box::new(EightDof::default())),
+        "eight-dof-euler" => compiled(base, Box::new(EightDofEuler::default())),
+        "eight-dof-newton" => compiled(base, Box::new(EightDofNewton::default())),
+        "jeffcott" => compiled(base, Box::new(Jeffcott::default())),
+        "double-pendulum" => compiled(base, Box::new(DoublePendulum::default())),
+        // A run-time derivation instead: `from_file(base).map(Backend::Derived)`.
         "chain" => {
             let n = match n {
                 Some(text) => match text.parse::<usize>() {

@@ -1,6 +1,7 @@
 //! One module per command; each returns the text for stdout.
 
 pub mod equations;
+pub mod generated;
 pub mod matrices;
 pub mod models;
 pub mod params;
