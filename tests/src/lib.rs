@@ -1,3 +1,4 @@
-//! seed models
+//! Seed models and cross-check references of rotorgen.
 
+pub mod models;
 pub mod reference;

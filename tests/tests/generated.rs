@@ -1,64 +1,14 @@
 //! The code `#[derive(Model)]` generates for the 8-DOF rotor: a snapshot of its source, and
 //! the behaviour of the generated impls (matrices, parameters, equations).
 //!
-//! The model is declared here exactly as a user would (approach (i) of the seed); the
+//! The model is the seed's, declared in `tests/src/models.rs` exactly as a user would; the
 //! cross-check tests compare its matrices with the independent reference routes.
 
-use rotorgen::{Bearing, LinearModel, Model, ModelError, ModelInfo};
-
-/// The seed's 8-DOF rotor, approach (i): gyroscopic moments as generalized forces.
-#[derive(Model, Debug, Clone)]
-#[rotorgen(coordinates = [x1, y1, x2, y2, theta_x, theta_y, x3, y3], spin = omega)]
-#[rotorgen(kinetic = 0.5 * (m1 * (dot(x1).powi(2) + dot(y1).powi(2)) + m2 * (dot(x2).powi(2) + dot(y2).powi(2))
-    + it * (dot(theta_x).powi(2) + dot(theta_y).powi(2)) + m3 * (dot(x3).powi(2) + dot(y3).powi(2))))]
-#[rotorgen(potential = 1.5 * ei / l.powi(3) * (x1.powi(2) + 2.0 * x2.powi(2) + x3.powi(2)
-    - 2.0 * x1 * x2 - 2.0 * x2 * x3 + 2.0 * l * x1 * theta_y - 2.0 * l * x3 * theta_y + 2.0 * l.powi(2) * theta_y.powi(2)
-    + y1.powi(2) + 2.0 * y2.powi(2) + y3.powi(2) - 2.0 * y1 * y2 - 2.0 * y2 * y3
-    - 2.0 * l * y1 * theta_x + 2.0 * l * y3 * theta_x + 2.0 * l.powi(2) * theta_x.powi(2)))]
-#[rotorgen(bearing(x1, y1, bearing1), bearing(x3, y3, bearing2))]
-#[rotorgen(gyroscopic(theta_x, theta_y, ip))]
-pub struct EightDof {
-    pub m1: f64,
-    pub m2: f64,
-    pub m3: f64,
-    pub it: f64,
-    pub ip: f64,
-    pub ei: f64,
-    pub l: f64,
-    pub bearing1: Bearing,
-    pub bearing2: Bearing,
-}
+use rotorgen::{LinearModel, ModelError, ModelInfo};
+use rotorgen_tests::models::EightDof;
 
 fn defaults() -> EightDof {
-    EightDof {
-        m1: 5.0,
-        m2: 30.0,
-        m3: 5.0,
-        it: 0.16875,
-        ip: 0.3375,
-        ei: 61359.23151542566,
-        l: 0.4,
-        bearing1: Bearing {
-            kxx: 1.0e7,
-            kxy: 2.0e6,
-            kyx: -2.0e6,
-            kyy: 1.5e7,
-            cxx: 2000.0,
-            cxy: 100.0,
-            cyx: 100.0,
-            cyy: 2500.0,
-        },
-        bearing2: Bearing {
-            kxx: 1.2e7,
-            kxy: 1.5e6,
-            kyx: -1.5e6,
-            kyy: 1.8e7,
-            cxx: 2500.0,
-            cxy: 50.0,
-            cyx: 50.0,
-            cyy: 3000.0,
-        },
-    }
+    EightDof::default()
 }
 
 #[test]

@@ -1,0 +1,167 @@
+//! The seed models, declared with `#[derive(Model)]` exactly as a user would.
+//!
+//! - [`EightDof`]: the 8-DOF rotor of Adams sec. 2.2.3, approach (i) (gyroscopic moments as
+//!   generalized forces), Eq. 2.18.
+//! - [`Jeffcott`]: a point mass on a massless shaft with isotropic support.
+//! - [`DoublePendulum`]: a planar double pendulum (absolute angles from the downward
+//!   vertical, point masses), linearized about the hanging equilibrium.
+
+use rotorgen::{Bearing, Model};
+
+/// The 8-DOF lateral rotor model, approach (i). Coordinates
+/// `[x1, y1, x2, y2, theta_x, theta_y, x3, y3]`; SI units.
+#[derive(Debug, Clone, Copy, PartialEq, Model)]
+#[rotorgen(coordinates = [x1, y1, x2, y2, theta_x, theta_y, x3, y3], spin = omega)]
+#[rotorgen(kinetic = 0.5 * (m1 * (dot(x1).powi(2) + dot(y1).powi(2))
+    + m2 * (dot(x2).powi(2) + dot(y2).powi(2))
+    + it * (dot(theta_x).powi(2) + dot(theta_y).powi(2))
+    + m3 * (dot(x3).powi(2) + dot(y3).powi(2))))]
+#[rotorgen(potential = 3.0 * ei / (2.0 * l.powi(3)) * (
+    x1 * x1 + 2.0 * x2 * x2 + x3 * x3 - 2.0 * x1 * x2 - 2.0 * x2 * x3
+    + 2.0 * l * x1 * theta_y - 2.0 * l * x3 * theta_y + 2.0 * l * l * theta_y * theta_y
+    + y1 * y1 + 2.0 * y2 * y2 + y3 * y3 - 2.0 * y1 * y2 - 2.0 * y2 * y3
+    - 2.0 * l * y1 * theta_x + 2.0 * l * y3 * theta_x + 2.0 * l * l * theta_x * theta_x))]
+#[rotorgen(bearing(x1, y1, bearing1), bearing(x3, y3, bearing2))]
+#[rotorgen(gyroscopic(theta_x, theta_y, ip))]
+pub struct EightDof {
+    /// Mass at bearing 1 (kg).
+    pub m1: f64,
+    /// Disk mass (kg).
+    pub m2: f64,
+    /// Mass at bearing 2 (kg).
+    pub m3: f64,
+    /// Disk transverse moment of inertia (kg m²).
+    pub it: f64,
+    /// Disk polar moment of inertia (kg m²).
+    pub ip: f64,
+    /// Shaft bending stiffness EI (N m²).
+    pub ei: f64,
+    /// Half span L (m).
+    pub l: f64,
+    /// Bearing 1, on (x1, y1).
+    pub bearing1: Bearing,
+    /// Bearing 2, on (x3, y3).
+    pub bearing2: Bearing,
+}
+
+impl Default for EightDof {
+    /// The default parameter set of the model doc.
+    fn default() -> Self {
+        EightDof {
+            m1: 5.0,
+            m2: 30.0,
+            m3: 5.0,
+            it: 0.16875,
+            ip: 0.3375,
+            ei: 61359.23151542566,
+            l: 0.4,
+            bearing1: Bearing {
+                kxx: 1.0e7,
+                kxy: 2.0e6,
+                kyx: -2.0e6,
+                kyy: 1.5e7,
+                cxx: 2000.0,
+                cxy: 100.0,
+                cyx: 100.0,
+                cyy: 2500.0,
+            },
+            bearing2: Bearing {
+                kxx: 1.2e7,
+                kxy: 1.5e6,
+                kyx: -1.5e6,
+                kyy: 1.8e7,
+                cxx: 2500.0,
+                cxy: 50.0,
+                cyx: 50.0,
+                cyy: 3000.0,
+            },
+        }
+    }
+}
+
+/// The Jeffcott rotor: mass `m` on a shaft of stiffness `k` with viscous damping `c`.
+#[derive(Debug, Clone, Copy, PartialEq, Model)]
+#[rotorgen(coordinates = [x, y])]
+#[rotorgen(kinetic = 0.5 * m * (dot(x).powi(2) + dot(y).powi(2)))]
+#[rotorgen(potential = 0.5 * k * (x.powi(2) + y.powi(2)))]
+#[rotorgen(force(x) = -c * dot(x), force(y) = -c * dot(y))]
+pub struct Jeffcott {
+    /// Mass (kg).
+    pub m: f64,
+    /// Shaft stiffness (N/m).
+    pub k: f64,
+    /// Viscous damping (N s/m).
+    pub c: f64,
+}
+
+/// A planar double pendulum: absolute angles from the downward vertical, point masses.
+#[derive(Debug, Clone, Copy, PartialEq, Model)]
+#[rotorgen(coordinates = [theta1, theta2])]
+#[rotorgen(kinetic = 0.5 * (m1 + m2) * l1.powi(2) * dot(theta1).powi(2)
+    + 0.5 * m2 * l2.powi(2) * dot(theta2).powi(2)
+    + m2 * l1 * l2 * dot(theta1) * dot(theta2) * (theta1 - theta2).cos())]
+#[rotorgen(potential = -(m1 + m2) * g * l1 * theta1.cos() - m2 * g * l2 * theta2.cos())]
+pub struct DoublePendulum {
+    /// Upper mass (kg).
+    pub m1: f64,
+    /// Lower mass (kg).
+    pub m2: f64,
+    /// Upper rod length (m).
+    pub l1: f64,
+    /// Lower rod length (m).
+    pub l2: f64,
+    /// Gravity (m/s²).
+    pub g: f64,
+}
+
+fn bearing(b: &[f64; 8]) -> Bearing {
+    let [kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy] = *b;
+    Bearing {
+        kxx,
+        kxy,
+        kyx,
+        kyy,
+        cxx,
+        cxy,
+        cyx,
+        cyy,
+    }
+}
+
+impl From<&crate::reference::EightDofParams> for EightDof {
+    fn from(p: &crate::reference::EightDofParams) -> Self {
+        EightDof {
+            m1: p.m1,
+            m2: p.m2,
+            m3: p.m3,
+            it: p.it,
+            ip: p.ip,
+            ei: p.ei,
+            l: p.l,
+            bearing1: bearing(&p.bearing1),
+            bearing2: bearing(&p.bearing2),
+        }
+    }
+}
+
+impl From<&crate::reference::JeffcottParams> for Jeffcott {
+    fn from(p: &crate::reference::JeffcottParams) -> Self {
+        Jeffcott {
+            m: p.m,
+            k: p.k,
+            c: p.c,
+        }
+    }
+}
+
+impl From<&crate::reference::DoublePendulumParams> for DoublePendulum {
+    fn from(p: &crate::reference::DoublePendulumParams) -> Self {
+        DoublePendulum {
+            m1: p.m1,
+            m2: p.m2,
+            l1: p.l1,
+            l2: p.l2,
+            g: p.g,
+        }
+    }
+}
