@@ -2,6 +2,10 @@
 //!
 //! - [`EightDof`]: the 8-DOF rotor of Adams sec. 2.2.3, approach (i) (gyroscopic moments as
 //!   generalized forces), Eq. 2.18.
+//! - [`EightDofEuler`], [`EightDofSmallAngle`], [`EightDofNewton`], [`EightDofIntegral`]: the
+//!   same rotor declared the book's other ways (Euler-angle spin energy, Eq. 2.28 and its
+//!   small-angle form Eq. 2.29; direct F = ma, Eq. 2.33; V from the curvature integral,
+//!   Eqs. 2.5–2.10). All must give Eq. 2.18.
 //! - [`Jeffcott`]: a point mass on a massless shaft with isotropic support.
 //! - [`DoublePendulum`]: a planar double pendulum (absolute angles from the downward
 //!   vertical, point masses), linearized about the hanging equilibrium.
@@ -78,6 +82,123 @@ impl Default for EightDof {
         }
     }
 }
+
+/// Declares a struct with the 8-DOF model's parameter fields and a `From<EightDof>`.
+macro_rules! eight_dof_params {
+    ($(#[$attr:meta])* $name:ident) => {
+        $(#[$attr])*
+        pub struct $name {
+            /// Mass at bearing 1 (kg).
+            pub m1: f64,
+            /// Disk mass (kg).
+            pub m2: f64,
+            /// Mass at bearing 2 (kg).
+            pub m3: f64,
+            /// Disk transverse moment of inertia (kg m²).
+            pub it: f64,
+            /// Disk polar moment of inertia (kg m²).
+            pub ip: f64,
+            /// Shaft bending stiffness EI (N m²).
+            pub ei: f64,
+            /// Half span L (m).
+            pub l: f64,
+            /// Bearing 1, on (x1, y1).
+            pub bearing1: Bearing,
+            /// Bearing 2, on (x3, y3).
+            pub bearing2: Bearing,
+        }
+
+        impl From<EightDof> for $name {
+            fn from(p: EightDof) -> Self {
+                let EightDof { m1, m2, m3, it, ip, ei, l, bearing1, bearing2 } = p;
+                $name { m1, m2, m3, it, ip, ei, l, bearing1, bearing2 }
+            }
+        }
+
+        impl Default for $name {
+            fn default() -> Self {
+                EightDof::default().into()
+            }
+        }
+    };
+}
+
+eight_dof_params!(
+    /// The 8-DOF rotor, approach (ii): the disk's spin energy through Euler angles, in the
+    /// full trigonometric form of Eq. 2.28 (φ = Ωt), and no gyroscopic generalized force.
+    #[derive(Debug, Clone, Copy, PartialEq, Model)]
+    #[rotorgen(coordinates = [x1, y1, x2, y2, theta_x, theta_y, x3, y3], spin = omega)]
+    #[rotorgen(define(phi = omega * t))]
+    #[rotorgen(define(wx = dot(theta_y) * phi.sin() * theta_x.cos() + dot(theta_x) * phi.cos()))]
+    #[rotorgen(define(wy = dot(theta_y) * phi.cos() * theta_x.cos() - dot(theta_x) * phi.sin()))]
+    #[rotorgen(define(wz = omega - dot(theta_y) * theta_x.sin()))]
+    #[rotorgen(kinetic = 0.5 * (m1 * (dot(x1).powi(2) + dot(y1).powi(2))
+        + m2 * (dot(x2).powi(2) + dot(y2).powi(2)) + m3 * (dot(x3).powi(2) + dot(y3).powi(2))))]
+    #[rotorgen(kinetic = 0.5 * (it * (wx.powi(2) + wy.powi(2)) + ip * wz.powi(2)))]
+    #[rotorgen(potential = 3.0 * ei / (2.0 * l.powi(3)) * (
+        x1 * x1 + 2.0 * x2 * x2 + x3 * x3 - 2.0 * x1 * x2 - 2.0 * x2 * x3
+        + 2.0 * l * x1 * theta_y - 2.0 * l * x3 * theta_y + 2.0 * l * l * theta_y * theta_y
+        + y1 * y1 + 2.0 * y2 * y2 + y3 * y3 - 2.0 * y1 * y2 - 2.0 * y2 * y3
+        - 2.0 * l * y1 * theta_x + 2.0 * l * y3 * theta_x + 2.0 * l * l * theta_x * theta_x))]
+    #[rotorgen(bearing(x1, y1, bearing1), bearing(x3, y3, bearing2))]
+    EightDofEuler
+);
+
+eight_dof_params!(
+    /// The 8-DOF rotor, approach (ii) in the small-angle form of Eq. 2.29.
+    #[derive(Debug, Clone, Copy, PartialEq, Model)]
+    #[rotorgen(coordinates = [x1, y1, x2, y2, theta_x, theta_y, x3, y3], spin = omega)]
+    #[rotorgen(kinetic = 0.5 * (m1 * (dot(x1).powi(2) + dot(y1).powi(2))
+        + m2 * (dot(x2).powi(2) + dot(y2).powi(2)) + m3 * (dot(x3).powi(2) + dot(y3).powi(2))))]
+    #[rotorgen(kinetic = 0.5 * (it * (dot(theta_x).powi(2) + dot(theta_y).powi(2))
+        + ip * (omega.powi(2) - 2.0 * omega * dot(theta_y) * theta_x)))]
+    #[rotorgen(potential = 3.0 * ei / (2.0 * l.powi(3)) * (
+        x1 * x1 + 2.0 * x2 * x2 + x3 * x3 - 2.0 * x1 * x2 - 2.0 * x2 * x3
+        + 2.0 * l * x1 * theta_y - 2.0 * l * x3 * theta_y + 2.0 * l * l * theta_y * theta_y
+        + y1 * y1 + 2.0 * y2 * y2 + y3 * y3 - 2.0 * y1 * y2 - 2.0 * y2 * y3
+        - 2.0 * l * y1 * theta_x + 2.0 * l * y3 * theta_x + 2.0 * l * l * theta_x * theta_x))]
+    #[rotorgen(bearing(x1, y1, bearing1), bearing(x3, y3, bearing2))]
+    EightDofSmallAngle
+);
+
+eight_dof_params!(
+    /// The 8-DOF rotor in the direct F = ma form: Eq. 2.33 with the beam reactions of
+    /// Eq. 2.32 (k = 3EI/L³), bearing forces and gyroscopic moments as in approach (i).
+    #[derive(Debug, Clone, Copy, PartialEq, Model)]
+    #[rotorgen(coordinates = [x1, y1, x2, y2, theta_x, theta_y, x3, y3], spin = omega)]
+    #[rotorgen(define(k = 3.0 * ei / l.powi(3)))]
+    #[rotorgen(equation(x1) = m1 * ddot(x1) => k * (-x1 + x2 - l * theta_y))]
+    #[rotorgen(equation(y1) = m1 * ddot(y1) => k * (-y1 + y2 + l * theta_x))]
+    #[rotorgen(equation(x2) = m2 * ddot(x2) => k * (x1 - 2.0 * x2 + x3))]
+    #[rotorgen(equation(y2) = m2 * ddot(y2) => k * (y1 - 2.0 * y2 + y3))]
+    #[rotorgen(equation(theta_x) = it * ddot(theta_x) => k * (l * y1 - 2.0 * l.powi(2) * theta_x - l * y3))]
+    #[rotorgen(equation(theta_y) = it * ddot(theta_y) => k * (-l * x1 - 2.0 * l.powi(2) * theta_y + l * x3))]
+    #[rotorgen(equation(x3) = m3 * ddot(x3) => k * (x2 - x3 + l * theta_y))]
+    #[rotorgen(equation(y3) = m3 * ddot(y3) => k * (y2 - y3 - l * theta_x))]
+    #[rotorgen(bearing(x1, y1, bearing1), bearing(x3, y3, bearing2))]
+    #[rotorgen(gyroscopic(theta_x, theta_y, ip))]
+    EightDofNewton
+);
+
+eight_dof_params!(
+    /// The 8-DOF rotor, approach (i), with V built as the book builds it (Eqs. 2.5–2.10): the
+    /// curvature of each half shaft, and V = (EI/2)∫(x''² + y''²) dz over [0, L] and [L, 2L].
+    #[derive(Debug, Clone, Copy, PartialEq, Model)]
+    #[rotorgen(coordinates = [x1, y1, x2, y2, theta_x, theta_y, x3, y3], spin = omega, variables = [z])]
+    #[rotorgen(kinetic = 0.5 * (m1 * (dot(x1).powi(2) + dot(y1).powi(2))
+        + m2 * (dot(x2).powi(2) + dot(y2).powi(2))
+        + it * (dot(theta_x).powi(2) + dot(theta_y).powi(2))
+        + m3 * (dot(x3).powi(2) + dot(y3).powi(2))))]
+    #[rotorgen(define(xl = 3.0 / l.powi(3) * (x1 - x2 + l * theta_y) * z))]
+    #[rotorgen(define(yl = 3.0 / l.powi(3) * (y1 - y2 - l * theta_x) * z))]
+    #[rotorgen(define(xr = 3.0 / l.powi(3) * (x3 - x2 - l * theta_y) * (2.0 * l - z)))]
+    #[rotorgen(define(yr = 3.0 / l.powi(3) * (y3 - y2 + l * theta_x) * (2.0 * l - z)))]
+    #[rotorgen(potential = ei / 2.0 * (integrate(xl.powi(2) + yl.powi(2), z, 0.0, l)
+        + integrate(xr.powi(2) + yr.powi(2), z, l, 2.0 * l)))]
+    #[rotorgen(bearing(x1, y1, bearing1), bearing(x3, y3, bearing2))]
+    #[rotorgen(gyroscopic(theta_x, theta_y, ip))]
+    EightDofIntegral
+);
 
 /// The Jeffcott rotor: mass `m` on a shaft of stiffness `k` with viscous damping `c`.
 #[derive(Debug, Clone, Copy, PartialEq, Model)]
