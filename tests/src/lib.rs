@@ -1,4 +1,5 @@
 //! Seed models and cross-check references of rotorgen.
 
+pub mod chain;
 pub mod models;
 pub mod reference;

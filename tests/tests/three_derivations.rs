@@ -4,7 +4,9 @@
 
 use proptest::prelude::*;
 use rotorgen::{Equations, LinearModel, ModelInfo};
-use rotorgen_tests::models::{EightDof, EightDofEuler, EightDofIntegral, EightDofNewton, EightDofSmallAngle};
+use rotorgen_tests::models::{
+    EightDof, EightDofEuler, EightDofIntegral, EightDofNewton, EightDofSmallAngle,
+};
 use rotorgen_tests::reference::{self, eight_dof as eq218, max_rel_diff};
 
 type Mat8 = nalgebra::SMatrix<f64, 8, 8>;
@@ -36,7 +38,11 @@ fn symbolically_identical() {
 fn spin_energy_leaves_a_constant_and_no_forcing() {
     // ½ IP Ω² does not enter the equations; nothing is left on the right-hand side.
     for (name, eq) in forms() {
-        assert!(eq.forcing.entries.is_empty(), "{name}: {:?}", eq.forcing.entries);
+        assert!(
+            eq.forcing.entries.is_empty(),
+            "{name}: {:?}",
+            eq.forcing.entries
+        );
     }
 }
 
