@@ -1,3 +1,5 @@
-//! seed models
+//! Seed models and cross-check references of rotorgen.
 
+pub mod chain;
+pub mod models;
 pub mod reference;
