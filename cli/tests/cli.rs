@@ -1,0 +1,294 @@
+//! The `rotorgen` binary: every command on a built-in, a model file; and every kind of bad
+//! input gives a one-line located error with a non-zero exit status, never a panic.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+struct Out {
+    code: i32,
+    stdout: String,
+    stderr: String,
+}
+
+fn rotorgen(args: &[&str]) -> Out {
+    let out = Command::new(env!("CARGO_BIN_EXE_rotorgen"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("run rotorgen");
+    Out {
+        code: out.status.code().unwrap_or(-1),
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+    }
+}
+
+fn ok(args: &[&str]) -> String {
+    let o = rotorgen(args);
+    assert_eq!(o.code, 0, "{args:?}: {}", o.stderr);
+    o.stdout
+}
+
+/// Runs a failing command: exit status 1, exactly one `error:` line, no panic.
+fn fails(args: &[&str]) -> String {
+    let o = rotorgen(args);
+    assert_eq!(o.code, 1, "{args:?} should fail: {}{}", o.stdout, o.stderr);
+    let lines: Vec<&str> = o.stderr.lines().collect();
+    assert_eq!(
+        lines.len(),
+        1,
+        "{args:?}: one line expected, got {:?}",
+        o.stderr
+    );
+    assert!(lines[0].starts_with("error: "), "{}", o.stderr);
+    assert!(!o.stderr.contains("panicked") && !o.stderr.contains("backtrace"));
+    lines[0].to_string()
+}
+
+fn tmp(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("rotorgen-cli-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+const OSC: &str = "coordinates = [\"x\"]\nkinetic = \"0.5 * m * dot(x).powi(2)\"\npotential = \"0.5 * k * x * x\"\n[parameters]\nm = 1.0\nk = 4.0\n";
+
+fn json(s: &str) -> serde_json::Value {
+    serde_json::from_str(s).unwrap_or_else(|e| panic!("not JSON ({e}): {s}"))
+}
+
+#[test]
+fn models_lists_every_builtin() {
+    let text = ok(&["models"]);
+    for name in [
+        "eight-dof",
+        "eight-dof-euler",
+        "eight-dof-newton",
+        "jeffcott",
+        "double-pendulum",
+        "chain",
+    ] {
+        assert!(text.contains(name), "{name}");
+    }
+    let j = json(&ok(&["models", "--json"]));
+    assert_eq!(j["models"].as_array().unwrap().len(), 6);
+    assert_eq!(j["models"][0]["coordinates"][4], "theta_x");
+}
+
+#[test]
+fn matrices_json_contract() {
+    let j = json(&ok(&[
+        "matrices",
+        "eight-dof",
+        "--speed-rpm",
+        "3000",
+        "--json",
+    ]));
+    assert_eq!(j["dofs"].as_array().unwrap().len(), 8);
+    for key in ["M", "C_b", "G", "K", "C"] {
+        assert_eq!(j[key].as_array().unwrap().len(), 8, "{key}");
+        assert_eq!(j[key][0].as_array().unwrap().len(), 8, "{key}");
+    }
+    let omega = 3000.0 * std::f64::consts::PI / 30.0;
+    let c45 = j["C"][4][5].as_f64().unwrap();
+    assert!((c45 - 0.3375 * omega).abs() < 1e-9, "{c45}");
+    assert_eq!(j["M"][2][2], 30.0);
+    // The same for a model file, and the built-in equals its file.
+    let f = json(&ok(&[
+        "matrices",
+        "../examples/models/eight_dof.toml",
+        "--speed-rpm",
+        "3000",
+        "--json",
+    ]));
+    assert_eq!(f["K"], j["K"]);
+    assert_eq!(f["C"], j["C"]);
+}
+
+#[test]
+fn params_prints_a_file_that_reads_back() {
+    let text = ok(&["params", "eight-dof"]);
+    for key in [
+        "m1 = 5.0",
+        "ei = 61359.23151542566",
+        "[bearing1]",
+        "[bearing2]",
+        "[unbalance]",
+        "static = 0.0001",
+        "couple_spacing = 0.05",
+        "phase_deg = 90.0",
+        "kxy = 2000000.0",
+    ] {
+        assert!(text.contains(key), "{key} missing in\n{text}");
+    }
+    assert!(text.contains("# kg"), "units are commented");
+    let p = tmp("defaults.toml", &text);
+    let again = ok(&["params", "eight-dof", "--params", p.to_str().unwrap()]);
+    assert_eq!(again, text);
+    // An override changes the matrices.
+    let p = tmp("override.toml", "m2 = 40.0\n[bearing1]\nkxx = 2e7\n");
+    let j = json(&ok(&[
+        "matrices",
+        "eight-dof",
+        "--params",
+        p.to_str().unwrap(),
+        "--json",
+    ]));
+    assert_eq!(j["M"][2][2], 40.0);
+    let k = 3.0 * 61359.23151542566 / 0.4f64.powi(3);
+    assert!((j["K"][0][0].as_f64().unwrap() - (k + 2e7)).abs() < 1e-6);
+    let j = json(&ok(&["params", "eight-dof", "--json"]));
+    assert_eq!(j["parameters"][0]["key"], "m1");
+    assert_eq!(j["parameters"][0]["unit"], "kg");
+}
+
+#[test]
+fn equations_text_latex_json() {
+    let text = ok(&["equations", "eight-dof"]);
+    assert!(text.contains("3*ei/l^3 *"), "{text}");
+    let latex = ok(&["equations", "eight-dof", "--format", "latex"]);
+    assert!(latex.contains("\\begin{pmatrix}"));
+    let j = json(&ok(&[
+        "equations",
+        "../examples/models/jeffcott.toml",
+        "--json",
+    ]));
+    assert_eq!(j["M"]["entries"][0]["text"], "m");
+    assert_eq!(j["K"]["entries"][1]["row"], "y");
+}
+
+#[test]
+fn generated_for_builtin_and_file() {
+    assert!(
+        ok(&["generated", "eight-dof"]).contains("impl ::rotorgen::LinearModel<8> for EightDof")
+    );
+    let src = ok(&["generated", "../examples/models/jeffcott.toml"]);
+    assert!(src.contains("pub struct Jeffcott"));
+    assert!(src.contains("impl ::rotorgen::LinearModel<2> for Jeffcott"));
+    let j = json(&ok(&["generated", "chain:3", "--json"]));
+    assert!(j["source"].as_str().unwrap().contains("LinearModel<12>"));
+}
+
+#[test]
+fn chain_takes_its_station_count() {
+    let j = json(&ok(&["matrices", "chain", "--stations", "3", "--json"]));
+    assert_eq!(j["dofs"].as_array().unwrap().len(), 12);
+    let j = json(&ok(&["matrices", "chain:4", "--json"]));
+    assert_eq!(j["dofs"].as_array().unwrap().len(), 16);
+    let e = fails(&["matrices", "chain:1"]);
+    assert!(e.contains("between 2 and"), "{e}");
+    let e = fails(&["matrices", "chain:x"]);
+    assert!(e.contains("must be an integer"), "{e}");
+}
+
+#[test]
+fn unknown_model_lists_the_known_ones() {
+    let e = fails(&["matrices", "eigth-dof"]);
+    assert!(e.contains("unknown model `eigth-dof`"), "{e}");
+    assert!(e.contains("eight-dof, eight-dof-euler"), "{e}");
+    let e = fails(&["matrices", "missing.toml"]);
+    assert!(
+        e.starts_with("error: missing.toml: cannot read the file"),
+        "{e}"
+    );
+}
+
+#[test]
+fn bad_model_files_name_file_line_column_and_key() {
+    let cases: &[(&str, &str, &str)] = &[
+        // (replace, with, expected fragment after `file:`)
+        (
+            "0.5 * k",
+            "0.5 * kk",
+            ":3:20: potential: unknown symbol `kk`",
+        ),
+        (
+            "x * x",
+            "x ^ 2",
+            ":3:26: potential: cannot parse the expression: unsupported operator `^`",
+        ),
+        (
+            "dot(x).powi(2)",
+            "dot(x).powi(3)",
+            ":2:12: kinetic: the kinetic energy is not quadratic",
+        ),
+        (
+            "kinetic =",
+            "kinetik =",
+            ":2:1: kinetik: unknown key `kinetik`; did you mean `kinetic`?",
+        ),
+        (
+            "m = 1.0",
+            "m = \"one\"",
+            ":5:5: parameters.m: expected a number",
+        ),
+        (
+            "m = 1.0",
+            "m = inf",
+            ":5:5: parameters.m: the value `inf` is not a finite number",
+        ),
+        (
+            "m = 1.0",
+            "m = 0.0",
+            ":5:5: parameters.m: parameter `m` is a mass or inertia and must be positive",
+        ),
+        ("[parameters]", "[parameters", ":4:"),
+    ];
+    for (from, to, want) in cases {
+        let p = tmp("bad.toml", &OSC.replace(from, to));
+        let e = fails(&["matrices", p.to_str().unwrap()]);
+        assert!(e.contains(&format!("bad.toml{want}")), "{from} → {to}: {e}");
+    }
+}
+
+#[test]
+fn bad_parameter_files_name_file_line_and_key() {
+    let cases: &[(&str, &str)] = &[
+        (
+            "m1 = 5.0\nm4 = 1.0\n",
+            "p.toml:2:1: m4: unknown parameter `m4`; did you mean `m1`?",
+        ),
+        (
+            "[bearing1]\nkxz = 1.0\n",
+            "p.toml:2:1: bearing1.kxz: unknown parameter `bearing1.kxz`; did you mean `bearing1.kxx`?",
+        ),
+        (
+            "[unbalance]\nstatik = 1.0\n",
+            "did you mean `unbalance.static`?",
+        ),
+        (
+            "m1 = \"heavy\"\n",
+            "p.toml:1:6: m1: expected a number, found a string",
+        ),
+        (
+            "l = nan\n",
+            "p.toml:1:5: l: the value `nan` is not a finite number",
+        ),
+        (
+            "m2 = -3.0\n",
+            "p.toml:1:6: m2: parameter `m2` is a mass or inertia and must be positive",
+        ),
+        (
+            "l = 0\n",
+            "p.toml:1:5: l: parameter `l` appears in a denominator and must be nonzero",
+        ),
+        ("m1 = = 3\n", "p.toml:1:"),
+    ];
+    for (text, want) in cases {
+        let p = tmp("p.toml", text);
+        let e = fails(&["matrices", "eight-dof", "--params", p.to_str().unwrap()]);
+        assert!(e.contains(want), "{text:?}: {e}");
+    }
+}
+
+#[test]
+fn bad_numbers_on_the_command_line() {
+    let e = fails(&["matrices", "eight-dof", "--speed-rpm", "inf"]);
+    assert!(e.contains("finite"), "{e}");
+    // clap's own usage errors exit with 2.
+    let o = rotorgen(&["matrices", "eight-dof", "--speed-rpm", "fast"]);
+    assert_eq!(o.code, 2);
+    assert!(!o.stderr.contains("panicked"));
+}
