@@ -265,6 +265,19 @@ impl DerivedModel {
             .ok_or_else(|| self.unknown(key))
     }
 
+    /// Checks that `value` is acceptable for parameter `key` (finite; positive for a mass or
+    /// inertia; nonzero for a divisor) without setting it.
+    pub fn check_param(&self, key: &str, value: f64) -> Result<(), ModelError> {
+        let i = self.index(key).ok_or_else(|| self.unknown(key))?;
+        let c = self
+            .derivation
+            .constraints
+            .get(i)
+            .copied()
+            .unwrap_or_default();
+        check_value(key, value, c)
+    }
+
     /// Sets parameter `key`, checking the value: finite; positive for a mass or inertia;
     /// nonzero for a divisor. On error the value is unchanged.
     pub fn set_param(&mut self, key: &str, value: f64) -> Result<(), ModelError> {

@@ -311,7 +311,7 @@ impl ModelFile {
         };
         // Defaults must satisfy the constraints the derivation found.
         for (meta, offset) in self.params.iter().zip(&self.param_offsets) {
-            if let Err(e) = model.clone().set_param(&meta.key, meta.default) {
+            if let Err(e) = model.check_param(&meta.key, meta.default) {
                 let src = Source {
                     file: &self.file,
                     text: &self.text,
