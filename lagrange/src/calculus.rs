@@ -104,7 +104,10 @@ fn derivative_checked(e: &Expr, base: &impl Fn(&Atom) -> Option<Option<Expr>>) -
 /// assert_eq!(i, l.pow_u(3).scale(&rotorgen_lagrange::Rational::new(1, 3)));
 /// ```
 pub fn integrate(e: &Expr, var: &Atom, lo: &Expr, hi: &Expr) -> Result<Expr, ErrorKind> {
-    let mut antiderivative = Vec::with_capacity(e.len());
+    // Group by the power of `var`: e = Σₙ cₙ zⁿ, so ∫ = Σₙ cₙ (hiⁿ⁺¹ − loⁿ⁺¹)/(n+1), with each
+    // power of the bounds computed once.
+    let mut by_power: std::collections::BTreeMap<i32, Vec<(Monomial, Rational)>> =
+        std::collections::BTreeMap::new();
     for (mono, coef) in e.terms() {
         if mono
             .factors()
@@ -117,13 +120,31 @@ pub fn integrate(e: &Expr, var: &Atom, lo: &Expr, hi: &Expr) -> Result<Expr, Err
         if n == -1 {
             return Err(ErrorKind::NonPolynomialIntegrand);
         }
-        let k = Rational::int(i64::from(n) + 1);
-        let inv = k.recip().ok_or(ErrorKind::NonPolynomialIntegrand)?;
-        antiderivative.push((mono.with_exponent_delta(var, 1), coef.clone() * inv));
+        by_power
+            .entry(n)
+            .or_default()
+            .push((mono.without(var), coef.clone()));
     }
-    let f = Expr::from_terms(antiderivative);
-    let at = |bound: &Expr| f.map_atoms(&|a: &Atom| (a == var).then(|| bound.clone()));
-    Ok(&at(hi) - &at(lo))
+    let power = |b: &Expr, k: i32| -> Result<Expr, ErrorKind> {
+        if k >= 0 {
+            Ok(b.pow_u(k.unsigned_abs()))
+        } else {
+            b.recip_monomial()
+                .map(|r| r.pow_u(k.unsigned_abs()))
+                .ok_or(ErrorKind::NonPolynomialIntegrand)
+        }
+    };
+    let mut out = Vec::new();
+    for (n, terms) in by_power {
+        let k = n + 1;
+        let inv = Rational::int(i64::from(k))
+            .recip()
+            .ok_or(ErrorKind::NonPolynomialIntegrand)?;
+        let span = &power(hi, k)? - &power(lo, k)?;
+        let coef = Expr::from_terms(terms).scale(&inv);
+        out.extend(coef.mul(&span).into_terms());
+    }
+    Ok(Expr::from_terms(out))
 }
 
 #[cfg(test)]

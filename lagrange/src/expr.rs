@@ -510,16 +510,21 @@ impl Expr {
 
     /// Applies `f` to every atom (a substitution), rebuilding the canonical form.
     pub fn map_atoms(&self, f: &impl Fn(&Atom) -> Option<Expr>) -> Expr {
-        let mut sum = Expr::zero();
+        let mut out: Vec<(Monomial, Rational)> = Vec::with_capacity(self.terms.len());
         for (m, c) in &self.terms {
-            let mut prod = Expr::constant(c.clone());
+            // Factors left alone stay in the monomial; the others multiply it.
+            let mut kept: Vec<(Atom, i32)> = Vec::with_capacity(m.factors().len());
+            let mut replaced: Vec<Expr> = Vec::new();
             for (a, e) in m.factors() {
                 let base = match f(a) {
                     Some(x) => x,
                     None => match a {
                         Atom::Sin(u) => Expr::sin(&u.map_atoms(f)),
                         Atom::Cos(u) => Expr::cos(&u.map_atoms(f)),
-                        _ => Expr::atom(a.clone()),
+                        _ => {
+                            kept.push((a.clone(), *e));
+                            continue;
+                        }
                     },
                 };
                 let factor = if *e >= 0 {
@@ -530,11 +535,15 @@ impl Expr {
                         None => Expr::term(Monomial::power(a.clone(), *e), Rational::one()),
                     }
                 };
-                prod = prod.mul(&factor);
+                replaced.push(factor);
             }
-            sum.add_assign(&prod);
+            let mut prod = Expr::term(Monomial::from_factors(kept), c.clone());
+            for factor in &replaced {
+                prod = prod.mul(factor);
+            }
+            out.extend(prod.terms);
         }
-        sum
+        Expr::from_terms(out)
     }
 }
 
