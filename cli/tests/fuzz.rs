@@ -131,7 +131,7 @@ proptest! {
         file in 0..FILES.len(),
         mutations in proptest::collection::vec(mutation(), 1..6),
     ) {
-        let text = mutations.iter().fold(FILES[file].to_string(), |s, m| apply(s, m));
+        let text = mutations.iter().fold(FILES[file].to_string(), apply);
         check(&text);
     }
 

@@ -120,9 +120,9 @@ pub fn load_builtin(name: &str, stations: Option<usize>) -> Option<Result<Backen
     };
     Some(match base {
         _ if n.is_some() && base != "chain" => return None,
-        "eight-dof" => compiled(base, Box::new(EightDof::default())),
-        "eight-dof-euler" => compiled(base, Box::new(EightDofEuler::default())),
-        "eight-dof-newton" => compiled(base, Box::new(EightDofNewton::default())),
+        "eight-dof" => compiled(base, Box::<EightDof>::default()),
+        "eight-dof-euler" => compiled(base, Box::<EightDofEuler>::default()),
+        "eight-dof-newton" => compiled(base, Box::<EightDofNewton>::default()),
         "jeffcott" => compiled(base, Box::new(Jeffcott::from(&JeffcottParams::default()))),
         "double-pendulum" => compiled(
             base,

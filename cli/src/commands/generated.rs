@@ -66,12 +66,15 @@ fn parse(src: &str, label: &str) -> Result<syn::File> {
     })
 }
 
+/// A field of a parameter group: name, default, doc.
+type Field = (String, f64, String);
+
 /// The parameter struct of a run-time model (nested structs for groups; a bearing group is
 /// `rotorgen::Bearing`), with `Default` at the file's values.
 fn structs(model: &Loaded) -> String {
     let params = model.params();
     let name = model.name().to_string();
-    let mut groups: Vec<(String, Vec<(String, f64, String)>)> = Vec::new();
+    let mut groups: Vec<(String, Vec<Field>)> = Vec::new();
     let mut top: Vec<(String, String, f64, String)> = Vec::new();
     for p in &params {
         let doc = if p.unit.is_empty() {
@@ -92,14 +95,14 @@ fn structs(model: &Loaded) -> String {
             None => top.push((p.key.clone(), "f64".into(), p.value, doc)),
         }
     }
-    let is_bearing = |fields: &[(String, f64, String)]| {
+    let is_bearing = |fields: &[Field]| {
         fields.len() == 8
             && fields
                 .iter()
                 .zip(rotorgen::Bearing::FIELDS)
                 .all(|((f, _, _), b)| f == b)
     };
-    let group_type = |g: &str, fields: &[(String, f64, String)]| {
+    let group_type = |g: &str, fields: &[Field]| {
         if is_bearing(fields) {
             "::rotorgen::Bearing".to_string()
         } else {

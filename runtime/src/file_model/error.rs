@@ -87,10 +87,10 @@ pub enum FileErrorKind {
     Expression(String),
     /// The engine rejected the model (unknown symbol, non-quadratic T, ...).
     #[error("{0}")]
-    Engine(rotorgen_lagrange::ErrorKind),
+    Engine(Box<rotorgen_lagrange::ErrorKind>),
     /// A parameter value violates its constraint (mass not positive, divisor zero).
     #[error("{0}")]
-    Param(ModelError),
+    Param(Box<ModelError>),
 }
 
 /// Every problem found in one file (at least one).
@@ -135,7 +135,7 @@ pub fn closest<'a>(key: &str, known: impl IntoIterator<Item = &'a str>) -> Optio
 }
 
 /// The hint of an unknown key: "; did you mean `x`?" or the list of accepted keys.
-pub fn unknown_key_hint<'a>(key: &str, known: &[&'a str]) -> String {
+pub fn unknown_key_hint(key: &str, known: &[&str]) -> String {
     match closest(key, known.iter().copied()) {
         Some(k) => format!("; did you mean `{k}`?"),
         None if known.len() <= 16 => format!("; expected one of: {}", known.join(", ")),

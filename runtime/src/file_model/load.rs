@@ -211,7 +211,7 @@ impl ModelFile {
     }
 
     fn engine_error(&self, e: &rotorgen_lagrange::Error) -> FileError {
-        let kind = FileErrorKind::Engine(e.kind.clone());
+        let kind = FileErrorKind::Engine(Box::new(e.kind.clone()));
         match e.loc {
             Some(Loc(offset)) => self.located(offset as usize, kind),
             None => Source {
@@ -292,9 +292,11 @@ impl ModelFile {
             if coord(d).is_none() {
                 errors.push(self.located(
                     d.loc.0 as usize,
-                    FileErrorKind::Engine(rotorgen_lagrange::ErrorKind::NotDeclaredCoordinate {
-                        name: d.name.clone(),
-                    }),
+                    FileErrorKind::Engine(Box::new(
+                        rotorgen_lagrange::ErrorKind::NotDeclaredCoordinate {
+                            name: d.name.clone(),
+                        },
+                    )),
                 ));
             }
         }
@@ -305,7 +307,7 @@ impl ModelFile {
                     file: &self.file,
                     text: &self.text,
                 };
-                errors.push(src.error_nowhere(None, FileErrorKind::Param(e)));
+                errors.push(src.error_nowhere(None, FileErrorKind::Param(Box::new(e))));
                 return Err(FileErrors(errors));
             }
         };
@@ -319,7 +321,7 @@ impl ModelFile {
                 errors.push(src.error(
                     *offset,
                     Some(&format!("parameters.{}", meta.key)),
-                    FileErrorKind::Param(e),
+                    FileErrorKind::Param(Box::new(e)),
                 ));
             }
         }

@@ -157,7 +157,7 @@ fn walk(
             }
             continue;
         }
-        if !known.iter().any(|k| *k == path) {
+        if !known.contains(&path) {
             let hint = match closest(&path, known.iter().map(String::as_str)) {
                 Some(k) => format!("; did you mean `{k}`?"),
                 None => format!("; the model's parameters are: {}", known.join(", ")),
@@ -214,7 +214,7 @@ pub fn apply_param_file(
                 line: v.line,
                 column: v.column,
                 key: Some(v.key.clone()),
-                kind: FileErrorKind::Param(e),
+                kind: FileErrorKind::Param(Box::new(e)),
             });
         }
     }
