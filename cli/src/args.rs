@@ -78,4 +78,13 @@ pub enum Command {
         )]
         speed_rpm: f64,
     },
+    /// The main job: a summary on stdout and a self-contained HTML report in DIR.
+    Report {
+        /// The model.
+        #[command(flatten)]
+        model: ModelArgs,
+        /// The output directory (created if needed).
+        #[arg(long, value_name = "DIR", default_value = "report")]
+        out: PathBuf,
+    },
 }

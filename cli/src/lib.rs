@@ -40,6 +40,10 @@ pub fn run_cli(cli: Cli) -> Result<String> {
             let m = load(&model)?;
             commands::matrices::run(&m, speed_rpm, json)
         }
+        Command::Report { model, out } => {
+            let m = load(&model)?;
+            commands::report::run(&m, &out, json)
+        }
     }
 }
 

@@ -5,6 +5,7 @@ pub mod generated;
 pub mod matrices;
 pub mod models;
 pub mod params;
+pub mod report;
 
 use crate::error::{CliError, Result};
 
