@@ -150,7 +150,7 @@ pub fn run(model: &Loaded, out: &Path, json: bool) -> Result<String> {
     if let Some(svg) = &svg {
         let _ = write!(html, "<h2>The rotor</h2>\n<figure>{svg}</figure>\n");
     }
-    let _ = write!(html, "<h2>Parameters</h2>\n");
+    html.push_str("<h2>Parameters</h2>\n");
     let rows: Vec<Vec<String>> = params
         .iter()
         .map(|p| {
@@ -169,7 +169,7 @@ pub fn run(model: &Loaded, out: &Path, json: bool) -> Result<String> {
         "<h2>Equations of motion</h2>\n<pre>{}</pre>\n",
         esc(&eq.to_text(model.spin_symbol().unwrap_or("")))
     );
-    let _ = write!(html, "<h2>Matrices (SI units)</h2>\n");
+    html.push_str("<h2>Matrices (SI units)</h2>\n");
     for (label, mat) in [
         ("M", &m0.mass),
         ("C_b", &m0.damping),
