@@ -292,3 +292,25 @@ fn bad_numbers_on_the_command_line() {
     assert_eq!(o.code, 2);
     assert!(!o.stderr.contains("panicked"));
 }
+
+#[test]
+fn report_writes_the_page_and_results() {
+    let dir = std::env::temp_dir().join(format!("rotorgen-report-{}", std::process::id()));
+    let summary = ok(&[
+        "report",
+        "../examples/models/jeffcott.toml",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(summary.contains("index.html"), "{summary}");
+    let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    assert!(html.contains("<svg") && html.contains("Equations of motion"));
+    assert!(
+        !html.contains("<script") && !html.contains("<link"),
+        "self-contained"
+    );
+    let j = json(&std::fs::read_to_string(dir.join("results.json")).unwrap());
+    assert_eq!(j["dofs"][0], "x");
+    assert_eq!(j["matrices"]["K"][0][0], 1.0e6);
+    let _ = std::fs::remove_dir_all(&dir);
+}
