@@ -27,6 +27,14 @@ impl Error {
     }
 }
 
+fn describe_twice(first: &str, second: &str) -> String {
+    if first == second {
+        format!("both times as {first}")
+    } else {
+        format!("as {first} and as {second}")
+    }
+}
+
 /// Every kind of engine error.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum ErrorKind {
@@ -42,7 +50,7 @@ pub enum ErrorKind {
         hint: String,
     },
     /// A name declared twice (two coordinates, a coordinate and a parameter, ...).
-    #[error("`{name}` is declared twice (as {first} and as {second})")]
+    #[error("`{name}` is declared twice ({})", describe_twice(first, second))]
     Duplicate {
         /// The name.
         name: String,

@@ -443,9 +443,15 @@ impl<'a> Context<'a> {
                 );
                 continue;
             }
+            // Blame the side that holds a nonlinear term, if one does.
+            let loc = if is_linear(&rhs) || !is_linear(&lhs) {
+                eq.lhs.loc
+            } else {
+                eq.rhs.loc
+            };
             *slot = Some(Residual {
                 value: &lhs - &rhs,
-                loc: eq.lhs.loc,
+                loc,
             });
         }
         let mut residuals = Vec::with_capacity(n);
@@ -459,13 +465,7 @@ impl<'a> Context<'a> {
             for f in forces_on[i].iter() {
                 r.value = &r.value - &f.value;
             }
-            let nonlinear = r.value.terms().iter().find(|(m, _)| {
-                m.small_degree() > 1
-                    || m.factors().iter().any(|(a, e)| {
-                        (a.is_small() && *e < 0)
-                            || (a.is_function() && a.depends_on_any(&Atom::is_small))
-                    })
-            });
+            let nonlinear = r.value.terms().iter().find(|(m, _)| !is_linear_term(m));
             if let Some((m, c)) = nonlinear {
                 let coordinate = names.coordinates[i].clone();
                 let term = names.monomial_text(m, &c.abs());
@@ -632,6 +632,19 @@ fn lower_bound(symbols: &Symbols, ast: &crate::ast::Ast) -> Result<Expr, Error> 
         }
         None => Ok(e),
     }
+}
+
+/// True when the monomial is of degree ≤ 1 in q, q̇, q̈ with no small quantity inside a
+/// function or to a negative power.
+fn is_linear_term(m: &Monomial) -> bool {
+    m.small_degree() <= 1
+        && !m.factors().iter().any(|(a, e)| {
+            (a.is_small() && *e < 0) || (a.is_function() && a.depends_on_any(&Atom::is_small))
+        })
+}
+
+fn is_linear(e: &Expr) -> bool {
+    e.terms().iter().all(|(m, _)| is_linear_term(m))
 }
 
 fn has_acceleration(m: &Monomial) -> bool {

@@ -195,7 +195,7 @@ fn direct_form_checks() {
     spec.newton[3].rhs = e("k * (y1 - 2 * y2 + y3) - k * y2.powi(3) / l.powi(2)", 400);
     let (loc, kind) = only_error(&spec);
     assert!(matches!(kind, ErrorKind::Nonlinear { .. }), "{kind:?}");
-    assert_eq!(loc, Some(Loc(0)));
+    assert_eq!(loc, Some(Loc(400)), "points at the right-hand side");
     // Energies and direct equations together.
     let mut spec = base;
     spec.kinetic
