@@ -48,6 +48,16 @@ pub enum ModelError {
         /// The model's DOF count.
         expected: usize,
     },
+    /// A speed lies outside the speeds at which a model's coefficients are tabulated.
+    #[error("speed {speed} rad/s is outside the coefficient table [{min}, {max}] rad/s")]
+    SpeedOutsideTable {
+        /// The requested speed (rad/s).
+        speed: f64,
+        /// Lowest tabulated speed (rad/s).
+        min: f64,
+        /// Highest tabulated speed (rad/s).
+        max: f64,
+    },
     /// A matrix entry is NaN or infinite.
     #[error("matrix `{name}` has a non-finite entry at ({row}, {col})")]
     NonFiniteMatrix {

@@ -32,6 +32,7 @@
 
 #![warn(missing_docs)]
 
+pub mod analysis;
 mod bearing;
 mod error;
 mod model;

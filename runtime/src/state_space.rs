@@ -43,6 +43,25 @@ pub trait DynMatrices: Send + Sync {
     fn dof_names(&self) -> Vec<String>;
     /// M, C_b, G and K at spin speed `spin` (rad/s).
     fn matrices_at(&self, spin: f64) -> Result<SystemMatrices, ModelError>;
+
+    /// Whether [`matrices_at`](DynMatrices::matrices_at) depends on the speed (speed-dependent
+    /// bearing coefficients). When false, sweeps fetch the matrices once. Default: true.
+    fn speed_dependent(&self) -> bool {
+        true
+    }
+
+    /// The x–y coordinate pairs at which whirl and orbits are evaluated. Default: detected from
+    /// the coordinate names (`x<s>` with `y<s>`), see
+    /// [`detect_stations`](crate::analysis::detect_stations); no axial positions.
+    fn stations(&self) -> Vec<crate::analysis::Station> {
+        crate::analysis::detect_stations(&self.dof_names())
+    }
+
+    /// The closed range of speeds (rad/s) at which the model is defined, if limited (a
+    /// coefficient table). Default: unlimited.
+    fn speed_limits(&self) -> Option<(f64, f64)> {
+        None
+    }
 }
 
 impl<T: crate::ModelInfo + Send + Sync> DynMatrices for T {
@@ -52,6 +71,9 @@ impl<T: crate::ModelInfo + Send + Sync> DynMatrices for T {
     fn matrices_at(&self, _spin: f64) -> Result<SystemMatrices, ModelError> {
         self.validate()?;
         Ok(self.system_matrices())
+    }
+    fn speed_dependent(&self) -> bool {
+        false
     }
 }
 

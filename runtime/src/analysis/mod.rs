@@ -1,0 +1,33 @@
+//! Rotordynamic analyses on any [`DynMatrices`](crate::DynMatrices) model: modes and whirl,
+//! Campbell diagrams with mode tracking, critical speeds, stability, unbalance and time
+//! response, and SVG plots.
+//!
+//! # Conventions
+//! - Equations `M q̈ + (C_b + Ω G) q̇ + K q = F(t)`; speeds Ω are **rad/s** in every argument;
+//!   results report rad/s and rpm.
+//! - State `[q; q̇]`, `A = [[0, I], [−M⁻¹K, −M⁻¹(C_b + ΩG)]]`, eigenvalues `λ = σ ± iω_d`.
+//!   Per mode (Im λ > 0): ω_d, |λ|, ζ = −σ/|λ|, log dec δ = −2πσ/ω_d; unstable when σ > 0.
+//! - Whirl at an x–y station with complex amplitudes X, Y: forward (with the spin, +x toward
+//!   +y) when |X + iY| > |X − iY| (see [`whirl`]).
+//! - Harmonic quantities are `q(t) = Re(Q e^{iΩt}) = |Q| cos(Ωt + arg Q)`.
+//! - Complex numbers serialize to JSON as `[re, im]`.
+//!
+//! # Entry points
+//! [`modal_analysis`], [`campbell`], [`critical_speeds`], [`stability_onset`],
+//! [`unbalance_response`], [`find_peaks`], [`time_response`], [`MatrixModel`], and the
+//! [`plot`] functions.
+
+mod eigen;
+pub mod error;
+pub mod matrix_model;
+pub mod modal;
+pub mod speeds;
+pub mod stations;
+pub mod whirl;
+
+pub use error::AnalysisError;
+pub use matrix_model::MatrixModel;
+pub use modal::{modal_analysis, modal_from_matrices, ModalAnalysis, Mode};
+pub use speeds::{check_speeds, rad_s_to_rpm, rpm_to_rad_s, SpeedRange};
+pub use stations::{detect_stations, Station, WithStations};
+pub use whirl::{StationWhirl, Whirl, WhirlDirection};

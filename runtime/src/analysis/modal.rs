@@ -1,0 +1,196 @@
+//! Modal analysis at one speed: complex eigenvalues and eigenvectors of the state matrix.
+
+use nalgebra::DVector;
+use num_complex::Complex64;
+use serde::Serialize;
+
+use super::eigen::real_eigen;
+use super::error::{finite, AnalysisError};
+use super::speeds::rad_s_to_rpm;
+use super::stations::Station;
+use super::whirl::{classify, Whirl};
+use crate::state_space::{DynMatrices, SystemMatrices};
+
+/// One vibration mode (an eigenvalue with Im λ > 0 and its eigenvector).
+///
+/// JSON fields: `eigenvalue` (`[re, im]`, 1/s), `damped_natural_frequency_hz`,
+/// `damped_natural_frequency_rad_s`, `undamped_natural_frequency_hz`,
+/// `undamped_natural_frequency_rad_s`, `damping_ratio`, `log_dec`, `stable`, `whirl`
+/// (see [`Whirl`]), `shape` (array of `[re, im]`, one per coordinate).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Mode {
+    /// λ = σ + iω_d (1/s), ω_d > 0.
+    pub eigenvalue: Complex64,
+    /// ω_d/2π (Hz).
+    pub damped_natural_frequency_hz: f64,
+    /// ω_d (rad/s).
+    pub damped_natural_frequency_rad_s: f64,
+    /// |λ|/2π (Hz).
+    pub undamped_natural_frequency_hz: f64,
+    /// |λ| (rad/s).
+    pub undamped_natural_frequency_rad_s: f64,
+    /// ζ = −σ/|λ|.
+    pub damping_ratio: f64,
+    /// Logarithmic decrement δ = −2πσ/ω_d.
+    pub log_dec: f64,
+    /// σ ≤ 0.
+    pub stable: bool,
+    /// Whirl at each station and overall.
+    pub whirl: Whirl,
+    /// The displacement part of the eigenvector, scaled so that its largest component is 1
+    /// (real). Units are those of the coordinates (m, rad), relative.
+    pub shape: Vec<Complex64>,
+}
+
+impl Mode {
+    /// The state-space eigenvector `[shape; λ·shape]` on the state `[q; q̇]`.
+    pub fn state_vector(&self) -> DVector<Complex64> {
+        let n = self.shape.len();
+        DVector::from_fn(2 * n, |i, _| {
+            if i < n {
+                self.shape[i]
+            } else {
+                self.eigenvalue * self.shape[i - n]
+            }
+        })
+    }
+}
+
+/// The modes of a model at one speed.
+///
+/// JSON fields: `speed_rad_s`, `speed_rpm`, `modes` (ascending damped natural frequency, see
+/// [`Mode`]), `real_eigenvalues` (1/s, overdamped or rigid-body roots, ascending),
+/// `max_real_part` (1/s, over every eigenvalue), `stable` (`max_real_part ≤ 0`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModalAnalysis {
+    /// Spin speed Ω (rad/s).
+    pub speed_rad_s: f64,
+    /// Spin speed (rpm).
+    pub speed_rpm: f64,
+    /// The oscillatory modes, in ascending damped natural frequency.
+    pub modes: Vec<Mode>,
+    /// Real eigenvalues (no oscillation), ascending.
+    pub real_eigenvalues: Vec<f64>,
+    /// The largest real part of any eigenvalue (1/s).
+    pub max_real_part: f64,
+    /// True when no eigenvalue has a positive real part.
+    pub stable: bool,
+}
+
+/// Modal analysis of `model` at spin speed `spin` (rad/s).
+///
+/// Builds the state matrix `A(Ω)` (one LU of M), computes all its eigenvalues and right
+/// eigenvectors with faer, and reports every mode with Im λ > 0.
+///
+/// ```
+/// use nalgebra::DMatrix;
+/// use rotorgen::analysis::{modal_analysis, MatrixModel};
+/// // Jeffcott rotor: m = 2 kg, k = 800 N/m, c = 4 N s/m in x and y.
+/// let eye = DMatrix::<f64>::identity(2, 2);
+/// let model = MatrixModel::new(
+///     vec!["x".into(), "y".into()], &eye * 2.0, &eye * 4.0, DMatrix::zeros(2, 2), &eye * 800.0,
+/// )?;
+/// let modal = modal_analysis(&model, 0.0)?;
+/// let wd = (800.0f64 / 2.0 - 1.0).sqrt(); // √(k/m − (c/2m)²)
+/// assert!((modal.modes[0].damped_natural_frequency_rad_s - wd).abs() < 1e-9);
+/// assert!((modal.modes[0].eigenvalue.re + 1.0).abs() < 1e-9); // −c/2m
+/// # Ok::<(), rotorgen::analysis::AnalysisError>(())
+/// ```
+pub fn modal_analysis<M: DynMatrices + ?Sized>(
+    model: &M,
+    spin: f64,
+) -> Result<ModalAnalysis, AnalysisError> {
+    let spin = checked_speed(model, spin)?;
+    let mats = model.matrices_at(spin)?;
+    modal_from_matrices(&mats, spin, &model.stations())
+}
+
+/// Checks a speed: finite and inside the model's speed limits.
+pub(crate) fn checked_speed<M: DynMatrices + ?Sized>(model: &M, spin: f64) -> Result<f64, AnalysisError> {
+    finite("speed", spin)?;
+    if let Some((min, max)) = model.speed_limits() {
+        if !(spin >= min && spin <= max) {
+            return Err(AnalysisError::SpeedOutsideTable { speed: spin, min, max });
+        }
+    }
+    Ok(spin)
+}
+
+/// Modal analysis of given matrices at spin speed `spin` (rad/s), whirl at `stations`.
+pub fn modal_from_matrices(
+    mats: &SystemMatrices,
+    spin: f64,
+    stations: &[Station],
+) -> Result<ModalAnalysis, AnalysisError> {
+    let a = mats.state_matrix(spin)?;
+    let n = mats.ndof();
+    let eig = real_eigen(&a, spin)?;
+    let size = 2 * n;
+    let mut modes = Vec::with_capacity(n);
+    let mut real_eigenvalues = Vec::new();
+    let mut max_real_part = f64::NEG_INFINITY;
+    let mut j = 0;
+    while j < size {
+        let sigma = eig.re[j];
+        max_real_part = max_real_part.max(sigma);
+        if eig.im[j] == 0.0 {
+            real_eigenvalues.push(sigma);
+            j += 1;
+            continue;
+        }
+        let omega = eig.im[j].abs();
+        let lambda = Complex64::new(sigma, omega);
+        // Displacement part of the eigenvector, normalized on its largest component.
+        let mut shape: Vec<Complex64> = (0..n).map(|i| eig.component(i, j)).collect();
+        let (imax, _) = shape
+            .iter()
+            .enumerate()
+            .fold((0, -1.0), |acc, (i, v)| if v.norm_sqr() > acc.1 { (i, v.norm_sqr()) } else { acc });
+        let pivot = shape[imax];
+        if pivot.norm_sqr() > 0.0 {
+            let inv = pivot.inv();
+            for v in &mut shape {
+                *v *= inv;
+            }
+            shape[imax] = Complex64::new(1.0, 0.0);
+        }
+        modes.push(mode_from(lambda, shape, stations));
+        j += 2;
+    }
+    modes.sort_by(|a, b| {
+        a.damped_natural_frequency_rad_s
+            .total_cmp(&b.damped_natural_frequency_rad_s)
+            .then(a.eigenvalue.re.total_cmp(&b.eigenvalue.re))
+    });
+    real_eigenvalues.sort_by(f64::total_cmp);
+    if size == 0 {
+        max_real_part = 0.0;
+    }
+    Ok(ModalAnalysis {
+        speed_rad_s: spin,
+        speed_rpm: rad_s_to_rpm(spin),
+        modes,
+        real_eigenvalues,
+        max_real_part,
+        stable: max_real_part <= 0.0,
+    })
+}
+
+fn mode_from(lambda: Complex64, shape: Vec<Complex64>, stations: &[Station]) -> Mode {
+    let sigma = lambda.re;
+    let omega = lambda.im;
+    let wn = lambda.norm();
+    let tau = std::f64::consts::TAU;
+    Mode {
+        eigenvalue: lambda,
+        damped_natural_frequency_hz: omega / tau,
+        damped_natural_frequency_rad_s: omega,
+        undamped_natural_frequency_hz: wn / tau,
+        undamped_natural_frequency_rad_s: wn,
+        damping_ratio: if wn > 0.0 { -sigma / wn } else { 0.0 },
+        log_dec: -tau * sigma / omega,
+        stable: sigma <= 0.0,
+        whirl: classify(&shape, stations),
+        shape,
+    }
+}
