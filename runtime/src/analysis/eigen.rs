@@ -1,4 +1,15 @@
-//! The eigen-solver boundary: nalgebra in, faer's real non-symmetric eigendecomposition inside.
+//! The eigen-solver boundary: nalgebra in; eigenvalues of the state matrix and the
+//! displacement part of its right eigenvectors out.
+//!
+//! Two back ends:
+//! - small models (state dimension ≤ [`SMALL_LIMIT`]): eigenvalues by Householder reduction to
+//!   Hessenberg form and the Francis double-shift QR iteration (EISPACK `orthes` + `hqr`), then
+//!   each eigenvector by inverse iteration on the n×n quadratic pencil `λ²M + λC + K`, which
+//!   costs far less than accumulating the Schur vectors; numerically equal eigenvalues get
+//!   independent vectors by Gram–Schmidt. If a vector does not converge, the model falls back
+//!   to faer. (faer's general solver carries a fixed overhead that dominates at 16×16.)
+//! - larger models: faer's `evd_real` (blocked Hessenberg, multishift QR with aggressive early
+//!   deflation, eigenvectors from the real Schur form), parallel from [`PARALLEL_FROM`] states.
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{self, ComputeEigenvectors};
@@ -8,37 +19,130 @@ use num_complex::Complex64;
 
 use super::error::AnalysisError;
 
+/// Largest state dimension solved by the built-in small solver.
+pub(crate) const SMALL_LIMIT: usize = 64;
 /// State-matrix sizes from which faer may use the rayon pool inside one decomposition.
-const PARALLEL_FROM: usize = 384;
+pub(crate) const PARALLEL_FROM: usize = 384;
 
-/// Right eigenpairs of a real matrix, in faer's real form.
+/// Right eigenpairs of a real matrix, in real form.
 pub(crate) struct RealEigen {
+    /// Matrix dimension.
+    pub n: usize,
     /// Real parts of the eigenvalues.
     pub re: Vec<f64>,
     /// Imaginary parts; a complex pair occupies two consecutive slots.
     pub im: Vec<f64>,
-    /// Real-form eigenvectors: for a pair at `j, j+1`, the eigenvector of `re[j] + i im[j]` is
-    /// column `j` + i column `j+1`.
-    pub vectors: Mat<f64>,
+    /// Real-form eigenvectors, column-major: for a pair at `j, j+1`, the eigenvector of
+    /// `re[j] + i im[j]` is column `j` + i column `j+1`.
+    pub vectors: Vec<f64>,
 }
 
 impl RealEigen {
-    /// The eigenvalue with non-negative imaginary part of slot `j` and its eigenvector component
-    /// `i`, for the first slot of a complex pair (`im[j] != 0`) or a real slot.
+    /// Component `i` of the eigenvector of slot `j` (the first slot of a complex pair, or a real
+    /// slot), for the eigenvalue `re[j] + i |im[j]|`.
     #[inline]
     pub fn component(&self, i: usize, j: usize) -> Complex64 {
+        let n = self.n;
+        let a = self.vectors[j * n + i];
         if self.im[j] == 0.0 {
-            Complex64::new(self.vectors[(i, j)], 0.0)
+            Complex64::new(a, 0.0)
         } else if self.im[j] > 0.0 {
-            Complex64::new(self.vectors[(i, j)], self.vectors[(i, j + 1)])
+            Complex64::new(a, self.vectors[(j + 1) * n + i])
         } else {
-            Complex64::new(self.vectors[(i, j)], -self.vectors[(i, j + 1)])
+            Complex64::new(a, -self.vectors[(j + 1) * n + i])
         }
     }
 }
 
-/// Eigenvalues and right eigenvectors of the square matrix `a` (the state matrix at `speed`).
-pub(crate) fn real_eigen(a: &DMatrix<f64>, speed: f64) -> Result<RealEigen, AnalysisError> {
+/// Eigenvalues of the state matrix with the displacement part of the eigenvectors.
+pub(crate) struct Eigenpairs {
+    /// Eigenvalues with Im λ > 0 and the displacement part (n entries) of their eigenvectors.
+    pub oscillatory: Vec<(Complex64, Vec<Complex64>)>,
+    /// Real eigenvalues.
+    pub real: Vec<f64>,
+}
+
+/// Eigenpairs of the state matrix `a` of the pencil (`m`, `c` = C_b + ΩG, `k`) at `speed`.
+pub(crate) fn eigenpairs(
+    a: &DMatrix<f64>,
+    pencil: &PencilRef<'_>,
+    speed: f64,
+) -> Result<Eigenpairs, AnalysisError> {
+    let n = pencil.n;
+    let out = if a.nrows() <= SMALL_LIMIT {
+        match small_eigenpairs(a, pencil, speed)? {
+            Some(pairs) => pairs,
+            None => from_real_form(&faer_eigen(a, speed)?, n),
+        }
+    } else {
+        from_real_form(&faer_eigen(a, speed)?, n)
+    };
+    let finite = out.real.iter().all(|v| v.is_finite())
+        && out.oscillatory.iter().all(|(l, v)| l.is_finite() && v.iter().all(|c| c.is_finite()));
+    if !finite {
+        return Err(AnalysisError::EigenSolver {
+            speed,
+            reason: "non-finite eigenvalues or eigenvectors".to_string(),
+        });
+    }
+    Ok(out)
+}
+
+fn from_real_form(eig: &RealEigen, n: usize) -> Eigenpairs {
+    let mut oscillatory = Vec::with_capacity(n);
+    let mut real = Vec::new();
+    let mut j = 0;
+    while j < eig.n {
+        if eig.im[j] == 0.0 {
+            real.push(eig.re[j]);
+            j += 1;
+        } else {
+            let lambda = Complex64::new(eig.re[j], eig.im[j].abs());
+            oscillatory.push((lambda, (0..n).map(|i| eig.component(i, j)).collect()));
+            j += 2;
+        }
+    }
+    Eigenpairs { oscillatory, real }
+}
+
+/// Relative distance under which two eigenvalues count as one repeated eigenvalue.
+const CLUSTER_TOLERANCE: f64 = 1e-10;
+
+fn small_eigenpairs(
+    a: &DMatrix<f64>,
+    pencil: &PencilRef<'_>,
+    speed: f64,
+) -> Result<Option<Eigenpairs>, AnalysisError> {
+    let (re, im) = small_eigenvalues(a, pencil.n, speed)?;
+    let mut oscillatory: Vec<(Complex64, Vec<Complex64>)> = Vec::with_capacity(pencil.n);
+    let mut real = Vec::new();
+    let mut work = Vec::new();
+    let mut cluster: Vec<Vec<Complex64>> = Vec::new();
+    for (j, (&r, &i)) in re.iter().zip(&im).enumerate() {
+        if i == 0.0 {
+            real.push(r);
+            continue;
+        }
+        if i < 0.0 {
+            continue;
+        }
+        let lambda = Complex64::new(r, i);
+        cluster.clear();
+        for (l, v) in &oscillatory {
+            if (l - lambda).norm() <= CLUSTER_TOLERANCE * lambda.norm() {
+                cluster.push(v.clone());
+            }
+        }
+        match pencil_vector(pencil, lambda, j, &cluster, &mut work) {
+            Some(v) => oscillatory.push((lambda, v)),
+            None => return Ok(None),
+        }
+    }
+    Ok(Some(Eigenpairs { oscillatory, real }))
+}
+
+/// faer's real eigendecomposition.
+pub(crate) fn faer_eigen(a: &DMatrix<f64>, speed: f64) -> Result<RealEigen, AnalysisError> {
     let n = a.nrows();
     let fa = Mat::<f64>::from_fn(n, n, |i, j| a[(i, j)]);
     let par = if n >= PARALLEL_FROM { Par::rayon(0) } else { Par::Seq };
@@ -63,14 +167,516 @@ pub(crate) fn real_eigen(a: &DMatrix<f64>, speed: f64) -> Result<RealEigen, Anal
         Default::default(),
     )
     .map_err(|e| AnalysisError::EigenSolver { speed, reason: format!("{e:?}") })?;
-    let re: Vec<f64> = s_re.column_vector().iter().copied().collect();
-    let im: Vec<f64> = s_im.column_vector().iter().copied().collect();
-    let vectors_finite = (0..n).all(|j| (0..n).all(|i| u[(i, j)].is_finite()));
-    if re.iter().chain(&im).any(|v| !v.is_finite()) || !vectors_finite {
-        return Err(AnalysisError::EigenSolver {
-            speed,
-            reason: "non-finite eigenvalues or eigenvectors".to_string(),
-        });
+    let mut vectors = Vec::with_capacity(n * n);
+    for j in 0..n {
+        vectors.extend((0..n).map(|i| u[(i, j)]));
     }
-    Ok(RealEigen { re, im, vectors: u })
+    Ok(RealEigen {
+        n,
+        re: s_re.column_vector().iter().copied().collect(),
+        im: s_im.column_vector().iter().copied().collect(),
+        vectors,
+    })
+}
+
+/// Eigenvalues only: Householder reduction to Hessenberg form and the Francis double-shift QR
+/// iteration restricted to the active block (EISPACK `orthes` + `hqr`). Returns (re, im), a
+/// complex pair in consecutive slots with the positive imaginary part first.
+#[allow(clippy::many_single_char_names)]
+///
+/// `split` = n marks `a` as a state matrix `[[0, I], [X, Y]]` of n DOFs: the velocity half is
+/// then rescaled by `s = √max|X|` (a diagonal similarity, eigenvalues unchanged), which evens
+/// the two halves and saves QR sweeps. `split = 0` leaves `a` as it is.
+pub(crate) fn small_eigenvalues(
+    a: &DMatrix<f64>,
+    split: usize,
+    speed: f64,
+) -> Result<(Vec<f64>, Vec<f64>), AnalysisError> {
+    let nn = a.nrows();
+    let mut d = vec![0.0; nn];
+    let mut e = vec![0.0; nn];
+    if nn == 0 {
+        return Ok((d, e));
+    }
+    // Row-major working copy, velocity half scaled.
+    let mut scale = 1.0;
+    if split > 0 && 2 * split == nn {
+        let xmax = (0..split).flat_map(|j| (split..nn).map(move |i| (i, j))).fold(0.0f64, |m, (i, j)| m.max(a[(i, j)].abs()));
+        if xmax > 0.0 && xmax.is_finite() {
+            scale = xmax.sqrt();
+        }
+    }
+    let mut h = vec![0.0; nn * nn];
+    for i in 0..nn {
+        for j in 0..nn {
+            let f = match (i < split, j < split) {
+                (true, false) => scale,
+                (false, true) => 1.0 / scale,
+                _ => 1.0,
+            };
+            h[i * nn + j] = a[(i, j)] * f;
+        }
+    }
+    macro_rules! h {
+        ($i:expr, $j:expr) => {
+            h[($i) * nn + ($j)]
+        };
+    }
+    // --- orthes: Householder reduction to Hessenberg form.
+    let high = nn - 1;
+    let mut ort = vec![0.0; nn];
+    let mut fbuf = vec![0.0; nn];
+    for m in 1..high {
+        let scale: f64 = (m..=high).map(|i| h!(i, m - 1).abs()).sum();
+        if scale != 0.0 {
+            let mut hh = 0.0;
+            for i in (m..=high).rev() {
+                ort[i] = h!(i, m - 1) / scale;
+                hh += ort[i] * ort[i];
+            }
+            let mut g = hh.sqrt();
+            if ort[m] > 0.0 {
+                g = -g;
+            }
+            hh -= ort[m] * g;
+            ort[m] -= g;
+            // H ← (I − u uᵀ/hh) H, row-oriented: f = uᵀ H / hh, then H −= u f.
+            fbuf.iter_mut().for_each(|f| *f = 0.0);
+            for i in m..=high {
+                let oi = ort[i];
+                for (f, hv) in fbuf[m..].iter_mut().zip(&h[i * nn + m..(i + 1) * nn]) {
+                    *f += oi * hv;
+                }
+            }
+            for i in m..=high {
+                let oi = ort[i] / hh;
+                for (hv, f) in h[i * nn + m..(i + 1) * nn].iter_mut().zip(&fbuf[m..]) {
+                    *hv -= oi * f;
+                }
+            }
+            // H ← H (I − u uᵀ/hh).
+            for i in 0..=high {
+                let row = &mut h[i * nn + m..(i + 1) * nn];
+                let u = &ort[m..];
+                let f: f64 = row.iter().zip(u).map(|(a, b)| a * b).sum::<f64>() / hh;
+                for (hv, o) in row.iter_mut().zip(u) {
+                    *hv -= f * o;
+                }
+            }
+            ort[m] *= scale;
+            h!(m, m - 1) = scale * g;
+        }
+    }
+
+    // --- hqr: eigenvalues of the Hessenberg matrix.
+    let eps = f64::EPSILON;
+    let mut exshift = 0.0;
+    let (mut p, mut q, mut r, mut s, mut z): (f64, f64, f64, f64, f64);
+    let (mut w, mut x, mut y);
+    let mut norm = 0.0;
+    for i in 0..nn {
+        for j in i.saturating_sub(1)..nn {
+            norm += h!(i, j).abs();
+        }
+    }
+    let max_iterations = 60 * nn.max(10);
+    let mut total_iterations = 0usize;
+    let mut n = nn as isize - 1;
+    let mut iter = 0;
+    while n >= 0 {
+        let nu = n as usize;
+        // Look for a single small subdiagonal element.
+        let mut l = nu;
+        while l > 0 {
+            s = h!(l - 1, l - 1).abs() + h!(l, l).abs();
+            if s == 0.0 {
+                s = norm;
+            }
+            if h!(l, l - 1) == 0.0 || h!(l, l - 1).abs() < eps * s {
+                break;
+            }
+            l -= 1;
+        }
+        if l == nu {
+            // One root.
+            d[nu] = h!(nu, nu) + exshift;
+            e[nu] = 0.0;
+            n -= 1;
+            iter = 0;
+        } else if l + 1 == nu {
+            // Two roots.
+            w = h!(nu, nu - 1) * h!(nu - 1, nu);
+            p = (h!(nu - 1, nu - 1) - h!(nu, nu)) / 2.0;
+            q = p * p + w;
+            z = q.abs().sqrt();
+            x = h!(nu, nu) + exshift;
+            if q >= 0.0 {
+                z = if p >= 0.0 { p + z } else { p - z };
+                d[nu - 1] = x + z;
+                d[nu] = if z != 0.0 { x - w / z } else { x + z };
+                e[nu - 1] = 0.0;
+                e[nu] = 0.0;
+            } else {
+                d[nu - 1] = x + p;
+                d[nu] = x + p;
+                e[nu - 1] = z;
+                e[nu] = -z;
+            }
+            n -= 2;
+            iter = 0;
+        } else {
+            // No convergence yet: form the shift.
+            x = h!(nu, nu);
+            y = h!(nu - 1, nu - 1);
+            w = h!(nu, nu - 1) * h!(nu - 1, nu);
+            if iter == 10 {
+                // Wilkinson's ad hoc shift.
+                exshift += x;
+                for i in l..=nu {
+                    h!(i, i) -= x;
+                }
+                s = h!(nu, nu - 1).abs() + h!(nu - 1, nu - 2).abs();
+                x = 0.75 * s;
+                y = x;
+                w = -0.4375 * s * s;
+            }
+            if iter == 30 {
+                // MATLAB's ad hoc shift.
+                s = (y - x) / 2.0;
+                s = s * s + w;
+                if s > 0.0 {
+                    s = s.sqrt();
+                    if y < x {
+                        s = -s;
+                    }
+                    s = x - w / ((y - x) / 2.0 + s);
+                    for i in l..=nu {
+                        h!(i, i) -= s;
+                    }
+                    exshift += s;
+                    x = 0.964;
+                    y = x;
+                    w = x;
+                }
+            }
+            iter += 1;
+            total_iterations += 1;
+            if total_iterations > max_iterations {
+                return Err(AnalysisError::EigenSolver {
+                    speed,
+                    reason: format!("QR iteration did not converge in {max_iterations} steps"),
+                });
+            }
+            // Look for two consecutive small subdiagonal elements.
+            let mut m = nu - 2;
+            loop {
+                z = h!(m, m);
+                r = x - z;
+                s = y - z;
+                p = (r * s - w) / h!(m + 1, m) + h!(m, m + 1);
+                q = h!(m + 1, m + 1) - z - r - s;
+                r = h!(m + 2, m + 1);
+                s = p.abs() + q.abs() + r.abs();
+                p /= s;
+                q /= s;
+                r /= s;
+                if m == l {
+                    break;
+                }
+                if h!(m, m - 1).abs() * (q.abs() + r.abs())
+                    < eps * (p.abs() * (h!(m - 1, m - 1).abs() + z.abs() + h!(m + 1, m + 1).abs()))
+                {
+                    break;
+                }
+                m -= 1;
+            }
+            for i in m + 2..=nu {
+                h!(i, i - 2) = 0.0;
+                if i > m + 2 {
+                    h!(i, i - 3) = 0.0;
+                }
+            }
+            // Double QR step on rows l..=n and columns m..=n of the active block.
+            for k in m..nu {
+                let notlast = k != nu - 1;
+                if k != m {
+                    p = h!(k, k - 1);
+                    q = h!(k + 1, k - 1);
+                    r = if notlast { h!(k + 2, k - 1) } else { 0.0 };
+                    x = p.abs() + q.abs() + r.abs();
+                    if x == 0.0 {
+                        continue;
+                    }
+                    let inv = 1.0 / x;
+                    p *= inv;
+                    q *= inv;
+                    r *= inv;
+                }
+                s = (p * p + q * q + r * r).sqrt();
+                if p < 0.0 {
+                    s = -s;
+                }
+                if s == 0.0 {
+                    continue;
+                }
+                if k != m {
+                    h!(k, k - 1) = -s * x;
+                } else if l != m {
+                    h!(k, k - 1) = -h!(k, k - 1);
+                }
+                p += s;
+                let inv_s = 1.0 / s;
+                let inv_p = 1.0 / p;
+                x = p * inv_s;
+                y = q * inv_s;
+                z = r * inv_s;
+                q *= inv_p;
+                r *= inv_p;
+                // Row modification.
+                let (top, rest) = h.split_at_mut((k + 1) * nn);
+                let r0 = &mut top[k * nn + k..k * nn + nu + 1];
+                if notlast {
+                    let (mid, bot) = rest.split_at_mut(nn);
+                    let r1 = &mut mid[k..=nu];
+                    let r2 = &mut bot[k..=nu];
+                    for ((a0, a1), a2) in r0.iter_mut().zip(r1.iter_mut()).zip(r2.iter_mut()) {
+                        let t = *a0 + q * *a1 + r * *a2;
+                        *a2 -= t * z;
+                        *a0 -= t * x;
+                        *a1 -= t * y;
+                    }
+                } else {
+                    let r1 = &mut rest[k..=nu];
+                    for (a0, a1) in r0.iter_mut().zip(r1.iter_mut()) {
+                        let t = *a0 + q * *a1;
+                        *a0 -= t * x;
+                        *a1 -= t * y;
+                    }
+                }
+                // Column modification.
+                for i in l..=nu.min(k + 3) {
+                    if notlast {
+                        let seg = &mut h[i * nn + k..i * nn + k + 3];
+                        let t = x * seg[0] + y * seg[1] + z * seg[2];
+                        seg[0] -= t;
+                        seg[1] -= t * q;
+                        seg[2] -= t * r;
+                    } else {
+                        let seg = &mut h[i * nn + k..i * nn + k + 2];
+                        let t = x * seg[0] + y * seg[1];
+                        seg[0] -= t;
+                        seg[1] -= t * q;
+                    }
+                }
+            }
+        }
+    }
+    Ok((d, e))
+}
+
+
+/// Eigenvector of the quadratic pencil `P(λ) = λ²M + λC + K` for a computed eigenvalue λ, by
+/// inverse iteration (complex LU with partial pivoting, at most [`INVERSE_STEPS`] steps, until
+/// the residual stops decreasing), made
+/// independent of the vectors in `cluster` (already found for numerically equal eigenvalues)
+/// by Gram–Schmidt. Returns `None` if the residual stays above [`ACCEPT`].
+pub(crate) fn pencil_vector(
+    mats: &PencilRef<'_>,
+    lambda: Complex64,
+    start: usize,
+    cluster: &[Vec<Complex64>],
+    work: &mut Vec<Complex64>,
+) -> Option<Vec<Complex64>> {
+    let n = mats.n;
+    let l2 = lambda * lambda;
+    work.clear();
+    work.resize(n * n, Complex64::new(0.0, 0.0));
+    // P(λ), row-major.
+    let mut pnorm: f64 = 0.0;
+    for i in 0..n {
+        for j in 0..n {
+            let idx = i * n + j;
+            let v = l2 * mats.m[(i, j)] + lambda * mats.c[(i, j)] + mats.k[(i, j)];
+            pnorm = pnorm.max(v.re.abs().max(v.im.abs()));
+            work[idx] = v;
+        }
+    }
+    // LU with partial pivoting in place (pivot by |re| + |im|).
+    let mut perm: Vec<usize> = (0..n).collect();
+    let tiny = f64::EPSILON * pnorm.max(f64::MIN_POSITIVE);
+    let l1 = |v: Complex64| v.re.abs() + v.im.abs();
+    for c in 0..n {
+        let (piv, _) = (c..n).fold((c, -1.0), |acc, r| {
+            let v = l1(work[r * n + c]);
+            if v > acc.1 { (r, v) } else { acc }
+        });
+        if piv != c {
+            for j in 0..n {
+                work.swap(c * n + j, piv * n + j);
+            }
+            perm.swap(c, piv);
+        }
+        if l1(work[c * n + c]) < tiny {
+            work[c * n + c] = Complex64::new(tiny, 0.0);
+        }
+        let inv = work[c * n + c].inv();
+        let (upper, lower) = work.split_at_mut((c + 1) * n);
+        let pivot_row = &upper[c * n + c + 1..(c + 1) * n];
+        for r in 0..n - c - 1 {
+            let row = &mut lower[r * n + c..(r + 1) * n];
+            let f = row[0] * inv;
+            row[0] = f;
+            if f != Complex64::new(0.0, 0.0) {
+                for (a, u) in row[1..].iter_mut().zip(pivot_row) {
+                    *a -= f * u;
+                }
+            }
+        }
+    }
+    // Deterministic start vector, different for each member of a cluster.
+    let mut x: Vec<Complex64> = (0..n)
+        .map(|i| {
+            // A fixed pseudo-random sequence in [0.5, 1.5) per (start, i).
+            let t = ((i as u64 + 1) * 2_654_435_761 + start as u64 * 40_503) % 1000;
+            Complex64::new(0.5 + t as f64 / 1000.0, 0.1)
+        })
+        .collect();
+    let mut b = vec![Complex64::new(0.0, 0.0); n];
+    let mut previous = f64::INFINITY;
+    for _ in 0..INVERSE_STEPS {
+        orthogonalize(&mut x, cluster);
+        // Solve P y = x: permute, forward, backward.
+        for i in 0..n {
+            b[i] = x[perm[i]];
+        }
+        for i in 0..n {
+            let mut acc = b[i];
+            for j in 0..i {
+                acc -= work[i * n + j] * b[j];
+            }
+            b[i] = acc;
+        }
+        for i in (0..n).rev() {
+            let mut acc = b[i];
+            for j in i + 1..n {
+                acc -= work[i * n + j] * b[j];
+            }
+            b[i] = acc / work[i * n + i];
+        }
+        orthogonalize(&mut b, cluster);
+        let bn = b.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
+        if !(bn > 0.0 && bn.is_finite()) {
+            return None;
+        }
+        for (xi, bi) in x.iter_mut().zip(&b) {
+            *xi = bi / bn;
+        }
+        // Residual ‖P x‖ (‖x‖ = 1). It bottoms out at |λ̂ − λ|·‖P′x‖, the eigenvalue's own
+        // rounding error: stop there.
+        let res = (0..n)
+            .map(|i| {
+                let (mut am, mut ac, mut ak) = (Complex64::default(), Complex64::default(), Complex64::default());
+                for (j, xj) in x.iter().enumerate() {
+                    am += xj * mats.m[(i, j)];
+                    ac += xj * mats.c[(i, j)];
+                    ak += xj * mats.k[(i, j)];
+                }
+                (l2 * am + lambda * ac + ak).norm_sqr()
+            })
+            .sum::<f64>()
+            .sqrt();
+        let scale = pnorm * n as f64;
+        if res <= 1e-12 * scale || (res >= 0.5 * previous && res <= ACCEPT * scale) {
+            return Some(x);
+        }
+        previous = res;
+    }
+    (previous <= ACCEPT * scale_of(pnorm, n)).then_some(x)
+}
+
+/// Accepted inverse-iteration residual `‖P(λ̂)x‖/(n max|P_ij| ‖x‖)` once it stops decreasing.
+const ACCEPT: f64 = 1e-10;
+
+fn scale_of(pnorm: f64, n: usize) -> f64 {
+    pnorm * n as f64
+}
+
+/// Steps of inverse iteration before giving up on a vector.
+pub(crate) const INVERSE_STEPS: usize = 4;
+
+/// M, C(Ω), K of the pencil.
+pub(crate) struct PencilRef<'a> {
+    pub n: usize,
+    pub m: &'a DMatrix<f64>,
+    pub c: &'a DMatrix<f64>,
+    pub k: &'a DMatrix<f64>,
+}
+
+fn orthogonalize(x: &mut [Complex64], basis: &[Vec<Complex64>]) {
+    for u in basis {
+        let uu: f64 = u.iter().map(|v| v.norm_sqr()).sum();
+        if uu == 0.0 {
+            continue;
+        }
+        let dot: Complex64 = u.iter().zip(x.iter()).map(|(a, b)| a.conj() * b).sum();
+        let f = dot / uu;
+        for (xi, ui) in x.iter_mut().zip(u) {
+            *xi -= f * ui;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sorted(re: &[f64], im: &[f64]) -> Vec<(f64, f64)> {
+        let mut v: Vec<(f64, f64)> = re.iter().zip(im).map(|(a, b)| (*a, *b)).collect();
+        v.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.total_cmp(&b.0)));
+        v
+    }
+
+    #[test]
+    fn small_eigenvalues_agree_with_faer() {
+        // Deterministic non-symmetric matrices with real and complex eigenvalues.
+        for n in [1usize, 2, 3, 5, 16, 40] {
+            let a = DMatrix::from_fn(n, n, |i, j| {
+                let x = ((i * 7 + j * 13 + 3) % 17) as f64 - 8.0;
+                x + if i == j { 0.5 * i as f64 } else { 0.0 }
+            });
+            let (re, im) = small_eigenvalues(&a, 0, 0.0).unwrap();
+            let big = faer_eigen(&a, 0.0).unwrap();
+            for (s, b) in sorted(&re, &im).iter().zip(sorted(&big.re, &big.im)) {
+                let scale = a.norm();
+                assert!((s.0 - b.0).abs() < 1e-10 * scale && (s.1 - b.1).abs() < 1e-10 * scale);
+            }
+        }
+    }
+
+    #[test]
+    fn small_eigenvalues_of_zero_and_triangular_matrices() {
+        let (re, im) = small_eigenvalues(&DMatrix::<f64>::zeros(4, 4), 0, 0.0).unwrap();
+        assert!(re.iter().chain(&im).all(|v| *v == 0.0));
+        let t = DMatrix::from_fn(4, 4, |i, j| if j >= i { (i + j + 1) as f64 } else { 0.0 });
+        let (mut re, _) = small_eigenvalues(&t, 0, 0.0).unwrap();
+        re.sort_by(f64::total_cmp);
+        assert_eq!(re, vec![1.0, 3.0, 5.0, 7.0]);
+    }
+
+    #[test]
+    fn repeated_eigenvalues_get_independent_vectors() {
+        // Isotropic undamped Jeffcott: λ = ±i·10 twice.
+        let m = DMatrix::<f64>::identity(2, 2);
+        let k = &m * 100.0;
+        let c = DMatrix::<f64>::zeros(2, 2);
+        let pencil = PencilRef { n: 2, m: &m, c: &c, k: &k };
+        let a = DMatrix::from_row_slice(4, 4, &[
+            0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, -100.0, 0.0, 0.0, 0.0, 0.0, -100.0, 0.0, 0.0,
+        ]);
+        let pairs = eigenpairs(&a, &pencil, 0.0).unwrap();
+        assert_eq!(pairs.oscillatory.len(), 2);
+        let (u, v) = (&pairs.oscillatory[0].1, &pairs.oscillatory[1].1);
+        let det = u[0] * v[1] - u[1] * v[0];
+        assert!(det.norm() > 0.1 * (u[0].norm() + u[1].norm()) * (v[0].norm() + v[1].norm()) / 4.0);
+    }
 }

@@ -1,14 +1,15 @@
 //! Modal analysis at one speed: complex eigenvalues and eigenvectors of the state matrix.
 
-use nalgebra::DVector;
+use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use serde::Serialize;
 
-use super::eigen::real_eigen;
+use super::eigen::{eigenpairs, PencilRef};
 use super::error::{finite, AnalysisError};
 use super::speeds::rad_s_to_rpm;
 use super::stations::Station;
 use super::whirl::{classify, Whirl};
+use crate::error::ModelError;
 use crate::state_space::{DynMatrices, SystemMatrices};
 
 /// One vibration mode (an eigenvalue with Im λ > 0 and its eigenvector).
@@ -122,26 +123,21 @@ pub fn modal_from_matrices(
     spin: f64,
     stations: &[Station],
 ) -> Result<ModalAnalysis, AnalysisError> {
-    let a = mats.state_matrix(spin)?;
+    let a = state_matrix_of(mats, spin)?;
     let n = mats.ndof();
-    let eig = real_eigen(&a, spin)?;
-    let size = 2 * n;
-    let mut modes = Vec::with_capacity(n);
-    let mut real_eigenvalues = Vec::new();
-    let mut max_real_part = f64::NEG_INFINITY;
-    let mut j = 0;
-    while j < size {
-        let sigma = eig.re[j];
-        max_real_part = max_real_part.max(sigma);
-        if eig.im[j] == 0.0 {
-            real_eigenvalues.push(sigma);
-            j += 1;
-            continue;
-        }
-        let omega = eig.im[j].abs();
-        let lambda = Complex64::new(sigma, omega);
-        // Displacement part of the eigenvector, normalized on its largest component.
-        let mut shape: Vec<Complex64> = (0..n).map(|i| eig.component(i, j)).collect();
+    let c = mats.damping_at(spin);
+    let pencil = PencilRef { n, m: &mats.mass, c: &c, k: &mats.stiffness };
+    let pairs = eigenpairs(&a, &pencil, spin)?;
+    let max_real_part = pairs
+        .real
+        .iter()
+        .copied()
+        .chain(pairs.oscillatory.iter().map(|(l, _)| l.re))
+        .fold(if n == 0 { 0.0 } else { f64::NEG_INFINITY }, f64::max);
+    let mut real_eigenvalues = pairs.real;
+    let mut modes = Vec::with_capacity(pairs.oscillatory.len());
+    for (lambda, mut shape) in pairs.oscillatory {
+        // Normalize on the largest component.
         let (imax, _) = shape
             .iter()
             .enumerate()
@@ -155,7 +151,6 @@ pub fn modal_from_matrices(
             shape[imax] = Complex64::new(1.0, 0.0);
         }
         modes.push(mode_from(lambda, shape, stations));
-        j += 2;
     }
     modes.sort_by(|a, b| {
         a.damped_natural_frequency_rad_s
@@ -163,9 +158,6 @@ pub fn modal_from_matrices(
             .then(a.eigenvalue.re.total_cmp(&b.eigenvalue.re))
     });
     real_eigenvalues.sort_by(f64::total_cmp);
-    if size == 0 {
-        max_real_part = 0.0;
-    }
     Ok(ModalAnalysis {
         speed_rad_s: spin,
         speed_rpm: rad_s_to_rpm(spin),
@@ -193,4 +185,39 @@ fn mode_from(lambda: Complex64, shape: Vec<Complex64>, stations: &[Station]) -> 
         whirl: classify(&shape, stations),
         shape,
     }
+}
+
+/// The state matrix `A(Ω)`; a diagonal M (the usual lumped case) is inverted entry by entry,
+/// any other M goes through [`crate::state_matrix`] (one LU). Same checks either way.
+pub(crate) fn state_matrix_of(mats: &SystemMatrices, spin: f64) -> Result<DMatrix<f64>, AnalysisError> {
+    let n = mats.ndof();
+    let m = &mats.mass;
+    let square = |x: &DMatrix<f64>| x.nrows() == n && x.ncols() == n;
+    let diagonal = square(m)
+        && square(&mats.damping)
+        && square(&mats.gyroscopic)
+        && square(&mats.stiffness)
+        && (0..n).all(|j| (0..n).all(|i| i == j || m[(i, j)] == 0.0));
+    if !diagonal {
+        return Ok(mats.state_matrix(spin)?);
+    }
+    for (name, x) in [("M", m), ("C", &mats.damping), ("G", &mats.gyroscopic), ("K", &mats.stiffness)] {
+        if let Some((i, _)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(ModelError::NonFiniteMatrix { name: name.to_string(), row: i % n, col: i / n }.into());
+        }
+    }
+    let scale = (0..n).map(|i| m[(i, i)].abs()).fold(0.0, f64::max);
+    if n > 0 && (0..n).any(|i| !(m[(i, i)].abs() > scale * 1e-14)) {
+        return Err(ModelError::SingularMass.into());
+    }
+    let mut a = DMatrix::zeros(2 * n, 2 * n);
+    for i in 0..n {
+        a[(i, n + i)] = 1.0;
+        let inv = 1.0 / m[(i, i)];
+        for j in 0..n {
+            a[(n + i, j)] = -inv * mats.stiffness[(i, j)];
+            a[(n + i, n + j)] = -inv * (mats.damping[(i, j)] + spin * mats.gyroscopic[(i, j)]);
+        }
+    }
+    Ok(a)
 }
