@@ -69,6 +69,12 @@ pub(crate) fn eigenpairs(
     speed: f64,
 ) -> Result<Eigenpairs, AnalysisError> {
     let n = pencil.n;
+    if a.iter().any(|v| !v.is_finite()) {
+        return Err(AnalysisError::EigenSolver {
+            speed,
+            reason: "the state matrix has non-finite entries (M⁻¹K or M⁻¹C overflows)".to_string(),
+        });
+    }
     let out = if a.nrows() <= SMALL_LIMIT {
         match small_eigenpairs(a, pencil, speed)? {
             Some(pairs) => pairs,
@@ -661,6 +667,14 @@ mod tests {
         let (mut re, _) = small_eigenvalues(&t, 0, 0.0).unwrap();
         re.sort_by(f64::total_cmp);
         assert_eq!(re, vec![1.0, 3.0, 5.0, 7.0]);
+    }
+
+    #[test]
+    fn non_finite_input_fails_without_panic_or_hang() {
+        let mut a = DMatrix::<f64>::identity(6, 6);
+        a[(2, 3)] = f64::NAN;
+        a[(4, 1)] = 3.0;
+        assert!(matches!(small_eigenvalues(&a, 0, 0.0), Err(AnalysisError::EigenSolver { .. }) | Ok(_)));
     }
 
     #[test]

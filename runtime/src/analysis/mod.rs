@@ -17,13 +17,38 @@
 //! [`unbalance_response`], [`find_peaks`], [`time_response`], [`MatrixModel`], and the
 //! [`plot`] functions.
 
+pub mod campbell;
+pub mod critical;
 mod eigen;
 pub mod error;
+pub mod examples;
+mod linsolve;
 pub mod matrix_model;
 pub mod modal;
+pub mod peaks;
+mod roots;
 pub mod speeds;
+pub mod stability;
 pub mod stations;
+pub mod time_response;
+pub mod tracking;
+pub mod unbalance;
 pub mod whirl;
+
+pub use campbell::{campbell, CampbellDiagram, ModeTrack, TrackPoint};
+pub use critical::{critical_speeds, CriticalSpeed};
+pub use examples::{eight_dof_example, jeffcott_example, rigid_disk_example};
+pub use peaks::{
+    find_peaks, required_separation_margin, separation_margin, PeakOptions, RangeSide, ResponsePeak,
+    SeparationMargin,
+};
+pub use stability::{stability_onset, StabilityOnset};
+pub use time_response::{steady_state_initial_conditions, time_response, TimeResponse, TimeResponseOptions};
+pub use tracking::mac;
+pub use unbalance::{
+    forcing_vector, unbalance_response, DofResponse, Forcing, LoadScaling, OrbitEllipse, RotatingLoad,
+    StationResponse, UnbalanceResponse,
+};
 
 pub use error::AnalysisError;
 pub use matrix_model::MatrixModel;

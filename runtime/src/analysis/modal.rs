@@ -221,3 +221,35 @@ pub(crate) fn state_matrix_of(mats: &SystemMatrices, spin: f64) -> Result<DMatri
     }
     Ok(a)
 }
+
+/// Repeated modal analyses of one model: stations looked up once, and the matrices fetched
+/// once when they do not depend on the speed.
+pub(crate) struct ModalEvaluator<'a, M: ?Sized> {
+    model: &'a M,
+    stations: Vec<Station>,
+    constant: Option<SystemMatrices>,
+}
+
+impl<'a, M: DynMatrices + ?Sized> ModalEvaluator<'a, M> {
+    pub(crate) fn new(model: &'a M) -> Result<Self, AnalysisError> {
+        let constant = if model.speed_dependent() {
+            None
+        } else {
+            let probe = model.speed_limits().map_or(0.0, |(lo, _)| lo);
+            Some(model.matrices_at(probe)?)
+        };
+        Ok(ModalEvaluator { model, stations: model.stations(), constant })
+    }
+
+    pub(crate) fn stations(&self) -> &[Station] {
+        &self.stations
+    }
+
+    pub(crate) fn at(&self, spin: f64) -> Result<ModalAnalysis, AnalysisError> {
+        let spin = checked_speed(self.model, spin)?;
+        match &self.constant {
+            Some(m) => modal_from_matrices(m, spin, &self.stations),
+            None => modal_from_matrices(&self.model.matrices_at(spin)?, spin, &self.stations),
+        }
+    }
+}

@@ -244,3 +244,32 @@ pub fn beam_model(nodes: usize) -> MatrixModel {
         .and_then(|m| m.with_station_positions(&positions))
         .expect("valid beam model")
 }
+
+/// Jeffcott rotor with rotating (internal) damping `cr` and non-rotating damping `cn`:
+/// `K(Ω) = [[k, cr Ω], [−cr Ω, k]]`, `C = (cn + cr) I`, tabulated (exactly, being linear) on
+/// `[0, max_speed]`. Unstable above `Ω = √(k/m) (1 + cn/cr)`.
+pub fn internally_damped_jeffcott(m: f64, k: f64, cn: f64, cr: f64, max_speed: f64) -> MatrixModel {
+    let eye = DMatrix::<f64>::identity(2, 2);
+    let k_at = |w: f64| DMatrix::from_row_slice(2, 2, &[k, cr * w, -cr * w, k]);
+    MatrixModel::new(names(&["x", "y"]), &eye * m, &eye * (cn + cr), DMatrix::zeros(2, 2), &eye * k)
+        .and_then(|model| model.with_speed_table(vec![0.0, max_speed], Some(vec![k_at(0.0), k_at(max_speed)]), None))
+        .expect("valid")
+}
+
+/// A rigid disk (tilt coordinates) and an uncoupled anisotropic Jeffcott (x, y) whose
+/// frequencies the backward tilt mode crosses as the speed rises.
+pub fn disk_and_jeffcott() -> MatrixModel {
+    let (it, ip, kt) = (0.16875, 0.3375, 2.0e4); // tilt modes at 344 rad/s at rest
+    let (m, kx, ky) = (2.0, 2.0e5, 2.4e5); // 316 and 346 rad/s
+    let mut mass = DMatrix::zeros(4, 4);
+    let mut stiff = DMatrix::zeros(4, 4);
+    let mut g = DMatrix::zeros(4, 4);
+    for (i, (mi, ki)) in [(m, kx), (m, ky), (it, kt), (it, kt)].into_iter().enumerate() {
+        mass[(i, i)] = mi;
+        stiff[(i, i)] = ki;
+    }
+    g[(2, 3)] = ip;
+    g[(3, 2)] = -ip;
+    let c = &mass * 0.5;
+    MatrixModel::new(names(&["x", "y", "theta_x", "theta_y"]), mass, c, g, stiff).expect("valid")
+}
