@@ -59,10 +59,14 @@ impl ModeTrack {
     /// The track's dominant whirl: the direction held at most of its points.
     pub fn dominant_whirl(&self) -> WhirlDirection {
         let count = |d| self.points.iter().filter(|p| p.whirl == d).count();
-        [WhirlDirection::Forward, WhirlDirection::Backward, WhirlDirection::Planar, WhirlDirection::Mixed]
-            .into_iter()
-            .max_by_key(|d| count(*d))
-            .unwrap_or(WhirlDirection::None)
+        let mut best = (WhirlDirection::None, 0);
+        for d in [WhirlDirection::Forward, WhirlDirection::Backward, WhirlDirection::Planar, WhirlDirection::Mixed] {
+            let c = count(d);
+            if c > best.1 {
+                best = (d, c);
+            }
+        }
+        best.0
     }
 }
 

@@ -7,8 +7,8 @@ use super::stations::Station;
 
 /// Below this |whirl ratio| a station's orbit counts as planar (a line).
 pub const PLANAR_TOLERANCE: f64 = 1e-3;
-/// Stations whose orbit is smaller than this fraction of the largest station orbit of the mode
-/// do not vote on the mode's whirl direction.
+/// Stations whose orbit is smaller than this fraction of the shape's largest component do not
+/// vote on the mode's whirl direction (a mode of other coordinates only has direction `none`).
 pub const STILL_TOLERANCE: f64 = 1e-6;
 
 /// The sense in which a mode (or a station's orbit) whirls, relative to the spin (+z, from +x
@@ -85,7 +85,7 @@ pub fn direction_of_ratio(ratio: f64) -> WhirlDirection {
 pub fn classify(shape: &[Complex64], stations: &[Station]) -> Whirl {
     let comps: Vec<(f64, f64)> =
         stations.iter().map(|s| circular_components(shape[s.x], shape[s.y])).collect();
-    let biggest = comps.iter().map(|(f, b)| f + b).fold(0.0, f64::max);
+    let biggest = shape.iter().map(|v| v.norm()).fold(0.0, f64::max);
     let mut overall: Option<WhirlDirection> = None;
     let (mut sf, mut sb) = (0.0, 0.0);
     let per_station = stations
