@@ -26,6 +26,7 @@ mod linsolve;
 pub mod matrix_model;
 pub mod modal;
 pub mod peaks;
+pub mod plot;
 mod roots;
 pub mod speeds;
 pub mod stability;

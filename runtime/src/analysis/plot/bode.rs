@@ -1,0 +1,184 @@
+//! Bode and polar plots of an unbalance response.
+
+use plotters::prelude::*;
+
+use super::common::*;
+use crate::analysis::error::AnalysisError;
+use crate::analysis::unbalance::UnbalanceResponse;
+
+fn find(response: &UnbalanceResponse, dof: &str) -> Result<usize, AnalysisError> {
+    response.dofs.iter().position(|d| d.dof == dof).ok_or_else(|| AnalysisError::UnknownDof {
+        name: dof.to_string(),
+        known: response.dofs.iter().map(|d| d.dof.as_str()).collect::<Vec<_>>().join(", "),
+    })
+}
+
+fn is_angle(name: &str) -> bool {
+    !(name.starts_with('x') || name.starts_with('y'))
+}
+
+fn unit_label(dofs: &[&str]) -> &'static str {
+    match (dofs.iter().any(|d| !is_angle(d)), dofs.iter().any(|d| is_angle(d))) {
+        (true, true) => "µm, µrad",
+        (false, true) => "µrad",
+        _ => "µm",
+    }
+}
+
+/// Bode plot: amplitude (µm or µrad) and phase (degrees) versus speed (rpm) of the coordinates
+/// `dofs`, in two panels.
+pub fn bode_svg(response: &UnbalanceResponse, dofs: &[&str]) -> Result<String, AnalysisError> {
+    if dofs.is_empty() {
+        return Err(AnalysisError::InvalidInput("a Bode plot needs at least one coordinate".into()));
+    }
+    let idx: Vec<usize> = dofs.iter().map(|d| find(response, d)).collect::<Result<_, _>>()?;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (SIZE.0, SIZE.1 + 160)).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        let root = root.titled("Unbalance response (Bode)", (FONT, 26)).map_err(plot_err)?;
+        let (top, bottom) = root.split_vertically((SIZE.1 + 160 - 40) * 55 / 100);
+        let rpm = &response.speeds_rpm;
+        let (x0, x1) = padded(rpm.iter().copied(), 0.0, false);
+        let amp_max = idx.iter().flat_map(|&i| response.dofs[i].amplitude.iter().map(|a| a * 1e6)).fold(0.0, f64::max);
+        let (_, y1) = padded([0.0, amp_max].into_iter(), 0.05, true);
+        let mut chart = ChartBuilder::on(&top)
+            .margin(16)
+            .margin_right(40)
+            .x_label_area_size(44)
+            .y_label_area_size(80)
+            .build_cartesian_2d(x0..x1, 0.0..y1)
+            .map_err(plot_err)?;
+        let unit = unit_label(dofs);
+        chart
+            .configure_mesh()
+            .x_label_formatter(&tick)
+            .y_label_formatter(&tick)
+            .x_desc("Rotor speed (rpm)")
+            .y_desc(format!("Amplitude ({unit}, 0-peak)"))
+            .label_style((FONT, 16))
+            .axis_desc_style((FONT, 18))
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()
+            .map_err(plot_err)?;
+        for (k, &i) in idx.iter().enumerate() {
+            let color = palette(k);
+            let d = &response.dofs[i];
+            chart
+                .draw_series(LineSeries::new(rpm.iter().zip(&d.amplitude).map(|(&s, &a)| (s, a * 1e6)), color.stroke_width(2)))
+                .map_err(plot_err)?
+                .label(d.dof.clone())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .label_font((FONT, 16))
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .draw()
+            .map_err(plot_err)?;
+        let mut chart = ChartBuilder::on(&bottom)
+            .margin(16)
+            .margin_right(40)
+            .x_label_area_size(52)
+            .y_label_area_size(80)
+            .build_cartesian_2d(x0..x1, -180.0..180.0)
+            .map_err(plot_err)?;
+        chart
+            .configure_mesh()
+            .x_label_formatter(&tick)
+            .y_label_formatter(&tick)
+            .x_desc("Rotor speed (rpm)")
+            .y_desc("Phase (deg)")
+            .y_labels(9)
+            .label_style((FONT, 16))
+            .axis_desc_style((FONT, 18))
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()
+            .map_err(plot_err)?;
+        for (k, &i) in idx.iter().enumerate() {
+            let color = palette(k);
+            let d = &response.dofs[i];
+            // Break the line where the phase wraps around ±180°.
+            let mut run: Vec<(f64, f64)> = Vec::new();
+            for (j, (&s, &p)) in rpm.iter().zip(&d.phase_deg).enumerate() {
+                if j > 0 && (p - d.phase_deg[j - 1]).abs() > 180.0 {
+                    chart.draw_series(LineSeries::new(std::mem::take(&mut run), color.stroke_width(2))).map_err(plot_err)?;
+                }
+                run.push((s, p));
+            }
+            chart.draw_series(LineSeries::new(run, color.stroke_width(2))).map_err(plot_err)?;
+        }
+        root.present().map_err(plot_err)?;
+    }
+    Ok(svg)
+}
+
+/// Polar plot of the response of `dof`: Re Q against Im Q (µm or µrad), the speed (rpm)
+/// marked at a few points.
+pub fn polar_svg(response: &UnbalanceResponse, dof: &str) -> Result<String, AnalysisError> {
+    let i = find(response, dof)?;
+    let unit = unit_label(&[dof]);
+    let pts: Vec<(f64, f64)> = response.complex.iter().map(|q| (q[i].re * 1e6, q[i].im * 1e6)).collect();
+    let r = pts.iter().map(|(x, y)| x.abs().max(y.abs())).fold(0.0, f64::max);
+    let r = if r > 0.0 { r * 1.1 } else { 1.0 };
+    let mut svg = String::new();
+    {
+        let side = SIZE.1 + 60;
+        let root = SVGBackend::with_string(&mut svg, (side + 60, side)).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(format!("Polar plot of {dof}"), (FONT, 26))
+            .margin(16)
+            .margin_right(40)
+            .x_label_area_size(52)
+            .y_label_area_size(80)
+            .build_cartesian_2d(-r..r, -r..r)
+            .map_err(plot_err)?;
+        chart
+            .configure_mesh()
+            .x_label_formatter(&tick)
+            .y_label_formatter(&tick)
+            .x_desc(format!("Re Q ({unit})"))
+            .y_desc(format!("Im Q ({unit})"))
+            .label_style((FONT, 16))
+            .axis_desc_style((FONT, 18))
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()
+            .map_err(plot_err)?;
+        chart.draw_series(LineSeries::new(pts.clone(), palette(0).stroke_width(2))).map_err(plot_err)?;
+        // Label the first and last speeds, the peak, and where the amplitude passes half the
+        // peak on either side: points that lie apart on the curve.
+        let amps: Vec<f64> = pts.iter().map(|(x, y)| x.hypot(*y)).collect();
+        let n = pts.len();
+        let mut marks = vec![0, n.saturating_sub(1)];
+        if let Some((kp, &peak)) = amps.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)) {
+            marks.push(kp);
+            if let Some(k) = (0..kp).rev().find(|&k| amps[k] < 0.5 * peak) {
+                marks.push(k);
+            }
+            if let Some(k) = (kp..n).find(|&k| amps[k] < 0.5 * peak) {
+                marks.push(k);
+            }
+        }
+        marks.sort_unstable();
+        marks.dedup();
+        let mut placed: Vec<(f64, f64)> = Vec::new();
+        for &k in &marks {
+            if let Some(&(x, y)) = pts.get(k) {
+                // Skip a label that would overlap one already placed.
+                if placed.iter().any(|&(u, v)| (u - x).hypot(v - y) < 0.12 * r) {
+                    continue;
+                }
+                placed.push((x, y));
+                chart.draw_series([Circle::new((x, y), 4, BLACK.filled())]).map_err(plot_err)?;
+                chart
+                    .draw_series([Text::new(format!(" {:.0} rpm", response.speeds_rpm[k]), (x, y), (FONT, 15).into_font().color(&BLACK))])
+                    .map_err(plot_err)?;
+            }
+        }
+        root.present().map_err(plot_err)?;
+    }
+    Ok(svg)
+}

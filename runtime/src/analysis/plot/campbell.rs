@@ -1,0 +1,114 @@
+//! The Campbell diagram.
+
+use plotters::prelude::*;
+
+use super::common::*;
+use crate::analysis::campbell::CampbellDiagram;
+use crate::analysis::critical::CriticalSpeed;
+use crate::analysis::error::AnalysisError;
+use crate::analysis::whirl::WhirlDirection;
+
+/// Campbell diagram: damped natural frequency (Hz) of every tracked mode versus speed (rpm),
+/// coloured by whirl at each point, the excitation lines `harmonics` × running speed, and the
+/// `critical` speeds marked.
+pub fn campbell_svg(
+    diagram: &CampbellDiagram,
+    critical: &[CriticalSpeed],
+    harmonics: &[f64],
+) -> Result<String, AnalysisError> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        let (x0, x1) = padded(diagram.speeds_rpm.iter().copied(), 0.0, false);
+        let fmax = diagram.tracks.iter().flat_map(|t| t.points.iter().map(|p| p.frequency_hz)).fold(0.0, f64::max);
+        let (_, y1) = padded([0.0, fmax].into_iter(), 0.05, true);
+        let mut chart = ChartBuilder::on(&root)
+            .caption("Campbell diagram", (FONT, 26))
+            .margin(16)
+            .margin_right(40)
+            .x_label_area_size(52)
+            .y_label_area_size(72)
+            .build_cartesian_2d(x0..x1, 0.0..y1)
+            .map_err(plot_err)?;
+        chart
+            .configure_mesh()
+            .x_label_formatter(&tick)
+            .y_label_formatter(&tick)
+            .x_desc("Rotor speed (rpm)")
+            .y_desc("Damped natural frequency (Hz)")
+            .label_style((FONT, 16))
+            .axis_desc_style((FONT, 18))
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()
+            .map_err(plot_err)?;
+        // Excitation lines.
+        for &h in harmonics {
+            let end = (x1).min(y1 * 60.0 / h);
+            chart
+                .draw_series(LineSeries::new([(x0, h * x0 / 60.0), (end, h * end / 60.0)], BLACK.stroke_width(1)))
+                .map_err(plot_err)?;
+            let label = if h.fract() == 0.0 { format!("{h:.0}X") } else { format!("{h}X") };
+            let (lx, ly) = (end * 0.97, h * end * 0.97 / 60.0);
+            chart
+                .draw_series([Text::new(label, (lx, ly), (FONT, 16).into_font().color(&BLACK))])
+                .map_err(plot_err)?;
+        }
+        // Tracks, in runs of equal whirl.
+        for t in &diagram.tracks {
+            let pts: Vec<(f64, f64, _)> = t.points.iter().map(|p| (p.speed_rpm, p.frequency_hz, p.whirl)).collect();
+            for (whirl, run) in whirl_runs(&pts) {
+                let (color, dashed) = whirl_style(whirl);
+                if dashed {
+                    chart.draw_series(DashedLineSeries::new(run, 8, 5, color.stroke_width(2))).map_err(plot_err)?;
+                } else {
+                    chart.draw_series(LineSeries::new(run, color.stroke_width(2))).map_err(plot_err)?;
+                }
+            }
+        }
+        // Critical speeds.
+        chart
+            .draw_series(critical.iter().map(|c| {
+                let color = whirl_style(c.whirl).0;
+                Circle::new((c.speed_rpm, c.frequency_hz), 6, color.stroke_width(2))
+            }))
+            .map_err(plot_err)?;
+        // Legend entries.
+        let entries: [(&str, RGBColor, bool); 3] = [
+            ("forward whirl", FORWARD, false),
+            ("backward whirl", BACKWARD, true),
+            ("planar / mixed whirl", OTHER, false),
+        ];
+        for (label, color, dashed) in entries {
+            let style = color.stroke_width(2);
+            chart
+                .draw_series(LineSeries::new(std::iter::empty::<(f64, f64)>(), style))
+                .map_err(plot_err)?
+                .label(label)
+                .legend(move |(x, y)| legend_line!((x, y), style, dashed));
+        }
+        chart
+            .draw_series(LineSeries::new(std::iter::empty::<(f64, f64)>(), BLACK.stroke_width(1)))
+            .map_err(plot_err)?
+            .label("excitation n × speed")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(1)));
+        if !critical.is_empty() {
+            chart
+                .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
+                .map_err(plot_err)?
+                .label("critical speed")
+                .legend(|(x, y)| Circle::new((x + 10, y), 6, BLACK.stroke_width(2)));
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .label_font((FONT, 16))
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .draw()
+            .map_err(plot_err)?;
+        root.present().map_err(plot_err)?;
+    }
+    let _ = WhirlDirection::None;
+    Ok(svg)
+}

@@ -1,0 +1,107 @@
+//! Shared plot styling.
+
+use plotters::prelude::*;
+
+use crate::analysis::error::AnalysisError;
+use crate::analysis::whirl::WhirlDirection;
+
+/// Canvas size (px).
+pub(crate) const SIZE: (u32, u32) = (960, 640);
+/// Font family for all text.
+pub(crate) const FONT: &str = "sans-serif";
+
+pub(crate) fn plot_err(e: impl std::fmt::Display) -> AnalysisError {
+    AnalysisError::Plot(e.to_string())
+}
+
+pub(crate) const FORWARD: RGBColor = RGBColor(31, 90, 200);
+pub(crate) const BACKWARD: RGBColor = RGBColor(205, 40, 40);
+pub(crate) const OTHER: RGBColor = RGBColor(150, 80, 190);
+
+/// Line color of a whirl direction, and whether it is dashed.
+pub(crate) fn whirl_style(d: WhirlDirection) -> (RGBColor, bool) {
+    match d {
+        WhirlDirection::Forward => (FORWARD, false),
+        WhirlDirection::Backward => (BACKWARD, true),
+        _ => (OTHER, false),
+    }
+}
+
+/// A qualitative palette for several curves.
+pub(crate) fn palette(i: usize) -> RGBColor {
+    const P: [RGBColor; 8] = [
+        RGBColor(31, 90, 200),
+        RGBColor(205, 40, 40),
+        RGBColor(40, 150, 60),
+        RGBColor(230, 130, 0),
+        RGBColor(130, 60, 170),
+        RGBColor(0, 150, 160),
+        RGBColor(150, 100, 50),
+        RGBColor(80, 80, 80),
+    ];
+    P[i % P.len()]
+}
+
+/// A padded range `[lo, hi]` of the finite values, never empty.
+pub(crate) fn padded(values: impl Iterator<Item = f64>, pad: f64, include_zero: bool) -> (f64, f64) {
+    let (mut lo, mut hi) = values.filter(|v| v.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+    if include_zero {
+        lo = lo.min(0.0);
+        hi = hi.max(0.0);
+    }
+    if !(lo.is_finite() && hi.is_finite()) {
+        return (0.0, 1.0);
+    }
+    if hi - lo <= 1e-300 {
+        let d = if hi.abs() > 0.0 { hi.abs() * 0.1 } else { 1.0 };
+        return (lo - d, hi + d);
+    }
+    let d = (hi - lo) * pad;
+    (if include_zero && lo == 0.0 { 0.0 } else { lo - d }, hi + d)
+}
+
+/// Splits a track into runs of equal whirl (each run shares its end point with the next) so
+/// that a dashed run is drawn as one dashed line.
+pub(crate) fn whirl_runs(points: &[(f64, f64, WhirlDirection)]) -> Vec<(WhirlDirection, Vec<(f64, f64)>)> {
+    let mut runs: Vec<(WhirlDirection, Vec<(f64, f64)>)> = Vec::new();
+    for (k, &(x, y, w)) in points.iter().enumerate() {
+        match runs.last_mut() {
+            Some((d, run)) if *d == w => run.push((x, y)),
+            _ => {
+                let mut run = Vec::new();
+                if k > 0 {
+                    run.push((points[k - 1].0, points[k - 1].1));
+                }
+                run.push((x, y));
+                runs.push((w, run));
+            }
+        }
+    }
+    runs
+}
+
+/// Tick labels without trailing decimals when the range allows.
+pub(crate) fn tick(v: &f64) -> String {
+    if v.abs() < 1e-12 {
+        "0".to_string()
+    } else if v.abs() >= 100.0 || (v.fract() == 0.0 && v.abs() < 1e15) {
+        format!("{v:.0}")
+    } else if v.abs() >= 1.0 {
+        format!("{v:.1}")
+    } else {
+        let s = format!("{v:.3}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    }
+}
+
+/// A legend sample line, solid or dashed, 20 px long.
+macro_rules! legend_line {
+    ($at:expr, $style:expr, $dashed:expr) => {{
+        let (x, y) = $at;
+        let (dashed, style) = ($dashed, $style);
+        EmptyElement::at((x, y))
+            + PathElement::new(vec![(0, 0), (if dashed { 7 } else { 20 }, 0)], style)
+            + PathElement::new(vec![(if dashed { 12 } else { 0 }, 0), (if dashed { 20 } else { 0 }, 0)], style)
+    }};
+}
+pub(crate) use legend_line;

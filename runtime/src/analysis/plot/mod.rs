@@ -1,0 +1,27 @@
+//! SVG plots of the analyses (plotters' SVG backend; text is emitted as SVG `<text>`, so no
+//! font files are needed). Each function returns the SVG document as a string; see
+//! [`write_svg`] to save it.
+//!
+//! Forward whirl is drawn in solid blue, backward whirl in dashed red, planar or mixed whirl in
+//! solid grey; excitation lines in black.
+
+mod bode;
+mod campbell;
+mod common;
+mod mode_shape;
+mod orbit;
+mod stability;
+
+pub use bode::{bode_svg, polar_svg};
+pub use campbell::campbell_svg;
+pub use mode_shape::mode_shapes_svg;
+pub use orbit::orbit_svg;
+pub use stability::log_dec_svg;
+
+use super::error::AnalysisError;
+
+/// Writes an SVG document to `path`.
+pub fn write_svg(path: impl AsRef<std::path::Path>, svg: &str) -> Result<(), AnalysisError> {
+    let path = path.as_ref();
+    std::fs::write(path, svg).map_err(|e| AnalysisError::Plot(format!("{}: {e}", path.display())))
+}

@@ -1,0 +1,104 @@
+//! The orbit of a station at one speed.
+
+use num_complex::Complex64;
+use plotters::prelude::*;
+
+use super::common::*;
+use crate::analysis::error::AnalysisError;
+use crate::analysis::unbalance::OrbitEllipse;
+use crate::analysis::whirl::WhirlDirection;
+use crate::analysis::UnbalanceResponse;
+
+/// Orbit of station `station` at the sweep point `speed_index`: the ellipse traced by
+/// `(x, y)` (µm) over one revolution, the position at t = 0 (key phaser) marked, and the
+/// sense of whirl shown by arrows.
+pub fn orbit_svg(
+    response: &UnbalanceResponse,
+    stations: &[crate::analysis::Station],
+    station: &str,
+    speed_index: usize,
+) -> Result<String, AnalysisError> {
+    let st = stations.iter().find(|s| s.name == station).ok_or_else(|| {
+        AnalysisError::InvalidInput(format!(
+            "no station `{station}`; stations: {}",
+            stations.iter().map(|s| s.name.as_str()).collect::<Vec<_>>().join(", ")
+        ))
+    })?;
+    let q = response.complex.get(speed_index).ok_or_else(|| {
+        AnalysisError::InvalidInput(format!("speed index {speed_index} outside the sweep of {}", response.complex.len()))
+    })?;
+    let (x, y) = (q[st.x] * 1e6, q[st.y] * 1e6);
+    let e = OrbitEllipse::from_amplitudes(x, y);
+    let at = |t: f64| {
+        let r = Complex64::from_polar(1.0, t);
+        ((x * r).re, (y * r).re)
+    };
+    let pts: Vec<(f64, f64)> = (0..=360).map(|k| at((k as f64).to_radians())).collect();
+    let r = e.semi_major.max(f64::MIN_POSITIVE) * 1.2;
+    let sense = match e.direction {
+        WhirlDirection::Forward => "forward",
+        WhirlDirection::Backward => "backward",
+        WhirlDirection::Planar => "planar",
+        _ => "no motion",
+    };
+    let mut svg = String::new();
+    {
+        let side = SIZE.1 + 60;
+        let root = SVGBackend::with_string(&mut svg, (side + 60, side)).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(format!("Orbit at station {station}, {:.0} rpm ({sense} whirl)", response.speeds_rpm[speed_index]), (FONT, 24))
+            .margin(16)
+            .margin_right(40)
+            .x_label_area_size(52)
+            .y_label_area_size(80)
+            .build_cartesian_2d(-r..r, -r..r)
+            .map_err(plot_err)?;
+        chart
+            .configure_mesh()
+            .x_label_formatter(&tick)
+            .y_label_formatter(&tick)
+            .x_desc(format!("x{station} (µm)"))
+            .y_desc(format!("y{station} (µm)"))
+            .label_style((FONT, 16))
+            .axis_desc_style((FONT, 18))
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()
+            .map_err(plot_err)?;
+        let color = whirl_style(e.direction).0;
+        chart.draw_series(LineSeries::new(pts, color.stroke_width(2))).map_err(plot_err)?;
+        // Arrow heads along the orbit, pointing in the direction of motion.
+        for k in 0..4 {
+            let t = (45.0 + 90.0 * k as f64).to_radians();
+            let (p, p2) = (at(t), at(t + 0.08));
+            let (dx, dy) = (p2.0 - p.0, p2.1 - p.1);
+            let len = (dx * dx + dy * dy).sqrt().max(f64::MIN_POSITIVE);
+            let (ux, uy) = (dx / len * r * 0.05, dy / len * r * 0.05);
+            let tip = (p.0 + ux, p.1 + uy);
+            let left = (p.0 - uy * 0.6, p.1 + ux * 0.6);
+            let right = (p.0 + uy * 0.6, p.1 - ux * 0.6);
+            chart.draw_series([Polygon::new(vec![tip, left, right], color.filled())]).map_err(plot_err)?;
+        }
+        let p0 = at(0.0);
+        chart
+            .draw_series([Circle::new(p0, 6, BLACK.filled())])
+            .map_err(plot_err)?
+            .label("position at t = 0 (key phaser)")
+            .legend(|(x, y)| Circle::new((x + 10, y), 5, BLACK.filled()));
+        chart
+            .draw_series(LineSeries::new(std::iter::empty::<(f64, f64)>(), color.stroke_width(2)))
+            .map_err(plot_err)?
+            .label(format!("semi-axes {:.3} / {:.3} µm, inclination {:.1}°", e.semi_major, e.semi_minor, e.inclination_deg))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .label_font((FONT, 15))
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .draw()
+            .map_err(plot_err)?;
+        root.present().map_err(plot_err)?;
+    }
+    Ok(svg)
+}
