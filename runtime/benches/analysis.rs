@@ -1,5 +1,7 @@
 //! Benchmarks of the analyses on the 8-DOF model and on beam models up to 336 DOFs.
-use criterion::{criterion_group, criterion_main, Criterion};
+//!
+//! `cargo bench -p rotorgen --bench analysis -- --warm-up-time 1 --measurement-time 3`
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
 #[path = "../tests/common/mod.rs"]
@@ -7,11 +9,34 @@ mod common;
 
 use rotorgen::analysis::*;
 
-fn modal(c: &mut Criterion) {
+fn eight_dof(c: &mut Criterion) {
     let model = common::EightDof::default();
     let spin = rpm_to_rad_s(10_000.0);
-    c.bench_function("modal_8dof", |b| b.iter(|| modal_analysis(black_box(&model), black_box(spin))));
+    c.bench_function("modal_8dof", |b| {
+        b.iter(|| modal_analysis(black_box(&model), black_box(spin)))
+    });
+    let speeds = SpeedRange::rpm(0.0, 30_000.0, 1000).speeds().unwrap();
+    c.bench_function("campbell_8dof_1000_speeds_tracked", |b| {
+        b.iter(|| campbell(black_box(&model), black_box(&speeds)))
+    });
+    let sweep = SpeedRange::rpm(0.0, 30_000.0, 301).speeds().unwrap();
+    let forcing = Forcing::model_doc(1.0e-4, 5.0e-5, 0.05, 90.0);
+    c.bench_function("unbalance_8dof_301_speeds", |b| {
+        b.iter(|| unbalance_response(black_box(&model), &forcing, black_box(&sweep)))
+    });
 }
 
-criterion_group!(benches, modal);
+fn scaling(c: &mut Criterion) {
+    let mut group = c.benchmark_group("modal_vs_dofs");
+    group.sample_size(10);
+    for nodes in [2usize, 10, 40, 84] {
+        let model = common::beam_model(nodes);
+        group.bench_with_input(BenchmarkId::from_parameter(4 * nodes), &model, |b, m| {
+            b.iter(|| modal_analysis(black_box(m), black_box(1000.0)))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, eight_dof, scaling);
 criterion_main!(benches);

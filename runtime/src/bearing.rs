@@ -37,12 +37,20 @@ impl Bearing {
 
     /// An isotropic bearing: equal direct stiffness `k` and damping `c`, no cross-coupling.
     pub fn isotropic(k: f64, c: f64) -> Self {
-        Bearing { kxx: k, kyy: k, cxx: c, cyy: c, ..Bearing::default() }
+        Bearing {
+            kxx: k,
+            kyy: k,
+            cxx: c,
+            cyy: c,
+            ..Bearing::default()
+        }
     }
 
     /// The coefficients as an array in the order of [`Bearing::FIELDS`].
     pub fn to_array(&self) -> [f64; 8] {
-        [self.kxx, self.kxy, self.kyx, self.kyy, self.cxx, self.cxy, self.cyx, self.cyy]
+        [
+            self.kxx, self.kxy, self.kyx, self.kyy, self.cxx, self.cxy, self.cyx, self.cyy,
+        ]
     }
 
     /// A mutable reference to the coefficient named `name` (one of [`Bearing::FIELDS`]).

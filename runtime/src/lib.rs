@@ -42,12 +42,12 @@ pub use bearing::Bearing;
 pub use error::ModelError;
 pub use model::{Equations, LinearModel, MatrixEquations, ModelInfo, ParamInfo};
 pub use rotorgen_derive::Model;
-pub use state_space::{state_matrix, DynMatrices, SystemMatrices};
+pub use state_space::{DynMatrices, SystemMatrices, state_matrix};
 
-/// The symbolic engine, re-exported for run-time derivation of model files.
-pub use rotorgen_lagrange as lagrange;
 /// Re-exported so generated code and users agree on one `nalgebra` version.
 pub use nalgebra;
+/// The symbolic engine, re-exported for run-time derivation of model files.
+pub use rotorgen_lagrange as lagrange;
 
 #[doc(hidden)]
 pub mod __private {

@@ -3,7 +3,7 @@
 use nalgebra::SMatrix;
 
 use crate::error::ModelError;
-use crate::state_space::{state_matrix, SystemMatrices};
+use crate::state_space::{SystemMatrices, state_matrix};
 
 /// What the run time knows about one parameter of a model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -115,13 +115,21 @@ pub fn check_params(
     for p in params {
         let v = value(p.key)?;
         if !v.is_finite() {
-            return Err(ModelError::NonFinite { name: p.key.to_string(), value: v });
+            return Err(ModelError::NonFinite {
+                name: p.key.to_string(),
+                value: v,
+            });
         }
         if p.positive && v <= 0.0 {
-            return Err(ModelError::NotPositive { name: p.key.to_string(), value: v });
+            return Err(ModelError::NotPositive {
+                name: p.key.to_string(),
+                value: v,
+            });
         }
         if p.nonzero && v == 0.0 {
-            return Err(ModelError::Zero { name: p.key.to_string() });
+            return Err(ModelError::Zero {
+                name: p.key.to_string(),
+            });
         }
     }
     Ok(())

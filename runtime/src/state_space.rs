@@ -66,7 +66,10 @@ pub trait DynMatrices: Send + Sync {
 
 impl<T: crate::ModelInfo + Send + Sync> DynMatrices for T {
     fn dof_names(&self) -> Vec<String> {
-        crate::ModelInfo::dof_names(self).iter().map(|s| s.to_string()).collect()
+        crate::ModelInfo::dof_names(self)
+            .iter()
+            .map(|s| s.to_string())
+            .collect()
     }
     fn matrices_at(&self, _spin: f64) -> Result<SystemMatrices, ModelError> {
         self.validate()?;
@@ -116,8 +119,13 @@ pub fn state_matrix<R: Dim, S: Storage<f64, R, R>>(
     // Reject a singular or numerically singular M: pivots tiny relative to the largest entry.
     let scale = mass.amax();
     let u = lu.u();
-    let min_pivot = (0..n).map(|i| u[(i, i)].abs()).fold(f64::INFINITY, f64::min);
-    if n > 0 && (scale == 0.0 || !(min_pivot > scale * 1e-14)) {
+    let min_pivot = (0..n)
+        .map(|i| u[(i, i)].abs())
+        .fold(f64::INFINITY, f64::min);
+    if n > 0
+        && (scale == 0.0
+            || min_pivot.partial_cmp(&(scale * 1e-14)) != Some(std::cmp::Ordering::Greater))
+    {
         return Err(ModelError::SingularMass);
     }
     let mut rhs = DMatrix::zeros(n, 2 * n);

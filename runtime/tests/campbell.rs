@@ -3,7 +3,7 @@
 mod common;
 
 use approx::assert_relative_eq;
-use common::{disk_and_jeffcott, internally_damped_jeffcott, jeffcott, EightDof};
+use common::{EightDof, disk_and_jeffcott, internally_damped_jeffcott, jeffcott};
 use nalgebra::DMatrix;
 use rotorgen::analysis::*;
 
@@ -51,15 +51,31 @@ fn tracking_follows_modes_through_a_crossing() {
         } else if (f[300] - f[0]).abs() < 1e-6 * f[0] {
             flat += 1;
         }
-        let low: Vec<(usize, f64)> = t.points.iter().filter(|p| p.mac <= 0.99).map(|p| (p.speed_index, p.mac)).collect();
+        let low: Vec<(usize, f64)> = t
+            .points
+            .iter()
+            .filter(|p| p.mac <= 0.99)
+            .map(|p| (p.speed_index, p.mac))
+            .collect();
         assert!(low.is_empty(), "track {} loses its mode: {low:?}", t.id);
     }
     // Forward tilt rises, backward tilt falls through the lower Jeffcott frequency (316 rad/s).
     assert_eq!((rising, falling, flat), (1, 1, 2));
     // Sorting by frequency would have swapped curves: check the falling track crosses them.
-    let falling_track = d.tracks.iter().find(|t| t.points[300].frequency_rad_s < t.points[0].frequency_rad_s).unwrap();
-    assert!(falling_track.points[0].frequency_rad_s > 320.0 && falling_track.points[300].frequency_rad_s < 300.0);
-    assert_eq!(falling_track.dominant_whirl(), WhirlDirection::None, "tilt coordinates are no x–y station");
+    let falling_track = d
+        .tracks
+        .iter()
+        .find(|t| t.points[300].frequency_rad_s < t.points[0].frequency_rad_s)
+        .unwrap();
+    assert!(
+        falling_track.points[0].frequency_rad_s > 320.0
+            && falling_track.points[300].frequency_rad_s < 300.0
+    );
+    assert_eq!(
+        falling_track.dominant_whirl(),
+        WhirlDirection::None,
+        "tilt coordinates are no x–y station"
+    );
 }
 
 #[test]
@@ -71,7 +87,14 @@ fn critical_speeds_of_a_rigid_disk_are_analytic() {
         g[(0, 1)] = ip;
         g[(1, 0)] = -ip;
         let eye = DMatrix::<f64>::identity(2, 2);
-        let model = MatrixModel::new(common::names(&["theta_x", "theta_y"]), &eye * it, DMatrix::zeros(2, 2), g, &eye * k).unwrap();
+        let model = MatrixModel::new(
+            common::names(&["theta_x", "theta_y"]),
+            &eye * it,
+            DMatrix::zeros(2, 2),
+            g,
+            &eye * k,
+        )
+        .unwrap();
         let speeds = SpeedRange::new(0.0, 800.0, 41).speeds().unwrap();
         let d = campbell(&model, &speeds).unwrap();
         let crit = critical_speeds(&model, &d, &[1.0]).unwrap();
@@ -84,7 +107,11 @@ fn critical_speeds_of_a_rigid_disk_are_analytic() {
         assert_eq!(crit.len(), expected.len(), "{crit:?}");
         for (c, e) in crit.iter().zip(&expected) {
             assert_relative_eq!(c.speed_rad_s, *e, max_relative = 1e-6);
-            assert_relative_eq!(c.frequency_hz * std::f64::consts::TAU, c.speed_rad_s, max_relative = 1e-6);
+            assert_relative_eq!(
+                c.frequency_hz * std::f64::consts::TAU,
+                c.speed_rad_s,
+                max_relative = 1e-6
+            );
         }
     }
 }
@@ -115,15 +142,26 @@ fn eight_dof_critical_speeds_lie_on_the_excitation_lines() {
             // Independent check: the tracked mode at the reported speed has ω_d = nΩ.
             let m = modal_analysis(&model, c.speed_rad_s).unwrap();
             let hit = m.modes.iter().any(|mode| {
-                (mode.damped_natural_frequency_rad_s - h * c.speed_rad_s).abs() <= 1e-6 * h * c.speed_rad_s
+                (mode.damped_natural_frequency_rad_s - h * c.speed_rad_s).abs()
+                    <= 1e-6 * h * c.speed_rad_s
             });
             assert!(hit, "no mode at {h}× {} rpm", c.speed_rpm);
-            assert!(matches!(c.whirl, WhirlDirection::Forward | WhirlDirection::Backward | WhirlDirection::Mixed | WhirlDirection::Planar));
+            assert!(matches!(
+                c.whirl,
+                WhirlDirection::Forward
+                    | WhirlDirection::Backward
+                    | WhirlDirection::Mixed
+                    | WhirlDirection::Planar
+            ));
         }
     }
     // The first 1X critical speeds of the default model (rigid-bearing-like bounce modes).
     let crit = critical_speeds(&model, &d, &[1.0]).unwrap();
-    assert!(crit[0].speed_rpm > 3000.0 && crit[0].speed_rpm < 4500.0, "{}", crit[0].speed_rpm);
+    assert!(
+        crit[0].speed_rpm > 3000.0 && crit[0].speed_rpm < 4500.0,
+        "{}",
+        crit[0].speed_rpm
+    );
 }
 
 #[test]
@@ -134,8 +172,18 @@ fn stability_onset_of_internal_damping_is_analytic() {
     let speeds = SpeedRange::new(0.0, 400.0, 41).speeds().unwrap();
     let d = campbell(&model, &speeds).unwrap();
     match stability_onset(&model, &d).unwrap() {
-        StabilityOnset::Onset { speed_rad_s, speed_rpm, bracket_rpm, whirl, track, .. } => {
-            assert!((speed_rpm - rad_s_to_rpm(threshold)).abs() <= 0.01, "{speed_rpm} rpm");
+        StabilityOnset::Onset {
+            speed_rad_s,
+            speed_rpm,
+            bracket_rpm,
+            whirl,
+            track,
+            ..
+        } => {
+            assert!(
+                (speed_rpm - rad_s_to_rpm(threshold)).abs() <= 0.01,
+                "{speed_rpm} rpm"
+            );
             assert!((speed_rad_s - threshold).abs() < 1e-3);
             assert!(bracket_rpm <= 0.01);
             assert_eq!(whirl, WhirlDirection::Forward);
@@ -144,13 +192,20 @@ fn stability_onset_of_internal_damping_is_analytic() {
         other => panic!("expected an onset, got {other:?}"),
     }
     let above = campbell(&model, &SpeedRange::new(200.0, 400.0, 5).speeds().unwrap()).unwrap();
-    assert!(matches!(stability_onset(&model, &above).unwrap(), StabilityOnset::UnstableAtStart { .. }));
+    assert!(matches!(
+        stability_onset(&model, &above).unwrap(),
+        StabilityOnset::UnstableAtStart { .. }
+    ));
 }
 
 #[test]
 fn default_eight_dof_is_stable_over_its_range() {
     let model = EightDof::default();
-    let d = campbell(&model, &SpeedRange::rpm(0.0, 30_000.0, 31).speeds().unwrap()).unwrap();
+    let d = campbell(
+        &model,
+        &SpeedRange::rpm(0.0, 30_000.0, 31).speeds().unwrap(),
+    )
+    .unwrap();
     match stability_onset(&model, &d).unwrap() {
         StabilityOnset::Stable { max_real_part, .. } => assert!(max_real_part < 0.0),
         other => panic!("{other:?}"),

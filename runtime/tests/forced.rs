@@ -3,11 +3,11 @@
 mod common;
 
 use approx::assert_relative_eq;
-use common::{internally_damped_jeffcott, jeffcott, EightDof};
+use common::{EightDof, internally_damped_jeffcott, jeffcott};
 use nalgebra::DMatrix;
 use num_complex::Complex64;
-use rotorgen::analysis::*;
 use rotorgen::DynMatrices;
+use rotorgen::analysis::*;
 
 fn doc_forcing() -> Forcing {
     Forcing::model_doc(1.0e-4, 5.0e-5, 0.05, 90.0)
@@ -21,7 +21,8 @@ fn jeffcott_unbalance_response_is_analytic() {
     let speeds = SpeedRange::new(1.0, 60.0, 60).speeds().unwrap();
     let r = unbalance_response(&model, &forcing, &speeds).unwrap();
     for (k_, &w) in speeds.iter().enumerate() {
-        let qx = Complex64::from_polar(u * w * w, 30f64.to_radians()) / Complex64::new(k - m * w * w, c * w);
+        let qx = Complex64::from_polar(u * w * w, 30f64.to_radians())
+            / Complex64::new(k - m * w * w, c * w);
         let qy = -Complex64::i() * qx;
         assert_relative_eq!(r.dofs[0].amplitude[k_], qx.norm(), max_relative = 1e-12);
         assert!((r.dofs[0].phase_deg[k_] - qx.arg().to_degrees()).abs() < 1e-9);
@@ -51,7 +52,10 @@ fn eight_dof_response_solves_the_dynamic_stiffness_system() {
         f[4] = i * l * ud * e * w * w;
         f[5] = l * ud * e * w * w;
         let d = DMatrix::<Complex64>::from_fn(8, 8, |a, b| {
-            Complex64::new(s.stiffness[(a, b)] - w * w * s.mass[(a, b)], w * (s.damping[(a, b)] + w * s.gyroscopic[(a, b)]))
+            Complex64::new(
+                s.stiffness[(a, b)] - w * w * s.mass[(a, b)],
+                w * (s.damping[(a, b)] + w * s.gyroscopic[(a, b)]),
+            )
         });
         let q = nalgebra::DVector::from_vec(r.complex[k].clone());
         let res = &d * &q - nalgebra::DVector::from_vec(f.clone());
@@ -92,7 +96,11 @@ fn peak_and_half_power_amplification_factor_of_a_jeffcott_rotor() {
     let forcing = Forcing::new(vec![RotatingLoad::unbalance("x", "y", u, 0.0)]);
     let speeds = SpeedRange::new(5.0, 40.0, 141).speeds().unwrap();
     let r = unbalance_response(&model, &forcing, &speeds).unwrap();
-    let options = PeakOptions { dofs: Some(vec!["x".into()]), operating_range_rad_s: Some((24.0, 30.0)), ..PeakOptions::default() };
+    let options = PeakOptions {
+        dofs: Some(vec!["x".into()]),
+        operating_range_rad_s: Some((24.0, 30.0)),
+        ..PeakOptions::default()
+    };
     let peaks = find_peaks(&model, &forcing, &r, &options).unwrap();
     assert_eq!(peaks.len(), 1);
     let p = &peaks[0];
@@ -107,7 +115,11 @@ fn peak_and_half_power_amplification_factor_of_a_jeffcott_rotor() {
     let bisect = |mut lo: f64, mut hi: f64, rising: bool| {
         for _ in 0..200 {
             let mid = 0.5 * (lo + hi);
-            if (amp(mid) < level) == rising { lo = mid } else { hi = mid }
+            if (amp(mid) < level) == rising {
+                lo = mid
+            } else {
+                hi = mid
+            }
         }
         0.5 * (lo + hi)
     };
@@ -115,15 +127,26 @@ fn peak_and_half_power_amplification_factor_of_a_jeffcott_rotor() {
     let n2 = bisect(wpeak, 40.0, false);
     let af = p.amplification_factor.unwrap();
     assert_relative_eq!(af, wpeak / (n2 - n1), max_relative = 1e-6);
-    assert!((af - 1.0 / (2.0 * zeta)).abs() < 0.05 * af, "AF {af} ≈ 1/2ζ");
+    assert!(
+        (af - 1.0 / (2.0 * zeta)).abs() < 0.05 * af,
+        "AF {af} ≈ 1/2ζ"
+    );
     let (h1, h2) = p.half_power_rpm.unwrap();
     assert_relative_eq!(h1, rad_s_to_rpm(n1), max_relative = 1e-6);
     assert_relative_eq!(h2, rad_s_to_rpm(n2), max_relative = 1e-6);
     // Peak at 20 rad/s below the 24–30 rad/s range: SM = 100(24 − Nc)/24.
     let sm = p.separation_margin.unwrap();
     assert_eq!(sm.side, RangeSide::Below);
-    assert_relative_eq!(sm.actual_percent, 100.0 * (24.0 - wpeak) / 24.0, max_relative = 1e-6);
-    assert_relative_eq!(sm.required_percent, 100.0 - (84.0 + 6.0 / (af - 3.0)), max_relative = 1e-12);
+    assert_relative_eq!(
+        sm.actual_percent,
+        100.0 * (24.0 - wpeak) / 24.0,
+        max_relative = 1e-6
+    );
+    assert_relative_eq!(
+        sm.required_percent,
+        100.0 - (84.0 + 6.0 / (af - 3.0)),
+        max_relative = 1e-12
+    );
     assert_eq!(sm.meets, sm.actual_percent >= sm.required_percent);
 }
 
@@ -131,9 +154,20 @@ fn peak_and_half_power_amplification_factor_of_a_jeffcott_rotor() {
 fn api_617_separation_margin_rules() {
     assert_eq!(required_separation_margin(Some(2.0), RangeSide::Below), 0.0);
     assert_eq!(required_separation_margin(Some(3.0), RangeSide::Below), 5.0);
-    assert_eq!(required_separation_margin(Some(3.0), RangeSide::Above), 15.0);
-    assert_relative_eq!(required_separation_margin(Some(10.0), RangeSide::Below), 16.0 - 6.0 / 7.0, max_relative = 1e-12);
-    assert_relative_eq!(required_separation_margin(Some(10.0), RangeSide::Above), 26.0 - 6.0 / 7.0, max_relative = 1e-12);
+    assert_eq!(
+        required_separation_margin(Some(3.0), RangeSide::Above),
+        15.0
+    );
+    assert_relative_eq!(
+        required_separation_margin(Some(10.0), RangeSide::Below),
+        16.0 - 6.0 / 7.0,
+        max_relative = 1e-12
+    );
+    assert_relative_eq!(
+        required_separation_margin(Some(10.0), RangeSide::Above),
+        26.0 - 6.0 / 7.0,
+        max_relative = 1e-12
+    );
     assert_eq!(required_separation_margin(None, RangeSide::Above), 26.0);
     let sm = separation_margin(1100.0, (500.0, 1000.0), Some(5.0));
     assert_eq!(sm.side, RangeSide::Above);
@@ -150,14 +184,31 @@ fn eight_dof_peaks_match_its_critical_speeds() {
     let speeds = SpeedRange::rpm(100.0, 30_000.0, 301).speeds().unwrap();
     let forcing = doc_forcing();
     let r = unbalance_response(&model, &forcing, &speeds).unwrap();
-    let peaks = find_peaks(&model, &forcing, &r, &PeakOptions { dofs: Some(vec!["x2".into()]), ..Default::default() }).unwrap();
+    let peaks = find_peaks(
+        &model,
+        &forcing,
+        &r,
+        &PeakOptions {
+            dofs: Some(vec!["x2".into()]),
+            ..Default::default()
+        },
+    )
+    .unwrap();
     assert!(!peaks.is_empty());
     let d = campbell(&model, &speeds).unwrap();
     let crit = critical_speeds(&model, &d, &[1.0]).unwrap();
     // The lightly damped first peak sits near a 1X critical speed.
     let first = &peaks[0];
-    let nearest = crit.iter().map(|c| (c.speed_rpm - first.speed_rpm).abs()).fold(f64::INFINITY, f64::min);
-    assert!(nearest < 0.05 * first.speed_rpm, "peak {} rpm, criticals {:?}", first.speed_rpm, crit.iter().map(|c| c.speed_rpm).collect::<Vec<_>>());
+    let nearest = crit
+        .iter()
+        .map(|c| (c.speed_rpm - first.speed_rpm).abs())
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        nearest < 0.05 * first.speed_rpm,
+        "peak {} rpm, criticals {:?}",
+        first.speed_rpm,
+        crit.iter().map(|c| c.speed_rpm).collect::<Vec<_>>()
+    );
     assert!(first.amplification_factor.unwrap() > 2.5);
 }
 
@@ -169,7 +220,13 @@ fn time_response_started_on_the_steady_state_stays_there() {
     let (q0, v0) = steady_state_initial_conditions(&model, &forcing, spin).unwrap();
     let h = 2.0e-5;
     let steps = 3000;
-    let opts = TimeResponseOptions { speed_rad_s: spin, time_step: h, steps, initial_displacement: Some(q0), initial_velocity: Some(v0) };
+    let opts = TimeResponseOptions {
+        speed_rad_s: spin,
+        time_step: h,
+        steps,
+        initial_displacement: Some(q0),
+        initial_velocity: Some(v0),
+    };
     let tr = time_response(&model, Some(&forcing), &opts).unwrap();
     let r = unbalance_response(&model, &forcing, &[spin]).unwrap();
     let q = &r.complex[0];
@@ -181,7 +238,11 @@ fn time_response_started_on_the_steady_state_stays_there() {
             worst = worst.max((tr.displacements[i][k] - exact).abs());
         }
     }
-    assert!(worst <= 1e-8 * scale, "relative deviation {}", worst / scale);
+    assert!(
+        worst <= 1e-8 * scale,
+        "relative deviation {}",
+        worst / scale
+    );
 }
 
 #[test]
@@ -192,7 +253,13 @@ fn unstable_envelope_grows_at_the_largest_real_part() {
     assert!(sigma > 0.0);
     let h = 1e-3;
     let steps = 4000;
-    let opts = TimeResponseOptions { speed_rad_s: spin, time_step: h, steps, initial_displacement: Some(vec![1e-6, 0.0]), initial_velocity: None };
+    let opts = TimeResponseOptions {
+        speed_rad_s: spin,
+        time_step: h,
+        steps,
+        initial_displacement: Some(vec![1e-6, 0.0]),
+        initial_velocity: None,
+    };
     let tr = time_response(&model, None, &opts).unwrap();
     // Radius of the (forward, circular) whirl over the last half: ln r = σ t + const.
     let (mut sx, mut sy, mut sxx, mut sxy, mut n) = (0.0, 0.0, 0.0, 0.0, 0.0);
@@ -213,7 +280,13 @@ fn unstable_envelope_grows_at_the_largest_real_part() {
 fn free_vibration_of_a_damped_jeffcott_is_exact() {
     let (m, k, c): (f64, f64, f64) = (2.0, 800.0, 4.0);
     let model = jeffcott(m, k, c);
-    let opts = TimeResponseOptions { speed_rad_s: 0.0, time_step: 0.013, steps: 200, initial_displacement: Some(vec![1.0, 0.0]), initial_velocity: None };
+    let opts = TimeResponseOptions {
+        speed_rad_s: 0.0,
+        time_step: 0.013,
+        steps: 200,
+        initial_displacement: Some(vec![1.0, 0.0]),
+        initial_velocity: None,
+    };
     let tr = time_response(&model, None, &opts).unwrap();
     let (s, wd) = (-c / (2.0 * m), (k / m - (c / (2.0 * m)).powi(2)).sqrt());
     for (k_, &t) in tr.times.iter().enumerate() {

@@ -2,10 +2,12 @@
 
 mod common;
 
-use common::{beam_model, EightDof};
+use common::{EightDof, beam_model};
 use nalgebra::DMatrix;
 use rotorgen::analysis::*;
-use rotorgen::{DynMatrices, Equations, MatrixEquations, ModelError, ModelInfo, ParamInfo, SystemMatrices};
+use rotorgen::{
+    DynMatrices, Equations, MatrixEquations, ModelError, ModelInfo, ParamInfo, SystemMatrices,
+};
 
 #[test]
 fn json_round_trip_and_flat_matrices() {
@@ -14,7 +16,8 @@ fn json_round_trip_and_flat_matrices() {
     let back = MatrixModel::from_json_str(&json).unwrap();
     assert_eq!(back, model);
     assert_eq!(back.stations()[2].position, Some(0.8));
-    let flat = r#"{"dof_names": ["x", "y"], "mass": [2, 0, 0, 2], "stiffness": [[800, 0], [0, 800]]}"#;
+    let flat =
+        r#"{"dof_names": ["x", "y"], "mass": [2, 0, 0, 2], "stiffness": [[800, 0], [0, 800]]}"#;
     let m = MatrixModel::from_json_str(flat).unwrap();
     assert_eq!(m.matrices().mass[(1, 1)], 2.0);
     assert_eq!(m.matrices().damping, DMatrix::zeros(2, 2));
@@ -27,28 +30,57 @@ fn matrix_model_gives_the_same_results_as_the_trait_model() {
     let a = EightDof::default();
     let b = a.matrix_model();
     let s = rpm_to_rad_s(12_345.0);
-    assert_eq!(modal_analysis(&a, s).unwrap(), modal_analysis(&b, s).unwrap());
+    assert_eq!(
+        modal_analysis(&a, s).unwrap(),
+        modal_analysis(&b, s).unwrap()
+    );
 }
 
 #[test]
 fn speed_table_interpolates_linearly_and_rejects_speeds_outside() {
     let eye = DMatrix::<f64>::identity(2, 2);
-    let model = MatrixModel::new(common::names(&["x", "y"]), eye.clone(), &eye * 0.1, DMatrix::zeros(2, 2), &eye * 100.0)
-        .unwrap()
-        .with_speed_table(vec![100.0, 200.0], Some(vec![&eye * 100.0, &eye * 400.0]), Some(vec![&eye * 1.0, &eye * 3.0]))
-        .unwrap();
+    let model = MatrixModel::new(
+        common::names(&["x", "y"]),
+        eye.clone(),
+        &eye * 0.1,
+        DMatrix::zeros(2, 2),
+        &eye * 100.0,
+    )
+    .unwrap()
+    .with_speed_table(
+        vec![100.0, 200.0],
+        Some(vec![&eye * 100.0, &eye * 400.0]),
+        Some(vec![&eye * 1.0, &eye * 3.0]),
+    )
+    .unwrap();
     let mid = model.matrices_at(150.0).unwrap();
     assert_eq!(mid.stiffness[(0, 0)], 250.0);
     assert_eq!(mid.damping[(1, 1)], 2.0);
     assert!(model.speed_dependent());
     let err = modal_analysis(&model, 250.0).unwrap_err();
-    assert_eq!(err, AnalysisError::SpeedOutsideTable { speed: 250.0, min: 100.0, max: 200.0 });
+    assert_eq!(
+        err,
+        AnalysisError::SpeedOutsideTable {
+            speed: 250.0,
+            min: 100.0,
+            max: 200.0
+        }
+    );
     let speeds = SpeedRange::new(50.0, 150.0, 3).speeds().unwrap();
-    assert!(matches!(campbell(&model, &speeds), Err(AnalysisError::SpeedOutsideTable { .. })));
+    assert!(matches!(
+        campbell(&model, &speeds),
+        Err(AnalysisError::SpeedOutsideTable { .. })
+    ));
     let forcing = Forcing::new(vec![RotatingLoad::unbalance("x", "y", 1e-3, 0.0)]);
-    assert!(matches!(unbalance_response(&model, &forcing, &[300.0]), Err(AnalysisError::SpeedOutsideTable { .. })));
+    assert!(matches!(
+        unbalance_response(&model, &forcing, &[300.0]),
+        Err(AnalysisError::SpeedOutsideTable { .. })
+    ));
     // Through the trait itself: a typed model error.
-    assert!(matches!(model.matrices_at(10.0), Err(ModelError::SpeedOutsideTable { .. })));
+    assert!(matches!(
+        model.matrices_at(10.0),
+        Err(ModelError::SpeedOutsideTable { .. })
+    ));
 }
 
 #[test]
@@ -76,7 +108,11 @@ fn bad_matrix_input_is_a_typed_error() {
     let wide = DMatrix::<f64>::zeros(2, 3);
     assert!(matches!(
         MatrixModel::new(names.clone(), eye.clone(), z.clone(), z.clone(), wide),
-        Err(AnalysisError::Shape { rows: 2, cols: 3, .. })
+        Err(AnalysisError::Shape {
+            rows: 2,
+            cols: 3,
+            ..
+        })
     ));
     let mut inf = eye.clone();
     inf[(0, 1)] = f64::INFINITY;
@@ -86,52 +122,122 @@ fn bad_matrix_input_is_a_typed_error() {
 #[test]
 fn mismatched_matrix_file_is_a_typed_error() {
     let rows = r#"{"dof_names": ["x", "y"], "mass": [[1, 0], [0, 1], [0, 0]], "stiffness": [[1, 0], [0, 1]]}"#;
-    assert!(matches!(MatrixModel::from_json_str(rows), Err(AnalysisError::MatrixFile(m)) if m.contains("3 rows")));
-    let cols = r#"{"dof_names": ["x", "y"], "mass": [[1, 0], [0, 1]], "stiffness": [[1, 0, 0], [0, 1]]}"#;
-    assert!(matches!(MatrixModel::from_json_str(cols), Err(AnalysisError::MatrixFile(m)) if m.contains("row 0")));
+    assert!(
+        matches!(MatrixModel::from_json_str(rows), Err(AnalysisError::MatrixFile(m)) if m.contains("3 rows"))
+    );
+    let cols =
+        r#"{"dof_names": ["x", "y"], "mass": [[1, 0], [0, 1]], "stiffness": [[1, 0, 0], [0, 1]]}"#;
+    assert!(
+        matches!(MatrixModel::from_json_str(cols), Err(AnalysisError::MatrixFile(m)) if m.contains("row 0"))
+    );
     let flat = r#"{"dof_names": ["x", "y"], "mass": [1, 0, 0], "stiffness": [1, 0, 0, 1]}"#;
-    assert!(matches!(MatrixModel::from_json_str(flat), Err(AnalysisError::MatrixFile(_))));
+    assert!(matches!(
+        MatrixModel::from_json_str(flat),
+        Err(AnalysisError::MatrixFile(_))
+    ));
     let table = r#"{"dof_names": ["x"], "mass": [[1]], "stiffness": [[1]],
         "speed_table": {"speeds_rad_s": [0, 10], "stiffness": [[[1]]]}}"#;
-    assert!(matches!(MatrixModel::from_json_str(table), Err(AnalysisError::MatrixFile(m)) if m.contains("1 matrices for 2 speeds")));
+    assert!(
+        matches!(MatrixModel::from_json_str(table), Err(AnalysisError::MatrixFile(m)) if m.contains("1 matrices for 2 speeds"))
+    );
     let unknown = r#"{"dof_names": ["x"], "mass": [[1]], "stiffnes": [[1]]}"#;
-    assert!(matches!(MatrixModel::from_json_str(unknown), Err(AnalysisError::MatrixFile(_))));
+    assert!(matches!(
+        MatrixModel::from_json_str(unknown),
+        Err(AnalysisError::MatrixFile(_))
+    ));
     let reversed = r#"{"dof_names": ["x"], "mass": [[1]], "speed_table": {"speeds_rad_s": [10, 0], "stiffness": [[[1]], [[2]]]}}"#;
-    assert!(matches!(MatrixModel::from_json_str(reversed), Err(AnalysisError::ReversedSpeedRange { .. })));
-    assert!(matches!(MatrixModel::from_json_file("/nonexistent/model.json"), Err(AnalysisError::MatrixFile(_))));
+    assert!(matches!(
+        MatrixModel::from_json_str(reversed),
+        Err(AnalysisError::ReversedSpeedRange { .. })
+    ));
+    assert!(matches!(
+        MatrixModel::from_json_file("/nonexistent/model.json"),
+        Err(AnalysisError::MatrixFile(_))
+    ));
 }
 
 #[test]
 fn bad_speeds_and_names_are_typed_errors() {
     let model = EightDof::default();
-    assert_eq!(SpeedRange::new(0.0, 100.0, 0).speeds().unwrap_err(), AnalysisError::EmptySpeedRange);
-    assert!(matches!(SpeedRange::new(100.0, 0.0, 5).speeds(), Err(AnalysisError::ReversedSpeedRange { .. })));
-    assert!(matches!(SpeedRange::new(1.0, 1.0, 5).speeds(), Err(AnalysisError::ReversedSpeedRange { .. })));
-    assert_eq!(campbell(&model, &[]).unwrap_err(), AnalysisError::EmptySpeedRange);
-    assert!(matches!(campbell(&model, &[10.0, 5.0]), Err(AnalysisError::ReversedSpeedRange { .. })));
-    assert!(matches!(unbalance_response(&model, &Forcing::default(), &[]), Err(AnalysisError::EmptySpeedRange)));
-    assert!(matches!(modal_analysis(&model, f64::NAN), Err(AnalysisError::NonFiniteInput { .. })));
+    assert_eq!(
+        SpeedRange::new(0.0, 100.0, 0).speeds().unwrap_err(),
+        AnalysisError::EmptySpeedRange
+    );
+    assert!(matches!(
+        SpeedRange::new(100.0, 0.0, 5).speeds(),
+        Err(AnalysisError::ReversedSpeedRange { .. })
+    ));
+    assert!(matches!(
+        SpeedRange::new(1.0, 1.0, 5).speeds(),
+        Err(AnalysisError::ReversedSpeedRange { .. })
+    ));
+    assert_eq!(
+        campbell(&model, &[]).unwrap_err(),
+        AnalysisError::EmptySpeedRange
+    );
+    assert!(matches!(
+        campbell(&model, &[10.0, 5.0]),
+        Err(AnalysisError::ReversedSpeedRange { .. })
+    ));
+    assert!(matches!(
+        unbalance_response(&model, &Forcing::default(), &[]),
+        Err(AnalysisError::EmptySpeedRange)
+    ));
+    assert!(matches!(
+        modal_analysis(&model, f64::NAN),
+        Err(AnalysisError::NonFiniteInput { .. })
+    ));
     let bad = Forcing::new(vec![RotatingLoad::unbalance("x9", "y2", 1e-4, 0.0)]);
-    assert!(matches!(unbalance_response(&model, &bad, &[100.0]), Err(AnalysisError::UnknownDof { name, .. }) if name == "x9"));
+    assert!(
+        matches!(unbalance_response(&model, &bad, &[100.0]), Err(AnalysisError::UnknownDof { name, .. }) if name == "x9")
+    );
     let d = campbell(&model, &[0.0, 100.0]).unwrap();
-    assert!(matches!(critical_speeds(&model, &d, &[]), Err(AnalysisError::InvalidInput(_))));
-    assert!(matches!(critical_speeds(&model, &d, &[-1.0]), Err(AnalysisError::InvalidInput(_))));
+    assert!(matches!(
+        critical_speeds(&model, &d, &[]),
+        Err(AnalysisError::InvalidInput(_))
+    ));
+    assert!(matches!(
+        critical_speeds(&model, &d, &[-1.0]),
+        Err(AnalysisError::InvalidInput(_))
+    ));
 }
 
 #[test]
 fn bad_model_parameters_are_typed_errors() {
-    let model = EightDof { m1: -5.0, ..EightDof::default() };
-    assert!(matches!(modal_analysis(&model, 0.0), Err(AnalysisError::Model(ModelError::NotPositive { .. }))));
-    let model = EightDof { it: f64::NAN, ..EightDof::default() };
-    assert!(matches!(campbell(&model, &[0.0, 1.0]), Err(AnalysisError::Model(ModelError::NonFinite { .. }))));
+    let model = EightDof {
+        m1: -5.0,
+        ..EightDof::default()
+    };
+    assert!(matches!(
+        modal_analysis(&model, 0.0),
+        Err(AnalysisError::Model(ModelError::NotPositive { .. }))
+    ));
+    let model = EightDof {
+        it: f64::NAN,
+        ..EightDof::default()
+    };
+    assert!(matches!(
+        campbell(&model, &[0.0, 1.0]),
+        Err(AnalysisError::Model(ModelError::NonFinite { .. }))
+    ));
 }
 
 #[test]
 fn eigen_solver_failure_and_singular_dynamic_stiffness_are_typed_errors() {
     // M⁻¹K overflows to infinity: the eigen-solver cannot run.
     let eye = DMatrix::<f64>::identity(2, 2);
-    let model = MatrixModel::new(common::names(&["x", "y"]), &eye * 1e-300, DMatrix::zeros(2, 2), DMatrix::zeros(2, 2), &eye * 1e300).unwrap();
-    assert!(matches!(modal_analysis(&model, 0.0), Err(AnalysisError::EigenSolver { .. })));
+    let model = MatrixModel::new(
+        common::names(&["x", "y"]),
+        &eye * 1e-300,
+        DMatrix::zeros(2, 2),
+        DMatrix::zeros(2, 2),
+        &eye * 1e300,
+    )
+    .unwrap();
+    assert!(matches!(
+        modal_analysis(&model, 0.0),
+        Err(AnalysisError::EigenSolver { .. })
+    ));
     // Undamped Jeffcott exactly at resonance: K − Ω²M = 0.
     let model = common::jeffcott(1.0, 100.0, 0.0);
     let forcing = Forcing::new(vec![RotatingLoad::unbalance("x", "y", 1e-3, 0.0)]);
@@ -149,7 +255,12 @@ fn a_forty_dof_beam_model_works() {
     let d = campbell(&model, &SpeedRange::rpm(0.0, 20_000.0, 5).speeds().unwrap()).unwrap();
     assert_eq!(d.modal[0].modes.len(), 40);
     let forcing = Forcing::new(vec![RotatingLoad::unbalance("x5", "y5", 1e-4, 0.0)]);
-    let r = unbalance_response(&model, &forcing, &SpeedRange::rpm(100.0, 20_000.0, 11).speeds().unwrap()).unwrap();
+    let r = unbalance_response(
+        &model,
+        &forcing,
+        &SpeedRange::rpm(100.0, 20_000.0, 11).speeds().unwrap(),
+    )
+    .unwrap();
     assert_eq!(r.stations.len(), 10);
 }
 
@@ -158,34 +269,75 @@ fn results_serialize_with_documented_field_names() {
     let model = EightDof::default();
     let modal = modal_analysis(&model, 500.0).unwrap();
     let v = serde_json::to_value(&modal).unwrap();
-    for key in ["speed_rad_s", "speed_rpm", "modes", "real_eigenvalues", "max_real_part", "stable"] {
+    for key in [
+        "speed_rad_s",
+        "speed_rpm",
+        "modes",
+        "real_eigenvalues",
+        "max_real_part",
+        "stable",
+    ] {
         assert!(v.get(key).is_some(), "{key}");
     }
     let mode = &v["modes"][0];
     for key in [
-        "eigenvalue", "damped_natural_frequency_hz", "damped_natural_frequency_rad_s", "undamped_natural_frequency_hz",
-        "undamped_natural_frequency_rad_s", "damping_ratio", "log_dec", "stable", "whirl", "shape",
+        "eigenvalue",
+        "damped_natural_frequency_hz",
+        "damped_natural_frequency_rad_s",
+        "undamped_natural_frequency_hz",
+        "undamped_natural_frequency_rad_s",
+        "damping_ratio",
+        "log_dec",
+        "stable",
+        "whirl",
+        "shape",
     ] {
         assert!(mode.get(key).is_some(), "{key}");
     }
-    assert!(mode["eigenvalue"].as_array().is_some_and(|a| a.len() == 2), "complex as [re, im]");
-    assert!(["forward", "backward", "planar", "mixed", "none"].contains(&mode["whirl"]["direction"].as_str().unwrap()));
-    let d = campbell(&model, &SpeedRange::rpm(0.0, 30_000.0, 11).speeds().unwrap()).unwrap();
+    assert!(
+        mode["eigenvalue"].as_array().is_some_and(|a| a.len() == 2),
+        "complex as [re, im]"
+    );
+    assert!(
+        ["forward", "backward", "planar", "mixed", "none"]
+            .contains(&mode["whirl"]["direction"].as_str().unwrap())
+    );
+    let d = campbell(
+        &model,
+        &SpeedRange::rpm(0.0, 30_000.0, 11).speeds().unwrap(),
+    )
+    .unwrap();
     let v = serde_json::to_value(&d).unwrap();
     assert!(v.get("modal").is_none());
     assert!(v["tracks"][0]["points"][0].get("log_dec").is_some());
     let c = critical_speeds(&model, &d, &[1.0]).unwrap();
-    assert!(serde_json::to_value(&c).unwrap()[0].get("speed_rpm").is_some());
+    assert!(
+        serde_json::to_value(&c).unwrap()[0]
+            .get("speed_rpm")
+            .is_some()
+    );
     let s = serde_json::to_value(stability_onset(&model, &d).unwrap()).unwrap();
     assert_eq!(s["kind"], "stable");
     let forcing = Forcing::model_doc(1e-4, 5e-5, 0.05, 90.0);
     let f = serde_json::to_string(&forcing).unwrap();
     assert_eq!(serde_json::from_str::<Forcing>(&f).unwrap(), forcing);
-    let r = unbalance_response(&model, &forcing, &SpeedRange::rpm(100.0, 30_000.0, 31).speeds().unwrap()).unwrap();
+    let r = unbalance_response(
+        &model,
+        &forcing,
+        &SpeedRange::rpm(100.0, 30_000.0, 31).speeds().unwrap(),
+    )
+    .unwrap();
     let v = serde_json::to_value(&r).unwrap();
-    assert!(v["dofs"][0].get("phase_deg").is_some() && v["stations"][0]["orbits"][0].get("semi_major").is_some());
+    assert!(
+        v["dofs"][0].get("phase_deg").is_some()
+            && v["stations"][0]["orbits"][0].get("semi_major").is_some()
+    );
     let p = find_peaks(&model, &forcing, &r, &PeakOptions::default()).unwrap();
-    assert!(serde_json::to_value(&p).unwrap()[0].get("amplification_factor").is_some());
+    assert!(
+        serde_json::to_value(&p).unwrap()[0]
+            .get("amplification_factor")
+            .is_some()
+    );
 }
 
 /// What `#[derive(Model)]` generates, written by hand: the analyses reach it through the
@@ -194,9 +346,22 @@ struct MacroLike {
     inner: EightDof,
 }
 
-static EQ: MatrixEquations = MatrixEquations { text: "", latex: "" };
-static EQUATIONS: Equations = Equations { mass: EQ, damping: EQ, gyroscopic: EQ, stiffness: EQ, forcing: EQ };
-static PARAMS: [ParamInfo; 1] = [ParamInfo { key: "m1", positive: true, nonzero: true }];
+static EQ: MatrixEquations = MatrixEquations {
+    text: "",
+    latex: "",
+};
+static EQUATIONS: Equations = Equations {
+    mass: EQ,
+    damping: EQ,
+    gyroscopic: EQ,
+    stiffness: EQ,
+    forcing: EQ,
+};
+static PARAMS: [ParamInfo; 1] = [ParamInfo {
+    key: "m1",
+    positive: true,
+    nonzero: true,
+}];
 
 impl ModelInfo for MacroLike {
     fn name(&self) -> &'static str {
@@ -220,7 +385,10 @@ impl ModelInfo for MacroLike {
     fn param(&self, key: &str) -> Result<f64, ModelError> {
         match key {
             "m1" => Ok(self.inner.m1),
-            _ => Err(ModelError::UnknownParameter { name: key.into(), known: "m1".into() }),
+            _ => Err(ModelError::UnknownParameter {
+                name: key.into(),
+                known: "m1".into(),
+            }),
         }
     }
     fn set_param(&mut self, key: &str, value: f64) -> Result<(), ModelError> {
@@ -229,7 +397,10 @@ impl ModelInfo for MacroLike {
                 self.inner.m1 = value;
                 Ok(())
             }
-            _ => Err(ModelError::UnknownParameter { name: key.into(), known: "m1".into() }),
+            _ => Err(ModelError::UnknownParameter {
+                name: key.into(),
+                known: "m1".into(),
+            }),
         }
     }
     fn system_matrices(&self) -> SystemMatrices {
@@ -239,7 +410,9 @@ impl ModelInfo for MacroLike {
 
 #[test]
 fn analyses_run_on_a_model_info_implementation() {
-    let mut model = MacroLike { inner: EightDof::default() };
+    let mut model = MacroLike {
+        inner: EightDof::default(),
+    };
     assert!(!DynMatrices::speed_dependent(&model));
     assert_eq!(model.stations().len(), 3);
     let speeds = SpeedRange::rpm(0.0, 30_000.0, 31).speeds().unwrap();
@@ -251,5 +424,8 @@ fn analyses_run_on_a_model_info_implementation() {
     let placed = WithStations::positions(&model, &[0.0, 0.4, 0.8]).unwrap();
     assert_eq!(placed.stations()[1].position, Some(0.4));
     model.set_param("m1", -1.0).unwrap();
-    assert!(matches!(modal_analysis(&model, 0.0), Err(AnalysisError::Model(ModelError::NotPositive { .. }))));
+    assert!(matches!(
+        modal_analysis(&model, 0.0),
+        Err(AnalysisError::Model(ModelError::NotPositive { .. }))
+    ));
 }

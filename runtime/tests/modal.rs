@@ -3,12 +3,12 @@
 mod common;
 
 use approx::assert_relative_eq;
-use common::{beam_model, jeffcott, rigid_disk, EightDof};
+use common::{EightDof, beam_model, jeffcott, rigid_disk};
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
-use rotorgen::analysis::whirl::circular_components;
-use rotorgen::analysis::{modal_analysis, rpm_to_rad_s, ModalAnalysis, WhirlDirection};
 use rotorgen::DynMatrices;
+use rotorgen::analysis::whirl::circular_components;
+use rotorgen::analysis::{ModalAnalysis, WhirlDirection, modal_analysis, rpm_to_rad_s};
 
 fn residual_check<M: DynMatrices + ?Sized>(model: &M, spin: f64) -> ModalAnalysis {
     let modal = modal_analysis(model, spin).expect("modal analysis");
@@ -55,10 +55,26 @@ fn jeffcott_matches_the_analytic_roots() {
     for mode in &modal.modes {
         assert_relative_eq!(mode.eigenvalue.re, sigma, max_relative = 1e-12);
         assert_relative_eq!(mode.eigenvalue.im, wd, max_relative = 1e-12);
-        assert_relative_eq!(mode.undamped_natural_frequency_rad_s, (k / m).sqrt(), max_relative = 1e-12);
-        assert_relative_eq!(mode.damping_ratio, c / (2.0 * (k * m).sqrt()), max_relative = 1e-12);
-        assert_relative_eq!(mode.log_dec, -std::f64::consts::TAU * sigma / wd, max_relative = 1e-12);
-        assert_relative_eq!(mode.damped_natural_frequency_hz, wd / std::f64::consts::TAU, max_relative = 1e-12);
+        assert_relative_eq!(
+            mode.undamped_natural_frequency_rad_s,
+            (k / m).sqrt(),
+            max_relative = 1e-12
+        );
+        assert_relative_eq!(
+            mode.damping_ratio,
+            c / (2.0 * (k * m).sqrt()),
+            max_relative = 1e-12
+        );
+        assert_relative_eq!(
+            mode.log_dec,
+            -std::f64::consts::TAU * sigma / wd,
+            max_relative = 1e-12
+        );
+        assert_relative_eq!(
+            mode.damped_natural_frequency_hz,
+            wd / std::f64::consts::TAU,
+            max_relative = 1e-12
+        );
         assert!(mode.stable);
     }
     assert!(modal.stable);
@@ -96,9 +112,22 @@ fn rigid_disk_splits_by_the_gyroscopic_moment() {
         let root = (g * g + 4.0 * it * k).sqrt();
         let forward = (g + root) / (2.0 * it);
         let backward = (-g + root) / (2.0 * it);
-        assert_relative_eq!(modal.modes[0].damped_natural_frequency_rad_s, backward, max_relative = 1e-10);
-        assert_relative_eq!(modal.modes[1].damped_natural_frequency_rad_s, forward, max_relative = 1e-10);
-        assert!(modal.modes.iter().all(|m| m.eigenvalue.re.abs() < 1e-9 * m.eigenvalue.im));
+        assert_relative_eq!(
+            modal.modes[0].damped_natural_frequency_rad_s,
+            backward,
+            max_relative = 1e-10
+        );
+        assert_relative_eq!(
+            modal.modes[1].damped_natural_frequency_rad_s,
+            forward,
+            max_relative = 1e-10
+        );
+        assert!(
+            modal
+                .modes
+                .iter()
+                .all(|m| m.eigenvalue.re.abs() < 1e-9 * m.eigenvalue.im)
+        );
         if spin > 0.0 {
             // A point ahead of the disk moves as (x, y) ∝ (θy, −θx): the upper mode whirls forward.
             for (mode, forward_expected) in modal.modes.iter().zip([false, true]) {
@@ -129,12 +158,20 @@ fn eight_dof_agrees_with_an_independent_computation() {
                 a[(8 + i, 8 + j)] = -mi * c[(i, j)];
             }
         }
-        let mut reference: Vec<Complex64> =
-            a.complex_eigenvalues().iter().copied().filter(|l| l.im > 0.0).collect();
+        let mut reference: Vec<Complex64> = a
+            .complex_eigenvalues()
+            .iter()
+            .copied()
+            .filter(|l| l.im > 0.0)
+            .collect();
         reference.sort_by(|x, y| x.im.total_cmp(&y.im));
         assert_eq!(reference.len(), modal.modes.len());
         for (r, mode) in reference.iter().zip(&modal.modes) {
-            assert!((r - mode.eigenvalue).norm() <= 1e-9 * r.norm(), "{r} vs {}", mode.eigenvalue);
+            assert!(
+                (r - mode.eigenvalue).norm() <= 1e-9 * r.norm(),
+                "{r} vs {}",
+                mode.eigenvalue
+            );
             // det of the quadratic pencil, relative to the product of its column norms.
             let l = mode.eigenvalue;
             let p = DMatrix::<Complex64>::from_fn(8, 8, |i, j| {
@@ -159,7 +196,18 @@ fn eight_dof_whirl_and_shapes() {
         assert_eq!(mode.whirl.stations.len(), 3);
         assert!(mode.whirl.ratio.abs() <= 1.0);
     }
-    let forward = modal.modes.iter().filter(|m| m.whirl.direction == WhirlDirection::Forward).count();
-    let backward = modal.modes.iter().filter(|m| m.whirl.direction == WhirlDirection::Backward).count();
-    assert!(forward >= 2 && backward >= 2, "forward {forward}, backward {backward}");
+    let forward = modal
+        .modes
+        .iter()
+        .filter(|m| m.whirl.direction == WhirlDirection::Forward)
+        .count();
+    let backward = modal
+        .modes
+        .iter()
+        .filter(|m| m.whirl.direction == WhirlDirection::Backward)
+        .count();
+    assert!(
+        forward >= 2 && backward >= 2,
+        "forward {forward}, backward {backward}"
+    );
 }

@@ -60,7 +60,12 @@ impl ModeTrack {
     pub fn dominant_whirl(&self) -> WhirlDirection {
         let count = |d| self.points.iter().filter(|p| p.whirl == d).count();
         let mut best = (WhirlDirection::None, 0);
-        for d in [WhirlDirection::Forward, WhirlDirection::Backward, WhirlDirection::Planar, WhirlDirection::Mixed] {
+        for d in [
+            WhirlDirection::Forward,
+            WhirlDirection::Backward,
+            WhirlDirection::Planar,
+            WhirlDirection::Mixed,
+        ] {
             let c = count(d);
             if c > best.1 {
                 best = (d, c);
@@ -109,11 +114,16 @@ pub struct CampbellDiagram {
 /// assert!(a[20].frequency_hz < a[0].frequency_hz && b[20].frequency_hz > b[0].frequency_hz);
 /// # Ok::<(), rotorgen::analysis::AnalysisError>(())
 /// ```
-pub fn campbell<M: DynMatrices + ?Sized>(model: &M, speeds: &[f64]) -> Result<CampbellDiagram, AnalysisError> {
+pub fn campbell<M: DynMatrices + ?Sized>(
+    model: &M,
+    speeds: &[f64],
+) -> Result<CampbellDiagram, AnalysisError> {
     check_speeds(speeds)?;
     let eval = ModalEvaluator::new(model)?;
-    let modal: Vec<ModalAnalysis> =
-        speeds.par_iter().map(|&s| eval.at(s)).collect::<Result<Vec<_>, AnalysisError>>()?;
+    let modal: Vec<ModalAnalysis> = speeds
+        .par_iter()
+        .map(|&s| eval.at(s))
+        .collect::<Result<Vec<_>, AnalysisError>>()?;
     let tracks = track(&modal);
     Ok(CampbellDiagram {
         dof_names: model.dof_names(),
@@ -164,7 +174,10 @@ pub(crate) fn track(modal: &[ModalAnalysis]) -> Vec<ModeTrack> {
         for (j, o) in next_owner.iter_mut().enumerate() {
             if *o == usize::MAX {
                 *o = tracks.len();
-                tracks.push(ModeTrack { id: tracks.len(), points: vec![point(analysis, k, j, 1.0)] });
+                tracks.push(ModeTrack {
+                    id: tracks.len(),
+                    points: vec![point(analysis, k, j, 1.0)],
+                });
             }
         }
         owner = next_owner;

@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 use super::campbell::CampbellDiagram;
-use super::error::{finite, AnalysisError};
+use super::error::{AnalysisError, finite};
 use super::modal::ModalEvaluator;
 use super::roots::brent;
 use super::speeds::rad_s_to_rpm;
@@ -54,12 +54,16 @@ pub fn critical_speeds<M: DynMatrices + ?Sized>(
     harmonics: &[f64],
 ) -> Result<Vec<CriticalSpeed>, AnalysisError> {
     if harmonics.is_empty() {
-        return Err(AnalysisError::InvalidInput("no excitation harmonics given".into()));
+        return Err(AnalysisError::InvalidInput(
+            "no excitation harmonics given".into(),
+        ));
     }
     for &h in harmonics {
         finite("harmonic", h)?;
         if h <= 0.0 {
-            return Err(AnalysisError::InvalidInput(format!("harmonic {h} must be positive")));
+            return Err(AnalysisError::InvalidInput(format!(
+                "harmonic {h} must be positive"
+            )));
         }
     }
     let eval = ModalEvaluator::new(model)?;
@@ -73,7 +77,8 @@ pub fn critical_speeds<M: DynMatrices + ?Sized>(
                 // A crossing in (a, b]; a zero exactly at a belongs to the previous interval,
                 // except at the first point of the track.
                 let first = std::ptr::eq(p, &track.points[0]);
-                let crosses = (ga > 0.0 && gb <= 0.0) || (ga < 0.0 && gb >= 0.0) || (first && ga == 0.0);
+                let crosses =
+                    (ga > 0.0 && gb <= 0.0) || (ga < 0.0 && gb >= 0.0) || (first && ga == 0.0);
                 if !crosses {
                     continue;
                 }

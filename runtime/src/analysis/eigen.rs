@@ -9,7 +9,7 @@
 //!   independent vectors by Gram–Schmidt. If a vector does not converge, the model falls back
 //!   to faer. (faer's general solver carries a fixed overhead that dominates at 16×16.)
 //! - larger models: faer's `evd_real` (blocked Hessenberg, multishift QR with aggressive early
-//!   deflation, eigenvectors from the real Schur form), parallel from [`PARALLEL_FROM`] states.
+//!   deflation, eigenvectors from the real Schur form), sequential (see [`PARALLELISM`]).
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{self, ComputeEigenvectors};
@@ -21,8 +21,10 @@ use super::error::AnalysisError;
 
 /// Largest state dimension solved by the built-in small solver.
 pub(crate) const SMALL_LIMIT: usize = 64;
-/// State-matrix sizes from which faer may use the rayon pool inside one decomposition.
-pub(crate) const PARALLEL_FROM: usize = 384;
+/// faer runs sequentially: sweeps already run one speed per core, and on the 2-core test
+/// machine faer's parallel decomposition of a 672×672 matrix was slower (263 ms) than its
+/// sequential one (180 ms).
+const PARALLELISM: Par = Par::Seq;
 
 /// Right eigenpairs of a real matrix, in real form.
 pub(crate) struct RealEigen {
@@ -84,7 +86,10 @@ pub(crate) fn eigenpairs(
         from_real_form(&faer_eigen(a, speed)?, n)
     };
     let finite = out.real.iter().all(|v| v.is_finite())
-        && out.oscillatory.iter().all(|(l, v)| l.is_finite() && v.iter().all(|c| c.is_finite()));
+        && out
+            .oscillatory
+            .iter()
+            .all(|(l, v)| l.is_finite() && v.iter().all(|c| c.is_finite()));
     if !finite {
         return Err(AnalysisError::EigenSolver {
             speed,
@@ -151,7 +156,7 @@ fn small_eigenpairs(
 pub(crate) fn faer_eigen(a: &DMatrix<f64>, speed: f64) -> Result<RealEigen, AnalysisError> {
     let n = a.nrows();
     let fa = Mat::<f64>::from_fn(n, n, |i, j| a[(i, j)]);
-    let par = if n >= PARALLEL_FROM { Par::rayon(0) } else { Par::Seq };
+    let par = PARALLELISM;
     let mut s_re = faer::diag::Diag::<f64>::zeros(n);
     let mut s_im = faer::diag::Diag::<f64>::zeros(n);
     let mut u = Mat::<f64>::zeros(n, n);
@@ -172,7 +177,10 @@ pub(crate) fn faer_eigen(a: &DMatrix<f64>, speed: f64) -> Result<RealEigen, Anal
         MemStack::new(&mut buf),
         Default::default(),
     )
-    .map_err(|e| AnalysisError::EigenSolver { speed, reason: format!("{e:?}") })?;
+    .map_err(|e| AnalysisError::EigenSolver {
+        speed,
+        reason: format!("{e:?}"),
+    })?;
     let mut vectors = Vec::with_capacity(n * n);
     for j in 0..n {
         vectors.extend((0..n).map(|i| u[(i, j)]));
@@ -207,7 +215,9 @@ pub(crate) fn small_eigenvalues(
     // Row-major working copy, velocity half scaled.
     let mut scale = 1.0;
     if split > 0 && 2 * split == nn {
-        let xmax = (0..split).flat_map(|j| (split..nn).map(move |i| (i, j))).fold(0.0f64, |m, (i, j)| m.max(a[(i, j)].abs()));
+        let xmax = (0..split)
+            .flat_map(|j| (split..nn).map(move |i| (i, j)))
+            .fold(0.0f64, |m, (i, j)| m.max(a[(i, j)].abs()));
         if xmax > 0.0 && xmax.is_finite() {
             scale = xmax.sqrt();
         }
@@ -480,7 +490,6 @@ pub(crate) fn small_eigenvalues(
     Ok((d, e))
 }
 
-
 /// Eigenvector of the quadratic pencil `P(λ) = λ²M + λC + K` for a computed eigenvalue λ, by
 /// inverse iteration (complex LU with partial pivoting, at most [`INVERSE_STEPS`] steps, until
 /// the residual stops decreasing), made
@@ -581,7 +590,11 @@ pub(crate) fn pencil_vector(
         // rounding error: stop there.
         let res = (0..n)
             .map(|i| {
-                let (mut am, mut ac, mut ak) = (Complex64::default(), Complex64::default(), Complex64::default());
+                let (mut am, mut ac, mut ak) = (
+                    Complex64::default(),
+                    Complex64::default(),
+                    Complex64::default(),
+                );
                 for (j, xj) in x.iter().enumerate() {
                     am += xj * mats.m[(i, j)];
                     ac += xj * mats.c[(i, j)];
@@ -674,7 +687,10 @@ mod tests {
         let mut a = DMatrix::<f64>::identity(6, 6);
         a[(2, 3)] = f64::NAN;
         a[(4, 1)] = 3.0;
-        assert!(matches!(small_eigenvalues(&a, 0, 0.0), Err(AnalysisError::EigenSolver { .. }) | Ok(_)));
+        assert!(matches!(
+            small_eigenvalues(&a, 0, 0.0),
+            Err(AnalysisError::EigenSolver { .. }) | Ok(_)
+        ));
     }
 
     #[test]
@@ -683,10 +699,20 @@ mod tests {
         let m = DMatrix::<f64>::identity(2, 2);
         let k = &m * 100.0;
         let c = DMatrix::<f64>::zeros(2, 2);
-        let pencil = PencilRef { n: 2, m: &m, c: &c, k: &k };
-        let a = DMatrix::from_row_slice(4, 4, &[
-            0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, -100.0, 0.0, 0.0, 0.0, 0.0, -100.0, 0.0, 0.0,
-        ]);
+        let pencil = PencilRef {
+            n: 2,
+            m: &m,
+            c: &c,
+            k: &k,
+        };
+        let a = DMatrix::from_row_slice(
+            4,
+            4,
+            &[
+                0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, -100.0, 0.0, 0.0, 0.0, 0.0, -100.0, 0.0,
+                0.0,
+            ],
+        );
         let pairs = eigenpairs(&a, &pencil, 0.0).unwrap();
         assert_eq!(pairs.oscillatory.len(), 2);
         let (u, v) = (&pairs.oscillatory[0].1, &pairs.oscillatory[1].1);

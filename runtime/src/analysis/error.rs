@@ -98,11 +98,20 @@ impl From<ModelError> for AnalysisError {
     }
 }
 
+/// `a > b`, false when either is NaN (so that `!above(a, b)` rejects NaN too).
+#[inline]
+pub(crate) fn above(a: f64, b: f64) -> bool {
+    a > b
+}
+
 /// Checks that a scalar input is finite.
 pub(crate) fn finite(name: &str, value: f64) -> Result<f64, AnalysisError> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(AnalysisError::NonFiniteInput { name: name.to_string(), value })
+        Err(AnalysisError::NonFiniteInput {
+            name: name.to_string(),
+            value,
+        })
     }
 }

@@ -17,9 +17,18 @@ fn valid(m: Result<MatrixModel, super::AnalysisError>) -> MatrixModel {
 /// (N s/m), isotropic, coordinates `x`, `y`. Non-positive or non-finite `m` is replaced by 1.
 pub fn jeffcott_example(m: f64, k: f64, c: f64) -> MatrixModel {
     let m = if m > 0.0 && m.is_finite() { m } else { 1.0 };
-    let (k, c) = (if k.is_finite() { k } else { 0.0 }, if c.is_finite() { c } else { 0.0 });
+    let (k, c) = (
+        if k.is_finite() { k } else { 0.0 },
+        if c.is_finite() { c } else { 0.0 },
+    );
     let eye = DMatrix::<f64>::identity(2, 2);
-    valid(MatrixModel::new(names(&["x", "y"]), &eye * m, &eye * c, DMatrix::zeros(2, 2), &eye * k))
+    valid(MatrixModel::new(
+        names(&["x", "y"]),
+        &eye * m,
+        &eye * c,
+        DMatrix::zeros(2, 2),
+        &eye * k,
+    ))
 }
 
 /// A rigid disk (IT = 0.16875 kg m², IP = 0.3375 kg m²) on an angular spring of 2·10⁴ N m/rad,
@@ -30,7 +39,13 @@ pub fn rigid_disk_example() -> MatrixModel {
     let mut g = DMatrix::zeros(2, 2);
     g[(0, 1)] = ip;
     g[(1, 0)] = -ip;
-    valid(MatrixModel::new(names(&["theta_x", "theta_y"]), &eye * it, DMatrix::zeros(2, 2), g, &eye * k))
+    valid(MatrixModel::new(
+        names(&["theta_x", "theta_y"]),
+        &eye * it,
+        DMatrix::zeros(2, 2),
+        g,
+        &eye * k,
+    ))
 }
 
 /// The 8-DOF rotor of the model doc (Eq. 2.18) at its default parameters, as a matrix model
@@ -39,7 +54,9 @@ pub fn eight_dof_example() -> MatrixModel {
     let (m1, m2, m3, it, ip, ei, l) = (5.0, 30.0, 5.0, 0.16875, 0.3375, 61359.23151542566, 0.4);
     let b1 = [1.0e7, 2.0e6, -2.0e6, 1.5e7, 2000.0, 100.0, 100.0, 2500.0];
     let b2 = [1.2e7, 1.5e6, -1.5e6, 1.8e7, 2500.0, 50.0, 50.0, 3000.0];
-    let mass = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![m1, m1, m2, m2, it, it, m3, m3]));
+    let mass = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![
+        m1, m1, m2, m2, it, it, m3, m3,
+    ]));
     let k = 3.0 * ei / (l * l * l);
     #[rustfmt::skip]
     let shaft = DMatrix::from_row_slice(8, 8, &[

@@ -1,8 +1,10 @@
 //! Dense complex linear solves `D x = b` (LU with partial pivoting, never an explicit inverse).
 
-use faer::linalg::solvers::Solve;
 use faer::Mat;
+use faer::linalg::solvers::Solve;
 use num_complex::Complex64;
+
+use super::error::above;
 
 /// Above this size faer's blocked LU is used; below it a plain in-place LU on a reused buffer.
 const SMALL: usize = 32;
@@ -20,7 +22,11 @@ pub(crate) struct Singular;
 
 impl ComplexSolver {
     pub(crate) fn new(n: usize) -> Self {
-        ComplexSolver { n, lu: vec![Complex64::default(); n * n], perm: (0..n).collect() }
+        ComplexSolver {
+            n,
+            lu: vec![Complex64::default(); n * n],
+            perm: (0..n).collect(),
+        }
     }
 
     /// The row-major matrix buffer to fill before [`solve`](Self::solve).
@@ -32,7 +38,11 @@ impl ComplexSolver {
     /// buffer is overwritten by its factors.
     pub(crate) fn solve(&mut self, b: &mut [Complex64]) -> Result<(), Singular> {
         let n = self.n;
-        let scale = self.lu.iter().map(|v| v.re.abs().max(v.im.abs())).fold(0.0, f64::max);
+        let scale = self
+            .lu
+            .iter()
+            .map(|v| v.re.abs().max(v.im.abs()))
+            .fold(0.0, f64::max);
         if !(scale > 0.0 && scale.is_finite()) {
             return Err(Singular);
         }
@@ -41,7 +51,7 @@ impl ComplexSolver {
             let a = Mat::<Complex64>::from_fn(n, n, |i, j| self.lu[i * n + j]);
             let lu = a.partial_piv_lu();
             let u = lu.U();
-            if (0..n).any(|i| !(u[(i, i)].norm() > tiny)) {
+            if (0..n).any(|i| !above(u[(i, i)].norm(), tiny)) {
                 return Err(Singular);
             }
             let rhs = Mat::<Complex64>::from_fn(n, 1, |i, _| b[i]);
@@ -49,7 +59,11 @@ impl ComplexSolver {
             for (i, v) in b.iter_mut().enumerate() {
                 *v = x[(i, 0)];
             }
-            return if b.iter().all(|v| v.is_finite()) { Ok(()) } else { Err(Singular) };
+            return if b.iter().all(|v| v.is_finite()) {
+                Ok(())
+            } else {
+                Err(Singular)
+            };
         }
         let a = &mut self.lu;
         for (i, p) in self.perm.iter_mut().enumerate() {
@@ -61,7 +75,7 @@ impl ComplexSolver {
                 let v = l1(a[r * n + c]);
                 if v > acc.1 { (r, v) } else { acc }
             });
-            if !(pv > tiny) {
+            if !above(pv, tiny) {
                 return Err(Singular);
             }
             if piv != c {
@@ -92,7 +106,11 @@ impl ComplexSolver {
             }
             b[i] = acc / a[i * n + i];
         }
-        if b.iter().all(|v| v.is_finite()) { Ok(()) } else { Err(Singular) }
+        if b.iter().all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            Err(Singular)
+        }
     }
 }
 
@@ -106,11 +124,16 @@ mod tests {
             let a: Vec<Complex64> = (0..n * n)
                 .map(|k| {
                     let (i, j) = (k / n, k % n);
-                    Complex64::new(((i * 5 + j * 3) % 7) as f64 - 3.0 + if i == j { 10.0 } else { 0.0 }, (i as f64 - j as f64) * 0.1)
+                    Complex64::new(
+                        ((i * 5 + j * 3) % 7) as f64 - 3.0 + if i == j { 10.0 } else { 0.0 },
+                        (i as f64 - j as f64) * 0.1,
+                    )
                 })
                 .collect();
             let x: Vec<Complex64> = (0..n).map(|i| Complex64::new(i as f64, 1.0)).collect();
-            let mut b: Vec<Complex64> = (0..n).map(|i| (0..n).map(|j| a[i * n + j] * x[j]).sum()).collect();
+            let mut b: Vec<Complex64> = (0..n)
+                .map(|i| (0..n).map(|j| a[i * n + j] * x[j]).sum())
+                .collect();
             let mut s = ComplexSolver::new(n);
             s.matrix_mut().copy_from_slice(&a);
             s.solve(&mut b).unwrap();
@@ -124,7 +147,9 @@ mod tests {
     fn reports_singular_matrices() {
         for n in [2usize, 40] {
             let mut s = ComplexSolver::new(n);
-            s.matrix_mut().iter_mut().for_each(|v| *v = Complex64::new(1.0, 0.0));
+            s.matrix_mut()
+                .iter_mut()
+                .for_each(|v| *v = Complex64::new(1.0, 0.0));
             let mut b = vec![Complex64::new(1.0, 0.0); n];
             assert_eq!(s.solve(&mut b), Err(Singular));
         }

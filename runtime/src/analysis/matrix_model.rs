@@ -21,7 +21,7 @@
 //!
 //! - `dof_names` (required): the n coordinate names. Stations (x–y pairs for whirl and orbits)
 //!   are detected from them: `x<s>` with `y<s>` (see
-//!   [`detect_stations`](super::detect_stations)).
+//!   [`detect_stations`]).
 //! - `station_positions` (optional): axial position (m) of each detected station, in station
 //!   order (the order of the x coordinates), used by mode-shape plots.
 //! - `mass` (required), `damping` (C_b, optional, default zero), `gyroscopic` (G, optional,
@@ -40,7 +40,7 @@ use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
 use super::error::AnalysisError;
-use super::stations::{detect_stations, Station};
+use super::stations::{Station, detect_stations};
 use crate::error::ModelError;
 use crate::state_space::{DynMatrices, SystemMatrices};
 
@@ -73,9 +73,16 @@ impl MatrixModel {
     ) -> Result<Self, AnalysisError> {
         let n = dof_names.len();
         if n == 0 {
-            return Err(AnalysisError::InvalidInput("a model needs at least one coordinate".into()));
+            return Err(AnalysisError::InvalidInput(
+                "a model needs at least one coordinate".into(),
+            ));
         }
-        for (name, m) in [("M", &mass), ("C_b", &damping), ("G", &gyroscopic), ("K", &stiffness)] {
+        for (name, m) in [
+            ("M", &mass),
+            ("C_b", &damping),
+            ("G", &gyroscopic),
+            ("K", &stiffness),
+        ] {
             check_matrix(name, m, n)?;
         }
         check_mass(&mass, &dof_names)?;
@@ -83,7 +90,12 @@ impl MatrixModel {
         Ok(MatrixModel {
             dof_names,
             stations,
-            mats: SystemMatrices { mass, damping, gyroscopic, stiffness },
+            mats: SystemMatrices {
+                mass,
+                damping,
+                gyroscopic,
+                stiffness,
+            },
             table: None,
         })
     }
@@ -114,7 +126,10 @@ impl MatrixModel {
     ) -> Result<Self, AnalysisError> {
         super::speeds::check_speeds(&speeds)?;
         let n = self.dof_names.len();
-        for (name, list) in [("speed_table.stiffness", &stiffness), ("speed_table.damping", &damping)] {
+        for (name, list) in [
+            ("speed_table.stiffness", &stiffness),
+            ("speed_table.damping", &damping),
+        ] {
             if let Some(list) = list {
                 if list.len() != speeds.len() {
                     return Err(AnalysisError::MatrixFile(format!(
@@ -128,7 +143,11 @@ impl MatrixModel {
                 }
             }
         }
-        self.table = Some(SpeedTable { speeds, stiffness, damping });
+        self.table = Some(SpeedTable {
+            speeds,
+            stiffness,
+            damping,
+        });
         Ok(self)
     }
 
@@ -184,10 +203,18 @@ impl DynMatrices for MatrixModel {
         };
         let (min, max) = (t.speeds[0], t.speeds[t.speeds.len() - 1]);
         if !(spin >= min && spin <= max) {
-            return Err(ModelError::SpeedOutsideTable { speed: spin, min, max });
+            return Err(ModelError::SpeedOutsideTable {
+                speed: spin,
+                min,
+                max,
+            });
         }
         // Interval k with speeds[k] <= spin <= speeds[k+1].
-        let k = t.speeds.partition_point(|&s| s <= spin).saturating_sub(1).min(t.speeds.len().saturating_sub(2));
+        let k = t
+            .speeds
+            .partition_point(|&s| s <= spin)
+            .saturating_sub(1)
+            .min(t.speeds.len().saturating_sub(2));
         let interp = |list: &Vec<DMatrix<f64>>| -> DMatrix<f64> {
             if t.speeds.len() == 1 {
                 return list[0].clone();
@@ -215,7 +242,9 @@ impl DynMatrices for MatrixModel {
     }
 
     fn speed_limits(&self) -> Option<(f64, f64)> {
-        self.table.as_ref().map(|t| (t.speeds[0], t.speeds[t.speeds.len() - 1]))
+        self.table
+            .as_ref()
+            .map(|t| (t.speeds[0], t.speeds[t.speeds.len() - 1]))
     }
 }
 
@@ -232,7 +261,12 @@ fn check_matrix(name: &str, m: &DMatrix<f64>, n: usize) -> Result<(), AnalysisEr
     for i in 0..n {
         for j in 0..n {
             if !m[(i, j)].is_finite() {
-                return Err(ModelError::NonFiniteMatrix { name: name.to_string(), row: i, col: j }.into());
+                return Err(ModelError::NonFiniteMatrix {
+                    name: name.to_string(),
+                    row: i,
+                    col: j,
+                }
+                .into());
             }
         }
     }
@@ -243,21 +277,29 @@ fn check_mass(mass: &DMatrix<f64>, names: &[String]) -> Result<(), AnalysisError
     for (i, name) in names.iter().enumerate() {
         let v = mass[(i, i)];
         if v <= 0.0 {
-            return Err(ModelError::NotPositive { name: format!("M[{name}, {name}]"), value: v }.into());
+            return Err(ModelError::NotPositive {
+                name: format!("M[{name}, {name}]"),
+                value: v,
+            }
+            .into());
         }
     }
     let lu = mass.clone().lu();
     let scale = mass.amax();
     let u = lu.u();
-    let min_pivot = (0..mass.nrows()).map(|i| u[(i, i)].abs()).fold(f64::INFINITY, f64::min);
-    if !(min_pivot > scale * 1e-14) {
+    let min_pivot = (0..mass.nrows())
+        .map(|i| u[(i, i)].abs())
+        .fold(f64::INFINITY, f64::min);
+    if !super::error::above(min_pivot, scale * 1e-14) {
         return Err(ModelError::SingularMass.into());
     }
     Ok(())
 }
 
 fn to_rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
-    (0..m.nrows()).map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect()).collect()
+    (0..m.nrows())
+        .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
+        .collect()
 }
 
 /// A matrix in the file: rows, or a flat row-major list.
@@ -333,7 +375,10 @@ impl MatrixFile {
         let opt = |m: Option<MatrixJson>, name: &str| -> Result<DMatrix<f64>, AnalysisError> {
             m.map_or_else(|| Ok(DMatrix::zeros(n, n)), |m| m.into_matrix(name, n))
         };
-        let has_table_k = self.speed_table.as_ref().is_some_and(|t| t.stiffness.is_some());
+        let has_table_k = self
+            .speed_table
+            .as_ref()
+            .is_some_and(|t| t.stiffness.is_some());
         if self.stiffness.is_none() && !has_table_k {
             return Err(AnalysisError::MatrixFile(
                 "`stiffness` is required unless `speed_table.stiffness` is given".into(),
@@ -345,7 +390,9 @@ impl MatrixFile {
         let table = match self.speed_table {
             None => None,
             Some(t) => {
-                let list = |l: Option<Vec<MatrixJson>>, name: &str| -> Result<Option<Vec<DMatrix<f64>>>, AnalysisError> {
+                let list = |l: Option<Vec<MatrixJson>>,
+                            name: &str|
+                 -> Result<Option<Vec<DMatrix<f64>>>, AnalysisError> {
                     l.map(|l| {
                         l.into_iter()
                             .enumerate()
@@ -354,7 +401,11 @@ impl MatrixFile {
                     })
                     .transpose()
                 };
-                Some((t.speeds_rad_s, list(t.stiffness, "stiffness")?, list(t.damping, "damping")?))
+                Some((
+                    t.speeds_rad_s,
+                    list(t.stiffness, "stiffness")?,
+                    list(t.damping, "damping")?,
+                ))
             }
         };
         let stiffness = match self.stiffness {

@@ -13,8 +13,8 @@
 //! - Complex numbers serialize to JSON as `[re, im]`.
 //!
 //! # Entry points
-//! [`modal_analysis`], [`campbell`], [`critical_speeds`], [`stability_onset`],
-//! [`unbalance_response`], [`find_peaks`], [`time_response`], [`MatrixModel`], and the
+//! [`modal_analysis`], [`campbell()`], [`critical_speeds`], [`stability_onset`],
+//! [`unbalance_response`], [`find_peaks`], [`time_response()`], [`MatrixModel`], and the
 //! [`plot`] functions.
 
 pub mod campbell;
@@ -36,24 +36,26 @@ pub mod tracking;
 pub mod unbalance;
 pub mod whirl;
 
-pub use campbell::{campbell, CampbellDiagram, ModeTrack, TrackPoint};
-pub use critical::{critical_speeds, CriticalSpeed};
+pub use campbell::{CampbellDiagram, ModeTrack, TrackPoint, campbell};
+pub use critical::{CriticalSpeed, critical_speeds};
 pub use examples::{eight_dof_example, jeffcott_example, rigid_disk_example};
 pub use peaks::{
-    find_peaks, required_separation_margin, separation_margin, PeakOptions, RangeSide, ResponsePeak,
-    SeparationMargin,
+    PeakOptions, RangeSide, ResponsePeak, SeparationMargin, find_peaks, required_separation_margin,
+    separation_margin,
 };
-pub use stability::{stability_onset, StabilityOnset};
-pub use time_response::{steady_state_initial_conditions, time_response, TimeResponse, TimeResponseOptions};
+pub use stability::{StabilityOnset, stability_onset};
+pub use time_response::{
+    TimeResponse, TimeResponseOptions, steady_state_initial_conditions, time_response,
+};
 pub use tracking::mac;
 pub use unbalance::{
-    forcing_vector, unbalance_response, DofResponse, Forcing, LoadScaling, OrbitEllipse, RotatingLoad,
-    StationResponse, UnbalanceResponse,
+    DofResponse, Forcing, LoadScaling, OrbitEllipse, RotatingLoad, StationResponse,
+    UnbalanceResponse, forcing_vector, unbalance_response,
 };
 
 pub use error::AnalysisError;
 pub use matrix_model::MatrixModel;
-pub use modal::{modal_analysis, modal_from_matrices, ModalAnalysis, Mode};
-pub use speeds::{check_speeds, rad_s_to_rpm, rpm_to_rad_s, SpeedRange};
-pub use stations::{detect_stations, Station, WithStations};
+pub use modal::{ModalAnalysis, Mode, modal_analysis, modal_from_matrices};
+pub use speeds::{SpeedRange, check_speeds, rad_s_to_rpm, rpm_to_rad_s};
+pub use stations::{Station, WithStations, detect_stations};
 pub use whirl::{StationWhirl, Whirl, WhirlDirection};

@@ -4,11 +4,11 @@ use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use serde::Serialize;
 
-use super::eigen::{eigenpairs, PencilRef};
-use super::error::{finite, AnalysisError};
+use super::eigen::{PencilRef, eigenpairs};
+use super::error::{AnalysisError, above, finite};
 use super::speeds::rad_s_to_rpm;
 use super::stations::Station;
-use super::whirl::{classify, Whirl};
+use super::whirl::{Whirl, classify};
 use crate::error::ModelError;
 use crate::state_space::{DynMatrices, SystemMatrices};
 
@@ -107,14 +107,21 @@ pub fn modal_analysis<M: DynMatrices + ?Sized>(
 }
 
 /// Checks a speed: finite and inside the model's speed limits.
-pub(crate) fn checked_speed<M: DynMatrices + ?Sized>(model: &M, spin: f64) -> Result<f64, AnalysisError> {
+pub(crate) fn checked_speed<M: DynMatrices + ?Sized>(
+    model: &M,
+    spin: f64,
+) -> Result<f64, AnalysisError> {
     finite("speed", spin)?;
-    if let Some((min, max)) = model.speed_limits() {
-        if !(spin >= min && spin <= max) {
-            return Err(AnalysisError::SpeedOutsideTable { speed: spin, min, max });
+    match model.speed_limits() {
+        Some((min, max)) if !(spin >= min && spin <= max) => {
+            Err(AnalysisError::SpeedOutsideTable {
+                speed: spin,
+                min,
+                max,
+            })
         }
+        _ => Ok(spin),
     }
-    Ok(spin)
 }
 
 /// Modal analysis of given matrices at spin speed `spin` (rad/s), whirl at `stations`.
@@ -126,7 +133,12 @@ pub fn modal_from_matrices(
     let a = state_matrix_of(mats, spin)?;
     let n = mats.ndof();
     let c = mats.damping_at(spin);
-    let pencil = PencilRef { n, m: &mats.mass, c: &c, k: &mats.stiffness };
+    let pencil = PencilRef {
+        n,
+        m: &mats.mass,
+        c: &c,
+        k: &mats.stiffness,
+    };
     let pairs = eigenpairs(&a, &pencil, spin)?;
     let max_real_part = pairs
         .real
@@ -138,10 +150,13 @@ pub fn modal_from_matrices(
     let mut modes = Vec::with_capacity(pairs.oscillatory.len());
     for (lambda, mut shape) in pairs.oscillatory {
         // Normalize on the largest component.
-        let (imax, _) = shape
-            .iter()
-            .enumerate()
-            .fold((0, -1.0), |acc, (i, v)| if v.norm_sqr() > acc.1 { (i, v.norm_sqr()) } else { acc });
+        let (imax, _) = shape.iter().enumerate().fold((0, -1.0), |acc, (i, v)| {
+            if v.norm_sqr() > acc.1 {
+                (i, v.norm_sqr())
+            } else {
+                acc
+            }
+        });
         let pivot = shape[imax];
         if pivot.norm_sqr() > 0.0 {
             let inv = pivot.inv();
@@ -189,7 +204,10 @@ fn mode_from(lambda: Complex64, shape: Vec<Complex64>, stations: &[Station]) -> 
 
 /// The state matrix `A(Ω)`; a diagonal M (the usual lumped case) is inverted entry by entry,
 /// any other M goes through [`crate::state_matrix`] (one LU). Same checks either way.
-pub(crate) fn state_matrix_of(mats: &SystemMatrices, spin: f64) -> Result<DMatrix<f64>, AnalysisError> {
+pub(crate) fn state_matrix_of(
+    mats: &SystemMatrices,
+    spin: f64,
+) -> Result<DMatrix<f64>, AnalysisError> {
     let n = mats.ndof();
     let m = &mats.mass;
     let square = |x: &DMatrix<f64>| x.nrows() == n && x.ncols() == n;
@@ -199,15 +217,28 @@ pub(crate) fn state_matrix_of(mats: &SystemMatrices, spin: f64) -> Result<DMatri
         && square(&mats.stiffness)
         && (0..n).all(|j| (0..n).all(|i| i == j || m[(i, j)] == 0.0));
     if !diagonal {
-        return Ok(mats.state_matrix(spin)?);
+        if n <= 32 {
+            return Ok(mats.state_matrix(spin)?);
+        }
+        return state_matrix_faer(mats, spin);
     }
-    for (name, x) in [("M", m), ("C", &mats.damping), ("G", &mats.gyroscopic), ("K", &mats.stiffness)] {
+    for (name, x) in [
+        ("M", m),
+        ("C", &mats.damping),
+        ("G", &mats.gyroscopic),
+        ("K", &mats.stiffness),
+    ] {
         if let Some((i, _)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-            return Err(ModelError::NonFiniteMatrix { name: name.to_string(), row: i % n, col: i / n }.into());
+            return Err(ModelError::NonFiniteMatrix {
+                name: name.to_string(),
+                row: i % n,
+                col: i / n,
+            }
+            .into());
         }
     }
     let scale = (0..n).map(|i| m[(i, i)].abs()).fold(0.0, f64::max);
-    if n > 0 && (0..n).any(|i| !(m[(i, i)].abs() > scale * 1e-14)) {
+    if n > 0 && (0..n).any(|i| !above(m[(i, i)].abs(), scale * 1e-14)) {
         return Err(ModelError::SingularMass.into());
     }
     let mut a = DMatrix::zeros(2 * n, 2 * n);
@@ -238,7 +269,11 @@ impl<'a, M: DynMatrices + ?Sized> ModalEvaluator<'a, M> {
             let probe = model.speed_limits().map_or(0.0, |(lo, _)| lo);
             Some(model.matrices_at(probe)?)
         };
-        Ok(ModalEvaluator { model, stations: model.stations(), constant })
+        Ok(ModalEvaluator {
+            model,
+            stations: model.stations(),
+            constant,
+        })
     }
 
     pub(crate) fn stations(&self) -> &[Station] {
@@ -252,4 +287,54 @@ impl<'a, M: DynMatrices + ?Sized> ModalEvaluator<'a, M> {
             None => modal_from_matrices(&self.model.matrices_at(spin)?, spin, &self.stations),
         }
     }
+}
+
+/// The state matrix of a large model with a full M: faer's blocked LU of M, solved for the
+/// 2n right-hand sides `[K, C]`. Same checks as [`crate::state_matrix`].
+fn state_matrix_faer(mats: &SystemMatrices, spin: f64) -> Result<DMatrix<f64>, AnalysisError> {
+    use faer::linalg::solvers::Solve;
+    let n = mats.ndof();
+    let c = mats.damping_at(spin);
+    for (name, x) in [("M", &mats.mass), ("C", &c), ("K", &mats.stiffness)] {
+        if x.nrows() != n || x.ncols() != n {
+            return Err(ModelError::Shape {
+                name: name.to_string(),
+                rows: x.nrows(),
+                cols: x.ncols(),
+                expected: n,
+            }
+            .into());
+        }
+        if let Some((i, _)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(ModelError::NonFiniteMatrix {
+                name: name.to_string(),
+                row: i % n,
+                col: i / n,
+            }
+            .into());
+        }
+    }
+    let m = faer::Mat::<f64>::from_fn(n, n, |i, j| mats.mass[(i, j)]);
+    let lu = m.partial_piv_lu();
+    let scale = mats.mass.amax();
+    let u = lu.U();
+    if !above(scale, 0.0) || (0..n).any(|i| !above(u[(i, i)].abs(), scale * 1e-14)) {
+        return Err(ModelError::SingularMass.into());
+    }
+    let rhs = faer::Mat::<f64>::from_fn(n, 2 * n, |i, j| {
+        if j < n {
+            -mats.stiffness[(i, j)]
+        } else {
+            -c[(i, j - n)]
+        }
+    });
+    let sol = lu.solve(&rhs);
+    let mut a = DMatrix::zeros(2 * n, 2 * n);
+    for i in 0..n {
+        a[(i, n + i)] = 1.0;
+        for j in 0..2 * n {
+            a[(n + i, j)] = sol[(i, j)];
+        }
+    }
+    Ok(a)
 }

@@ -39,7 +39,11 @@ pub struct PeakOptions {
 
 impl Default for PeakOptions {
     fn default() -> Self {
-        PeakOptions { dofs: None, operating_range_rad_s: None, min_relative_height: 1e-3 }
+        PeakOptions {
+            dofs: None,
+            operating_range_rad_s: None,
+            min_relative_height: 1e-3,
+        }
     }
 }
 
@@ -116,17 +120,32 @@ pub fn separation_margin(nc: f64, (nmin, nmcs): (f64, f64), af: Option<f64>) -> 
     } else if nc > nmcs {
         (RangeSide::Above, 100.0 * (nc - nmcs) / nmcs)
     } else {
-        (RangeSide::Inside, -(100.0 * (nc - nmin) / nmin).min(100.0 * (nmcs - nc) / nmcs))
+        (
+            RangeSide::Inside,
+            -(100.0 * (nc - nmin) / nmin).min(100.0 * (nmcs - nc) / nmcs),
+        )
     };
     let required = match side {
         RangeSide::Inside => {
             // Compare against the nearer bound's rule.
             let below = (nc - nmin) / nmin <= (nmcs - nc) / nmcs;
-            required_separation_margin(af, if below { RangeSide::Below } else { RangeSide::Above })
+            required_separation_margin(
+                af,
+                if below {
+                    RangeSide::Below
+                } else {
+                    RangeSide::Above
+                },
+            )
         }
         s => required_separation_margin(af, s),
     };
-    SeparationMargin { side, actual_percent: actual, required_percent: required, meets: actual >= required }
+    SeparationMargin {
+        side,
+        actual_percent: actual,
+        required_percent: required,
+        meets: actual >= required,
+    }
 }
 
 /// Finds the peaks of the amplitude of each coordinate in `response` (computed by
@@ -142,10 +161,12 @@ pub fn find_peaks<M: DynMatrices + ?Sized>(
     response: &UnbalanceResponse,
     options: &PeakOptions,
 ) -> Result<Vec<ResponsePeak>, AnalysisError> {
-    if let Some((lo, hi)) = options.operating_range_rad_s {
-        if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi >= lo) {
-            return Err(AnalysisError::InvalidInput(format!("operating range [{lo}, {hi}] rad/s is not a positive, ordered range")));
-        }
+    if let Some((lo, hi)) = options.operating_range_rad_s
+        && !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi >= lo)
+    {
+        return Err(AnalysisError::InvalidInput(format!(
+            "operating range [{lo}, {hi}] rad/s is not a positive, ordered range"
+        )));
     }
     let eval = ResponseEvaluator::new(model, forcing)?;
     let mut solver = ComplexSolver::new(eval.n());
@@ -155,7 +176,13 @@ pub fn find_peaks<M: DynMatrices + ?Sized>(
         Some(list) => list
             .iter()
             .map(|d| {
-                names.iter().position(|n| n == d).ok_or_else(|| AnalysisError::UnknownDof { name: d.clone(), known: names.join(", ") })
+                names
+                    .iter()
+                    .position(|n| n == d)
+                    .ok_or_else(|| AnalysisError::UnknownDof {
+                        name: d.clone(),
+                        known: names.join(", "),
+                    })
             })
             .collect::<Result<_, _>>()?,
     };
@@ -164,14 +191,18 @@ pub fn find_peaks<M: DynMatrices + ?Sized>(
     for &dof in &selected {
         let amp = &response.dofs[dof].amplitude;
         let top = amp.iter().copied().fold(0.0, f64::max);
-        if !(top > 0.0) {
+        if !super::error::above(top, 0.0) {
             continue;
         }
         for i in 1..amp.len().saturating_sub(1) {
-            if !(amp[i] > amp[i - 1] && amp[i] >= amp[i + 1] && amp[i] >= options.min_relative_height * top) {
+            if !(amp[i] > amp[i - 1]
+                && amp[i] >= amp[i + 1]
+                && amp[i] >= options.min_relative_height * top)
+            {
                 continue;
             }
-            let mut at = |s: f64| -> Result<Complex64, AnalysisError> { Ok(eval.at(s, &mut solver)?[dof]) };
+            let mut at =
+                |s: f64| -> Result<Complex64, AnalysisError> { Ok(eval.at(s, &mut solver)?[dof]) };
             let (nc, q) = golden_max(&mut at, speeds[i - 1], speeds[i + 1])?;
             let peak = q.norm().max(amp[i]);
             let level = peak / std::f64::consts::SQRT_2;
@@ -179,7 +210,9 @@ pub fn find_peaks<M: DynMatrices + ?Sized>(
             let upper = (i + 1..amp.len()).find(|&k| amp[k] < level);
             let mut crossing = |k: usize, inner: f64| -> Result<f64, AnalysisError> {
                 let (a, b) = (speeds[k], inner);
-                let mut g = |s: f64| -> Result<f64, AnalysisError> { Ok(eval.at(s, &mut solver)?[dof].norm() - level) };
+                let mut g = |s: f64| -> Result<f64, AnalysisError> {
+                    Ok(eval.at(s, &mut solver)?[dof].norm() - level)
+                };
                 let (ga, gb) = (g(a)?, g(b)?);
                 if ga.signum() == gb.signum() {
                     return Ok(a);
@@ -189,7 +222,9 @@ pub fn find_peaks<M: DynMatrices + ?Sized>(
             let n1 = lower.map(|k| crossing(k, nc)).transpose()?;
             let n2 = upper.map(|k| crossing(k, nc)).transpose()?;
             let (half_power, af) = match (n1, n2) {
-                (Some(a), Some(b)) if b > a => (Some((rad_s_to_rpm(a), rad_s_to_rpm(b))), Some(nc / (b - a))),
+                (Some(a), Some(b)) if b > a => {
+                    (Some((rad_s_to_rpm(a), rad_s_to_rpm(b))), Some(nc / (b - a)))
+                }
                 _ => (None, None),
             };
             out.push(ResponsePeak {
@@ -200,7 +235,9 @@ pub fn find_peaks<M: DynMatrices + ?Sized>(
                 phase_deg: q.arg().to_degrees(),
                 half_power_rpm: half_power,
                 amplification_factor: af,
-                separation_margin: options.operating_range_rad_s.map(|r| separation_margin(nc, r, af)),
+                separation_margin: options
+                    .operating_range_rad_s
+                    .map(|r| separation_margin(nc, r, af)),
             });
         }
     }
@@ -232,5 +269,9 @@ fn golden_max(
             fd = f(d)?;
         }
     }
-    Ok(if fc.norm() > fd.norm() { (c, fc) } else { (d, fd) })
+    Ok(if fc.norm() > fd.norm() {
+        (c, fc)
+    } else {
+        (d, fd)
+    })
 }

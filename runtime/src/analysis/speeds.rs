@@ -2,7 +2,7 @@
 
 use serde::Serialize;
 
-use super::error::{finite, AnalysisError};
+use super::error::{AnalysisError, finite};
 
 /// rpm → rad/s.
 #[inline]
@@ -47,7 +47,11 @@ impl SpeedRange {
 
     /// A range given in rpm (stored in rad/s).
     pub fn rpm(start_rpm: f64, end_rpm: f64, points: usize) -> Self {
-        SpeedRange { start: rpm_to_rad_s(start_rpm), end: rpm_to_rad_s(end_rpm), points }
+        SpeedRange {
+            start: rpm_to_rad_s(start_rpm),
+            end: rpm_to_rad_s(end_rpm),
+            points,
+        }
     }
 
     /// The speeds (rad/s). Errors: no points, non-finite ends, `end < start`, or
@@ -59,13 +63,18 @@ impl SpeedRange {
             return Err(AnalysisError::EmptySpeedRange);
         }
         if self.end < self.start || (self.end == self.start && self.points > 1) {
-            return Err(AnalysisError::ReversedSpeedRange { start: self.start, end: self.end });
+            return Err(AnalysisError::ReversedSpeedRange {
+                start: self.start,
+                end: self.end,
+            });
         }
         if self.points == 1 {
             return Ok(vec![self.start]);
         }
         let step = (self.end - self.start) / (self.points - 1) as f64;
-        let mut v: Vec<f64> = (0..self.points).map(|i| self.start + step * i as f64).collect();
+        let mut v: Vec<f64> = (0..self.points)
+            .map(|i| self.start + step * i as f64)
+            .collect();
         if let Some(last) = v.last_mut() {
             *last = self.end;
         }
@@ -83,7 +92,10 @@ pub fn check_speeds(speeds: &[f64]) -> Result<(), AnalysisError> {
     }
     for w in speeds.windows(2) {
         if w[1] <= w[0] {
-            return Err(AnalysisError::ReversedSpeedRange { start: w[0], end: w[1] });
+            return Err(AnalysisError::ReversedSpeedRange {
+                start: w[0],
+                end: w[1],
+            });
         }
     }
     Ok(())

@@ -64,7 +64,10 @@ pub fn stability_onset<M: DynMatrices + ?Sized>(
         return Err(AnalysisError::EmptySpeedRange);
     }
     if mr[0] > 0.0 {
-        return Ok(StabilityOnset::UnstableAtStart { speed_rpm: diagram.speeds_rpm[0], max_real_part: mr[0] });
+        return Ok(StabilityOnset::UnstableAtStart {
+            speed_rpm: diagram.speeds_rpm[0],
+            max_real_part: mr[0],
+        });
     }
     let Some(k) = mr.iter().position(|&v| v > 0.0) else {
         let (i, &m) = mr
@@ -72,7 +75,10 @@ pub fn stability_onset<M: DynMatrices + ?Sized>(
             .enumerate()
             .max_by(|a, b| a.1.total_cmp(b.1))
             .ok_or(AnalysisError::EmptySpeedRange)?;
-        return Ok(StabilityOnset::Stable { max_real_part: m, at_speed_rpm: diagram.speeds_rpm[i] });
+        return Ok(StabilityOnset::Stable {
+            max_real_part: m,
+            at_speed_rpm: diagram.speeds_rpm[i],
+        });
     };
     let eval = ModalEvaluator::new(model)?;
     let (lo, hi) = bisect(
@@ -83,13 +89,31 @@ pub fn stability_onset<M: DynMatrices + ?Sized>(
     )?;
     // The mode that goes unstable: the one with the largest real part at the upper end.
     let at = eval.at(hi)?;
-    let unstable = at.modes.iter().max_by(|a, b| a.eigenvalue.re.total_cmp(&b.eigenvalue.re));
-    let oscillatory = unstable.filter(|m| m.eigenvalue.re >= at.real_eigenvalues.iter().copied().fold(f64::NEG_INFINITY, f64::max));
+    let unstable = at
+        .modes
+        .iter()
+        .max_by(|a, b| a.eigenvalue.re.total_cmp(&b.eigenvalue.re));
+    let oscillatory = unstable.filter(|m| {
+        m.eigenvalue.re
+            >= at
+                .real_eigenvalues
+                .iter()
+                .copied()
+                .fold(f64::NEG_INFINITY, f64::max)
+    });
     let track = oscillatory.and_then(|m| {
         // Identify the track by MAC at the sweep speed just above the onset.
         let modal_k = &diagram.modal[k];
         let (j, _) = best_match(&m.shape, &modal_k.modes)?;
-        diagram.tracks.iter().find(|t| t.points.iter().any(|p| p.speed_index == k && p.mode_index == j)).map(|t| t.id)
+        diagram
+            .tracks
+            .iter()
+            .find(|t| {
+                t.points
+                    .iter()
+                    .any(|p| p.speed_index == k && p.mode_index == j)
+            })
+            .map(|t| t.id)
     });
     let mid = 0.5 * (lo + hi);
     Ok(StabilityOnset::Onset {

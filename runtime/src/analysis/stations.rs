@@ -40,7 +40,12 @@ pub fn detect_stations(dof_names: &[String]) -> Vec<Station> {
         if let Some(suffix) = name.strip_prefix('x') {
             let partner = format!("y{suffix}");
             if let Some(j) = dof_names.iter().position(|n| *n == partner) {
-                out.push(Station { name: suffix.to_string(), x: i, y: j, position: None });
+                out.push(Station {
+                    name: suffix.to_string(),
+                    x: i,
+                    y: j,
+                    position: None,
+                });
             }
         }
     }

@@ -9,10 +9,10 @@
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
-use super::error::{finite, AnalysisError};
+use super::error::{AnalysisError, finite};
 use super::linsolve::ComplexSolver;
 use super::modal::{checked_speed, state_matrix_of};
-use super::unbalance::{force_vector, solve_at, Forcing};
+use super::unbalance::{Forcing, force_vector, solve_at};
 use crate::state_space::DynMatrices;
 
 /// Options of [`time_response`].
@@ -62,7 +62,10 @@ pub fn steady_state_initial_conditions<M: DynMatrices + ?Sized>(
     let mats = model.matrices_at(spin)?;
     let f = force_vector(&resolved, names.len(), spin);
     let q = solve_at(&mats, &f, spin, &mut ComplexSolver::new(names.len()))?;
-    Ok((q.iter().map(|c| c.re).collect(), q.iter().map(|c| -spin * c.im).collect()))
+    Ok((
+        q.iter().map(|c| c.re).collect(),
+        q.iter().map(|c| -spin * c.im).collect(),
+    ))
 }
 
 /// Integrates the equations of motion at constant speed from the given initial conditions,
@@ -88,14 +91,19 @@ pub fn time_response<M: DynMatrices + ?Sized>(
     let spin = checked_speed(model, options.speed_rad_s)?;
     let h = finite("time step", options.time_step)?;
     if h <= 0.0 {
-        return Err(AnalysisError::InvalidInput(format!("time step must be positive, got {h}")));
+        return Err(AnalysisError::InvalidInput(format!(
+            "time step must be positive, got {h}"
+        )));
     }
     let names = model.dof_names();
     let n = names.len();
     let initial = |v: &Option<Vec<f64>>, what: &str| -> Result<Vec<f64>, AnalysisError> {
         match v {
             None => Ok(vec![0.0; n]),
-            Some(v) if v.len() != n => Err(AnalysisError::InvalidInput(format!("{what} has {} entries for {n} coordinates", v.len()))),
+            Some(v) if v.len() != n => Err(AnalysisError::InvalidInput(format!(
+                "{what} has {} entries for {n} coordinates",
+                v.len()
+            ))),
             Some(v) => {
                 for &x in v {
                     finite(what, x)?;
@@ -128,7 +136,10 @@ pub fn time_response<M: DynMatrices + ?Sized>(
     }
     let phi = (at * h).exp();
     if phi.iter().any(|v| !v.is_finite()) {
-        return Err(AnalysisError::InvalidInput("the matrix exponential overflowed: time step too large for this (unstable) system".into()));
+        return Err(AnalysisError::InvalidInput(
+            "the matrix exponential overflowed: time step too large for this (unstable) system"
+                .into(),
+        ));
     }
     let mut z = DVector::<f64>::zeros(size);
     for i in 0..n {

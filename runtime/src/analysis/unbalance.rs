@@ -5,12 +5,12 @@ use nalgebra::DVector;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
-use super::error::{finite, AnalysisError};
+use super::error::{AnalysisError, finite};
 use super::linsolve::ComplexSolver;
 use super::modal::checked_speed;
 use super::speeds::{check_speeds, rad_s_to_rpm};
 use super::stations::Station;
-use super::whirl::{circular_components, direction_of_ratio, WhirlDirection};
+use super::whirl::{WhirlDirection, circular_components, direction_of_ratio};
 use crate::state_space::{DynMatrices, SystemMatrices};
 
 /// How a rotating load's magnitude depends on the speed.
@@ -47,7 +47,13 @@ impl RotatingLoad {
     /// Static unbalance `u = m·r` (kg m) at the station with coordinates `x`, `y`, angle
     /// `phase_deg` from the key phaser: `F = Ω² u e^{iφ} [1, −i]`.
     pub fn unbalance(x: &str, y: &str, u: f64, phase_deg: f64) -> Self {
-        RotatingLoad { dof_a: x.into(), dof_b: y.into(), magnitude: u, phase_deg, scaling: LoadScaling::SpeedSquared }
+        RotatingLoad {
+            dof_a: x.into(),
+            dof_b: y.into(),
+            magnitude: u,
+            phase_deg,
+            scaling: LoadScaling::SpeedSquared,
+        }
     }
 
     /// Dynamic (couple) unbalance `ud = m_d r_d` (kg m) with axial spacing `spacing` (m), the
@@ -97,12 +103,18 @@ impl Forcing {
 
     /// Resolves the coordinate names against `dof_names`: (a, b, complex amplitude at unit
     /// speed scaling, scales with Ω²).
-    pub(crate) fn resolve(&self, dof_names: &[String]) -> Result<Vec<(usize, usize, Complex64, bool)>, AnalysisError> {
+    pub(crate) fn resolve(
+        &self,
+        dof_names: &[String],
+    ) -> Result<Vec<(usize, usize, Complex64, bool)>, AnalysisError> {
         let find = |name: &str| {
-            dof_names.iter().position(|n| n == name).ok_or_else(|| AnalysisError::UnknownDof {
-                name: name.to_string(),
-                known: dof_names.join(", "),
-            })
+            dof_names
+                .iter()
+                .position(|n| n == name)
+                .ok_or_else(|| AnalysisError::UnknownDof {
+                    name: name.to_string(),
+                    known: dof_names.join(", "),
+                })
         };
         self.loads
             .iter()
@@ -116,14 +128,23 @@ impl Forcing {
                         l.dof_a
                     )));
                 }
-                Ok((a, b, Complex64::from_polar(l.magnitude, l.phase_deg.to_radians()), l.scaling == LoadScaling::SpeedSquared))
+                Ok((
+                    a,
+                    b,
+                    Complex64::from_polar(l.magnitude, l.phase_deg.to_radians()),
+                    l.scaling == LoadScaling::SpeedSquared,
+                ))
             })
             .collect()
     }
 }
 
 /// The complex force vector `F` (with `R(t) = Re(F e^{iΩt})`) at speed `spin`.
-pub(crate) fn force_vector(resolved: &[(usize, usize, Complex64, bool)], n: usize, spin: f64) -> Vec<Complex64> {
+pub(crate) fn force_vector(
+    resolved: &[(usize, usize, Complex64, bool)],
+    n: usize,
+    spin: f64,
+) -> Vec<Complex64> {
     let mut f = vec![Complex64::default(); n];
     for &(a, b, amp, squared) in resolved {
         let amp = if squared { amp * spin * spin } else { amp };
@@ -141,7 +162,11 @@ pub fn forcing_vector<M: DynMatrices + ?Sized>(
 ) -> Result<DVector<Complex64>, AnalysisError> {
     let names = model.dof_names();
     let r = forcing.resolve(&names)?;
-    Ok(DVector::from_vec(force_vector(&r, names.len(), finite("speed", spin)?)))
+    Ok(DVector::from_vec(force_vector(
+        &r,
+        names.len(),
+        finite("speed", spin)?,
+    )))
 }
 
 /// The ellipse traced by a station at one speed.
@@ -250,7 +275,12 @@ pub(crate) fn solve_at(
     solver: &mut ComplexSolver,
 ) -> Result<Vec<Complex64>, AnalysisError> {
     let n = mats.ndof();
-    for (name, m) in [("M", &mats.mass), ("C_b", &mats.damping), ("G", &mats.gyroscopic), ("K", &mats.stiffness)] {
+    for (name, m) in [
+        ("M", &mats.mass),
+        ("C_b", &mats.damping),
+        ("G", &mats.gyroscopic),
+        ("K", &mats.stiffness),
+    ] {
         if m.nrows() != n || m.ncols() != n {
             return Err(AnalysisError::Shape {
                 name: name.into(),
@@ -272,7 +302,9 @@ pub(crate) fn solve_at(
         }
     }
     let mut q = force.to_vec();
-    solver.solve(&mut q).map_err(|_| AnalysisError::SingularDynamicStiffness { speed: spin })?;
+    solver
+        .solve(&mut q)
+        .map_err(|_| AnalysisError::SingularDynamicStiffness { speed: spin })?;
     Ok(q)
 }
 
@@ -293,10 +325,19 @@ impl<'a, M: DynMatrices + ?Sized> ResponseEvaluator<'a, M> {
         } else {
             Some(model.matrices_at(model.speed_limits().map_or(0.0, |(lo, _)| lo))?)
         };
-        Ok(ResponseEvaluator { model, resolved, constant, n: names.len() })
+        Ok(ResponseEvaluator {
+            model,
+            resolved,
+            constant,
+            n: names.len(),
+        })
     }
 
-    pub(crate) fn at(&self, spin: f64, solver: &mut ComplexSolver) -> Result<Vec<Complex64>, AnalysisError> {
+    pub(crate) fn at(
+        &self,
+        spin: f64,
+        solver: &mut ComplexSolver,
+    ) -> Result<Vec<Complex64>, AnalysisError> {
         let spin = checked_speed(self.model, spin)?;
         let f = force_vector(&self.resolved, self.n, spin);
         match &self.constant {
@@ -331,12 +372,24 @@ pub fn unbalance_response<M: DynMatrices + ?Sized>(
     check_speeds(speeds)?;
     let eval = ResponseEvaluator::new(model, forcing)?;
     let mut solver = ComplexSolver::new(eval.n());
-    let complex: Vec<Vec<Complex64>> =
-        speeds.iter().map(|&s| eval.at(s, &mut solver)).collect::<Result<_, _>>()?;
-    Ok(assemble(model.dof_names(), &model.stations(), speeds, complex))
+    let complex: Vec<Vec<Complex64>> = speeds
+        .iter()
+        .map(|&s| eval.at(s, &mut solver))
+        .collect::<Result<_, _>>()?;
+    Ok(assemble(
+        model.dof_names(),
+        &model.stations(),
+        speeds,
+        complex,
+    ))
 }
 
-fn assemble(names: Vec<String>, stations: &[Station], speeds: &[f64], complex: Vec<Vec<Complex64>>) -> UnbalanceResponse {
+fn assemble(
+    names: Vec<String>,
+    stations: &[Station],
+    speeds: &[f64],
+    complex: Vec<Vec<Complex64>>,
+) -> UnbalanceResponse {
     let dofs = names
         .into_iter()
         .enumerate()
@@ -350,7 +403,10 @@ fn assemble(names: Vec<String>, stations: &[Station], speeds: &[f64], complex: V
         .iter()
         .map(|s| StationResponse {
             station: s.name.clone(),
-            orbits: complex.iter().map(|q| OrbitEllipse::from_amplitudes(q[s.x], q[s.y])).collect(),
+            orbits: complex
+                .iter()
+                .map(|q| OrbitEllipse::from_amplitudes(q[s.x], q[s.y]))
+                .collect(),
         })
         .collect();
     UnbalanceResponse {

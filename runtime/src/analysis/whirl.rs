@@ -83,8 +83,10 @@ pub fn direction_of_ratio(ratio: f64) -> WhirlDirection {
 
 /// Classifies the whirl of a shape vector (complex amplitudes per coordinate) at `stations`.
 pub fn classify(shape: &[Complex64], stations: &[Station]) -> Whirl {
-    let comps: Vec<(f64, f64)> =
-        stations.iter().map(|s| circular_components(shape[s.x], shape[s.y])).collect();
+    let comps: Vec<(f64, f64)> = stations
+        .iter()
+        .map(|s| circular_components(shape[s.x], shape[s.y]))
+        .collect();
     let biggest = shape.iter().map(|v| v.norm()).fold(0.0, f64::max);
     let mut overall: Option<WhirlDirection> = None;
     let (mut sf, mut sb) = (0.0, 0.0);
@@ -109,9 +111,23 @@ pub fn classify(shape: &[Complex64], stations: &[Station]) -> Whirl {
                     Some(_) => WhirlDirection::Mixed,
                 });
             }
-            StationWhirl { station: s.name.clone(), forward: f, backward: b, ratio, direction }
+            StationWhirl {
+                station: s.name.clone(),
+                forward: f,
+                backward: b,
+                ratio,
+                direction,
+            }
         })
         .collect();
-    let ratio = if sf + sb > 0.0 { (sf - sb) / (sf + sb) } else { 0.0 };
-    Whirl { direction: overall.unwrap_or(WhirlDirection::None), ratio, stations: per_station }
+    let ratio = if sf + sb > 0.0 {
+        (sf - sb) / (sf + sb)
+    } else {
+        0.0
+    };
+    Whirl {
+        direction: overall.unwrap_or(WhirlDirection::None),
+        ratio,
+        stations: per_station,
+    }
 }

@@ -61,9 +61,11 @@ impl EightDof {
     /// M, C_b, G, K of Eq. 2.18.
     pub fn system(&self) -> SystemMatrices {
         let mut mass = DMatrix::zeros(8, 8);
-        for (i, v) in [self.m1, self.m1, self.m2, self.m2, self.it, self.it, self.m3, self.m3]
-            .into_iter()
-            .enumerate()
+        for (i, v) in [
+            self.m1, self.m1, self.m2, self.m2, self.it, self.it, self.m3, self.m3,
+        ]
+        .into_iter()
+        .enumerate()
         {
             mass[(i, i)] = v;
         }
@@ -100,15 +102,26 @@ impl EightDof {
         let mut gyroscopic = DMatrix::zeros(8, 8);
         gyroscopic[(4, 5)] = self.ip;
         gyroscopic[(5, 4)] = -self.ip;
-        SystemMatrices { mass, damping, gyroscopic, stiffness }
+        SystemMatrices {
+            mass,
+            damping,
+            gyroscopic,
+            stiffness,
+        }
     }
 
     /// The same model as a `MatrixModel` with station positions 0, L, 2L.
     pub fn matrix_model(&self) -> MatrixModel {
         let s = self.system();
-        MatrixModel::new(names(&EIGHT_DOF_NAMES), s.mass, s.damping, s.gyroscopic, s.stiffness)
-            .and_then(|m| m.with_station_positions(&[0.0, self.l, 2.0 * self.l]))
-            .expect("the default model is valid")
+        MatrixModel::new(
+            names(&EIGHT_DOF_NAMES),
+            s.mass,
+            s.damping,
+            s.gyroscopic,
+            s.stiffness,
+        )
+        .and_then(|m| m.with_station_positions(&[0.0, self.l, 2.0 * self.l]))
+        .expect("the default model is valid")
     }
 }
 
@@ -119,12 +132,23 @@ impl DynMatrices for EightDof {
         names(&EIGHT_DOF_NAMES)
     }
     fn matrices_at(&self, _spin: f64) -> Result<SystemMatrices, ModelError> {
-        for (name, v) in [("m1", self.m1), ("m2", self.m2), ("m3", self.m3), ("it", self.it)] {
+        for (name, v) in [
+            ("m1", self.m1),
+            ("m2", self.m2),
+            ("m3", self.m3),
+            ("it", self.it),
+        ] {
             if !v.is_finite() {
-                return Err(ModelError::NonFinite { name: name.into(), value: v });
+                return Err(ModelError::NonFinite {
+                    name: name.into(),
+                    value: v,
+                });
             }
             if v <= 0.0 {
-                return Err(ModelError::NotPositive { name: name.into(), value: v });
+                return Err(ModelError::NotPositive {
+                    name: name.into(),
+                    value: v,
+                });
             }
         }
         Ok(self.system())
@@ -148,8 +172,14 @@ pub fn names(n: &[&str]) -> Vec<String> {
 /// Jeffcott rotor: mass m, stiffness k, damping c in x and y.
 pub fn jeffcott(m: f64, k: f64, c: f64) -> MatrixModel {
     let eye = DMatrix::<f64>::identity(2, 2);
-    MatrixModel::new(names(&["x", "y"]), &eye * m, &eye * c, DMatrix::zeros(2, 2), &eye * k)
-        .expect("valid")
+    MatrixModel::new(
+        names(&["x", "y"]),
+        &eye * m,
+        &eye * c,
+        DMatrix::zeros(2, 2),
+        &eye * k,
+    )
+    .expect("valid")
 }
 
 /// A rigid disk on a tilting spring: coordinates theta_x, theta_y.
@@ -158,8 +188,14 @@ pub fn rigid_disk(it: f64, ip: f64, k: f64) -> MatrixModel {
     let mut g = DMatrix::zeros(2, 2);
     g[(0, 1)] = ip;
     g[(1, 0)] = -ip;
-    MatrixModel::new(names(&["theta_x", "theta_y"]), &eye * it, DMatrix::zeros(2, 2), g, &eye * k)
-        .expect("valid")
+    MatrixModel::new(
+        names(&["theta_x", "theta_y"]),
+        &eye * it,
+        DMatrix::zeros(2, 2),
+        g,
+        &eye * k,
+    )
+    .expect("valid")
 }
 
 /// A steel shaft of Euler–Bernoulli beam elements with `nodes` nodes (4 DOFs each: x, y,
@@ -225,7 +261,10 @@ pub fn beam_model(nodes: usize) -> MatrixModel {
     mass[(mid + 3, mid + 3)] += it;
     gyro[(mid + 2, mid + 3)] += ip;
     gyro[(mid + 3, mid + 2)] -= ip;
-    for (o, kxx, kyy, kxy) in [(0, 1.0e7, 1.5e7, 2.0e6), (4 * (nodes - 1), 1.2e7, 1.8e7, 1.5e6)] {
+    for (o, kxx, kyy, kxy) in [
+        (0, 1.0e7, 1.5e7, 2.0e6),
+        (4 * (nodes - 1), 1.2e7, 1.8e7, 1.5e6),
+    ] {
         stiff[(o, o)] += kxx;
         stiff[(o + 1, o + 1)] += kyy;
         stiff[(o, o + 1)] += kxy;
@@ -251,9 +290,21 @@ pub fn beam_model(nodes: usize) -> MatrixModel {
 pub fn internally_damped_jeffcott(m: f64, k: f64, cn: f64, cr: f64, max_speed: f64) -> MatrixModel {
     let eye = DMatrix::<f64>::identity(2, 2);
     let k_at = |w: f64| DMatrix::from_row_slice(2, 2, &[k, cr * w, -cr * w, k]);
-    MatrixModel::new(names(&["x", "y"]), &eye * m, &eye * (cn + cr), DMatrix::zeros(2, 2), &eye * k)
-        .and_then(|model| model.with_speed_table(vec![0.0, max_speed], Some(vec![k_at(0.0), k_at(max_speed)]), None))
-        .expect("valid")
+    MatrixModel::new(
+        names(&["x", "y"]),
+        &eye * m,
+        &eye * (cn + cr),
+        DMatrix::zeros(2, 2),
+        &eye * k,
+    )
+    .and_then(|model| {
+        model.with_speed_table(
+            vec![0.0, max_speed],
+            Some(vec![k_at(0.0), k_at(max_speed)]),
+            None,
+        )
+    })
+    .expect("valid")
 }
 
 /// A rigid disk (tilt coordinates) and an uncoupled anisotropic Jeffcott (x, y) whose
@@ -264,7 +315,10 @@ pub fn disk_and_jeffcott() -> MatrixModel {
     let mut mass = DMatrix::zeros(4, 4);
     let mut stiff = DMatrix::zeros(4, 4);
     let mut g = DMatrix::zeros(4, 4);
-    for (i, (mi, ki)) in [(m, kx), (m, ky), (it, kt), (it, kt)].into_iter().enumerate() {
+    for (i, (mi, ki)) in [(m, kx), (m, ky), (it, kt), (it, kt)]
+        .into_iter()
+        .enumerate()
+    {
         mass[(i, i)] = mi;
         stiff[(i, i)] = ki;
     }

@@ -7,10 +7,19 @@ use crate::analysis::error::AnalysisError;
 use crate::analysis::unbalance::UnbalanceResponse;
 
 fn find(response: &UnbalanceResponse, dof: &str) -> Result<usize, AnalysisError> {
-    response.dofs.iter().position(|d| d.dof == dof).ok_or_else(|| AnalysisError::UnknownDof {
-        name: dof.to_string(),
-        known: response.dofs.iter().map(|d| d.dof.as_str()).collect::<Vec<_>>().join(", "),
-    })
+    response
+        .dofs
+        .iter()
+        .position(|d| d.dof == dof)
+        .ok_or_else(|| AnalysisError::UnknownDof {
+            name: dof.to_string(),
+            known: response
+                .dofs
+                .iter()
+                .map(|d| d.dof.as_str())
+                .collect::<Vec<_>>()
+                .join(", "),
+        })
 }
 
 fn is_angle(name: &str) -> bool {
@@ -18,7 +27,10 @@ fn is_angle(name: &str) -> bool {
 }
 
 fn unit_label(dofs: &[&str]) -> &'static str {
-    match (dofs.iter().any(|d| !is_angle(d)), dofs.iter().any(|d| is_angle(d))) {
+    match (
+        dofs.iter().any(|d| !is_angle(d)),
+        dofs.iter().any(|d| is_angle(d)),
+    ) {
         (true, true) => "µm, µrad",
         (false, true) => "µrad",
         _ => "µm",
@@ -29,18 +41,28 @@ fn unit_label(dofs: &[&str]) -> &'static str {
 /// `dofs`, in two panels.
 pub fn bode_svg(response: &UnbalanceResponse, dofs: &[&str]) -> Result<String, AnalysisError> {
     if dofs.is_empty() {
-        return Err(AnalysisError::InvalidInput("a Bode plot needs at least one coordinate".into()));
+        return Err(AnalysisError::InvalidInput(
+            "a Bode plot needs at least one coordinate".into(),
+        ));
     }
-    let idx: Vec<usize> = dofs.iter().map(|d| find(response, d)).collect::<Result<_, _>>()?;
+    let idx: Vec<usize> = dofs
+        .iter()
+        .map(|d| find(response, d))
+        .collect::<Result<_, _>>()?;
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (SIZE.0, SIZE.1 + 160)).into_drawing_area();
         root.fill(&WHITE).map_err(plot_err)?;
-        let root = root.titled("Unbalance response (Bode)", (FONT, 26)).map_err(plot_err)?;
+        let root = root
+            .titled("Unbalance response (Bode)", (FONT, 26))
+            .map_err(plot_err)?;
         let (top, bottom) = root.split_vertically((SIZE.1 + 160 - 40) * 55 / 100);
         let rpm = &response.speeds_rpm;
         let (x0, x1) = padded(rpm.iter().copied(), 0.0, false);
-        let amp_max = idx.iter().flat_map(|&i| response.dofs[i].amplitude.iter().map(|a| a * 1e6)).fold(0.0, f64::max);
+        let amp_max = idx
+            .iter()
+            .flat_map(|&i| response.dofs[i].amplitude.iter().map(|a| a * 1e6))
+            .fold(0.0, f64::max);
         let (_, y1) = padded([0.0, amp_max].into_iter(), 0.05, true);
         let mut chart = ChartBuilder::on(&top)
             .margin(16)
@@ -65,10 +87,15 @@ pub fn bode_svg(response: &UnbalanceResponse, dofs: &[&str]) -> Result<String, A
             let color = palette(k);
             let d = &response.dofs[i];
             chart
-                .draw_series(LineSeries::new(rpm.iter().zip(&d.amplitude).map(|(&s, &a)| (s, a * 1e6)), color.stroke_width(2)))
+                .draw_series(LineSeries::new(
+                    rpm.iter().zip(&d.amplitude).map(|(&s, &a)| (s, a * 1e6)),
+                    color.stroke_width(2),
+                ))
                 .map_err(plot_err)?
                 .label(d.dof.clone())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+                });
         }
         chart
             .configure_series_labels()
@@ -104,11 +131,18 @@ pub fn bode_svg(response: &UnbalanceResponse, dofs: &[&str]) -> Result<String, A
             let mut run: Vec<(f64, f64)> = Vec::new();
             for (j, (&s, &p)) in rpm.iter().zip(&d.phase_deg).enumerate() {
                 if j > 0 && (p - d.phase_deg[j - 1]).abs() > 180.0 {
-                    chart.draw_series(LineSeries::new(std::mem::take(&mut run), color.stroke_width(2))).map_err(plot_err)?;
+                    chart
+                        .draw_series(LineSeries::new(
+                            std::mem::take(&mut run),
+                            color.stroke_width(2),
+                        ))
+                        .map_err(plot_err)?;
                 }
                 run.push((s, p));
             }
-            chart.draw_series(LineSeries::new(run, color.stroke_width(2))).map_err(plot_err)?;
+            chart
+                .draw_series(LineSeries::new(run, color.stroke_width(2)))
+                .map_err(plot_err)?;
         }
         root.present().map_err(plot_err)?;
     }
@@ -120,8 +154,15 @@ pub fn bode_svg(response: &UnbalanceResponse, dofs: &[&str]) -> Result<String, A
 pub fn polar_svg(response: &UnbalanceResponse, dof: &str) -> Result<String, AnalysisError> {
     let i = find(response, dof)?;
     let unit = unit_label(&[dof]);
-    let pts: Vec<(f64, f64)> = response.complex.iter().map(|q| (q[i].re * 1e6, q[i].im * 1e6)).collect();
-    let r = pts.iter().map(|(x, y)| x.abs().max(y.abs())).fold(0.0, f64::max);
+    let pts: Vec<(f64, f64)> = response
+        .complex
+        .iter()
+        .map(|q| (q[i].re * 1e6, q[i].im * 1e6))
+        .collect();
+    let r = pts
+        .iter()
+        .map(|(x, y)| x.abs().max(y.abs()))
+        .fold(0.0, f64::max);
     let r = if r > 0.0 { r * 1.1 } else { 1.0 };
     let mut svg = String::new();
     {
@@ -147,7 +188,9 @@ pub fn polar_svg(response: &UnbalanceResponse, dof: &str) -> Result<String, Anal
             .light_line_style(RGBColor(235, 235, 235))
             .draw()
             .map_err(plot_err)?;
-        chart.draw_series(LineSeries::new(pts.clone(), palette(0).stroke_width(2))).map_err(plot_err)?;
+        chart
+            .draw_series(LineSeries::new(pts.clone(), palette(0).stroke_width(2)))
+            .map_err(plot_err)?;
         // Label the first and last speeds, the peak, and where the amplitude passes half the
         // peak on either side: points that lie apart on the curve.
         let amps: Vec<f64> = pts.iter().map(|(x, y)| x.hypot(*y)).collect();
@@ -172,9 +215,15 @@ pub fn polar_svg(response: &UnbalanceResponse, dof: &str) -> Result<String, Anal
                     continue;
                 }
                 placed.push((x, y));
-                chart.draw_series([Circle::new((x, y), 4, BLACK.filled())]).map_err(plot_err)?;
                 chart
-                    .draw_series([Text::new(format!(" {:.0} rpm", response.speeds_rpm[k]), (x, y), (FONT, 15).into_font().color(&BLACK))])
+                    .draw_series([Circle::new((x, y), 4, BLACK.filled())])
+                    .map_err(plot_err)?;
+                chart
+                    .draw_series([Text::new(
+                        format!(" {:.0} rpm", response.speeds_rpm[k]),
+                        (x, y),
+                        (FONT, 15).into_font().color(&BLACK),
+                    )])
                     .map_err(plot_err)?;
             }
         }

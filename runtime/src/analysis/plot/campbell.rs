@@ -21,7 +21,11 @@ pub fn campbell_svg(
         let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
         root.fill(&WHITE).map_err(plot_err)?;
         let (x0, x1) = padded(diagram.speeds_rpm.iter().copied(), 0.0, false);
-        let fmax = diagram.tracks.iter().flat_map(|t| t.points.iter().map(|p| p.frequency_hz)).fold(0.0, f64::max);
+        let fmax = diagram
+            .tracks
+            .iter()
+            .flat_map(|t| t.points.iter().map(|p| p.frequency_hz))
+            .fold(0.0, f64::max);
         let (_, y1) = padded([0.0, fmax].into_iter(), 0.05, true);
         let mut chart = ChartBuilder::on(&root)
             .caption("Campbell diagram", (FONT, 26))
@@ -46,23 +50,42 @@ pub fn campbell_svg(
         for &h in harmonics {
             let end = (x1).min(y1 * 60.0 / h);
             chart
-                .draw_series(LineSeries::new([(x0, h * x0 / 60.0), (end, h * end / 60.0)], BLACK.stroke_width(1)))
+                .draw_series(LineSeries::new(
+                    [(x0, h * x0 / 60.0), (end, h * end / 60.0)],
+                    BLACK.stroke_width(1),
+                ))
                 .map_err(plot_err)?;
-            let label = if h.fract() == 0.0 { format!("{h:.0}X") } else { format!("{h}X") };
+            let label = if h.fract() == 0.0 {
+                format!("{h:.0}X")
+            } else {
+                format!("{h}X")
+            };
             let (lx, ly) = (end * 0.97, h * end * 0.97 / 60.0);
             chart
-                .draw_series([Text::new(label, (lx, ly), (FONT, 16).into_font().color(&BLACK))])
+                .draw_series([Text::new(
+                    label,
+                    (lx, ly),
+                    (FONT, 16).into_font().color(&BLACK),
+                )])
                 .map_err(plot_err)?;
         }
         // Tracks, in runs of equal whirl.
         for t in &diagram.tracks {
-            let pts: Vec<(f64, f64, _)> = t.points.iter().map(|p| (p.speed_rpm, p.frequency_hz, p.whirl)).collect();
+            let pts: Vec<(f64, f64, _)> = t
+                .points
+                .iter()
+                .map(|p| (p.speed_rpm, p.frequency_hz, p.whirl))
+                .collect();
             for (whirl, run) in whirl_runs(&pts) {
                 let (color, dashed) = whirl_style(whirl);
                 if dashed {
-                    chart.draw_series(DashedLineSeries::new(run, 8, 5, color.stroke_width(2))).map_err(plot_err)?;
+                    chart
+                        .draw_series(DashedLineSeries::new(run, 8, 5, color.stroke_width(2)))
+                        .map_err(plot_err)?;
                 } else {
-                    chart.draw_series(LineSeries::new(run, color.stroke_width(2))).map_err(plot_err)?;
+                    chart
+                        .draw_series(LineSeries::new(run, color.stroke_width(2)))
+                        .map_err(plot_err)?;
                 }
             }
         }
@@ -88,7 +111,10 @@ pub fn campbell_svg(
                 .legend(move |(x, y)| legend_line!((x, y), style, dashed));
         }
         chart
-            .draw_series(LineSeries::new(std::iter::empty::<(f64, f64)>(), BLACK.stroke_width(1)))
+            .draw_series(LineSeries::new(
+                std::iter::empty::<(f64, f64)>(),
+                BLACK.stroke_width(1),
+            ))
             .map_err(plot_err)?
             .label("excitation n × speed")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(1)));

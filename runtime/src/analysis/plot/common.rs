@@ -43,8 +43,16 @@ pub(crate) fn palette(i: usize) -> RGBColor {
 }
 
 /// A padded range `[lo, hi]` of the finite values, never empty.
-pub(crate) fn padded(values: impl Iterator<Item = f64>, pad: f64, include_zero: bool) -> (f64, f64) {
-    let (mut lo, mut hi) = values.filter(|v| v.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+pub(crate) fn padded(
+    values: impl Iterator<Item = f64>,
+    pad: f64,
+    include_zero: bool,
+) -> (f64, f64) {
+    let (mut lo, mut hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
     if include_zero {
         lo = lo.min(0.0);
         hi = hi.max(0.0);
@@ -57,12 +65,21 @@ pub(crate) fn padded(values: impl Iterator<Item = f64>, pad: f64, include_zero: 
         return (lo - d, hi + d);
     }
     let d = (hi - lo) * pad;
-    (if include_zero && lo == 0.0 { 0.0 } else { lo - d }, hi + d)
+    (
+        if include_zero && lo == 0.0 {
+            0.0
+        } else {
+            lo - d
+        },
+        hi + d,
+    )
 }
 
 /// Splits a track into runs of equal whirl (each run shares its end point with the next) so
 /// that a dashed run is drawn as one dashed line.
-pub(crate) fn whirl_runs(points: &[(f64, f64, WhirlDirection)]) -> Vec<(WhirlDirection, Vec<(f64, f64)>)> {
+pub(crate) fn whirl_runs(
+    points: &[(f64, f64, WhirlDirection)],
+) -> Vec<(WhirlDirection, Vec<(f64, f64)>)> {
     let mut runs: Vec<(WhirlDirection, Vec<(f64, f64)>)> = Vec::new();
     for (k, &(x, y, w)) in points.iter().enumerate() {
         match runs.last_mut() {
@@ -101,7 +118,13 @@ macro_rules! legend_line {
         let (dashed, style) = ($dashed, $style);
         EmptyElement::at((x, y))
             + PathElement::new(vec![(0, 0), (if dashed { 7 } else { 20 }, 0)], style)
-            + PathElement::new(vec![(if dashed { 12 } else { 0 }, 0), (if dashed { 20 } else { 0 }, 0)], style)
+            + PathElement::new(
+                vec![
+                    (if dashed { 12 } else { 0 }, 0),
+                    (if dashed { 20 } else { 0 }, 0),
+                ],
+                style,
+            )
     }};
 }
 pub(crate) use legend_line;

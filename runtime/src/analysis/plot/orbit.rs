@@ -4,10 +4,10 @@ use num_complex::Complex64;
 use plotters::prelude::*;
 
 use super::common::*;
+use crate::analysis::UnbalanceResponse;
 use crate::analysis::error::AnalysisError;
 use crate::analysis::unbalance::OrbitEllipse;
 use crate::analysis::whirl::WhirlDirection;
-use crate::analysis::UnbalanceResponse;
 
 /// Orbit of station `station` at the sweep point `speed_index`: the ellipse traced by
 /// `(x, y)` (µm) over one revolution, the position at t = 0 (key phaser) marked, and the
@@ -21,11 +21,18 @@ pub fn orbit_svg(
     let st = stations.iter().find(|s| s.name == station).ok_or_else(|| {
         AnalysisError::InvalidInput(format!(
             "no station `{station}`; stations: {}",
-            stations.iter().map(|s| s.name.as_str()).collect::<Vec<_>>().join(", ")
+            stations
+                .iter()
+                .map(|s| s.name.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
         ))
     })?;
     let q = response.complex.get(speed_index).ok_or_else(|| {
-        AnalysisError::InvalidInput(format!("speed index {speed_index} outside the sweep of {}", response.complex.len()))
+        AnalysisError::InvalidInput(format!(
+            "speed index {speed_index} outside the sweep of {}",
+            response.complex.len()
+        ))
     })?;
     let (x, y) = (q[st.x] * 1e6, q[st.y] * 1e6);
     let e = OrbitEllipse::from_amplitudes(x, y);
@@ -47,7 +54,13 @@ pub fn orbit_svg(
         let root = SVGBackend::with_string(&mut svg, (side + 60, side)).into_drawing_area();
         root.fill(&WHITE).map_err(plot_err)?;
         let mut chart = ChartBuilder::on(&root)
-            .caption(format!("Orbit at station {station}, {:.0} rpm ({sense} whirl)", response.speeds_rpm[speed_index]), (FONT, 24))
+            .caption(
+                format!(
+                    "Orbit at station {station}, {:.0} rpm ({sense} whirl)",
+                    response.speeds_rpm[speed_index]
+                ),
+                (FONT, 24),
+            )
             .margin(16)
             .margin_right(40)
             .x_label_area_size(52)
@@ -66,7 +79,9 @@ pub fn orbit_svg(
             .draw()
             .map_err(plot_err)?;
         let color = whirl_style(e.direction).0;
-        chart.draw_series(LineSeries::new(pts, color.stroke_width(2))).map_err(plot_err)?;
+        chart
+            .draw_series(LineSeries::new(pts, color.stroke_width(2)))
+            .map_err(plot_err)?;
         // Arrow heads along the orbit, pointing in the direction of motion.
         for k in 0..4 {
             let t = (45.0 + 90.0 * k as f64).to_radians();
@@ -77,7 +92,9 @@ pub fn orbit_svg(
             let tip = (p.0 + ux, p.1 + uy);
             let left = (p.0 - uy * 0.6, p.1 + ux * 0.6);
             let right = (p.0 + uy * 0.6, p.1 - ux * 0.6);
-            chart.draw_series([Polygon::new(vec![tip, left, right], color.filled())]).map_err(plot_err)?;
+            chart
+                .draw_series([Polygon::new(vec![tip, left, right], color.filled())])
+                .map_err(plot_err)?;
         }
         let p0 = at(0.0);
         chart
@@ -86,10 +103,18 @@ pub fn orbit_svg(
             .label("position at t = 0 (key phaser)")
             .legend(|(x, y)| Circle::new((x + 10, y), 5, BLACK.filled()));
         chart
-            .draw_series(LineSeries::new(std::iter::empty::<(f64, f64)>(), color.stroke_width(2)))
+            .draw_series(LineSeries::new(
+                std::iter::empty::<(f64, f64)>(),
+                color.stroke_width(2),
+            ))
             .map_err(plot_err)?
-            .label(format!("semi-axes {:.3} / {:.3} µm, inclination {:.1}°", e.semi_major, e.semi_minor, e.inclination_deg))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+            .label(format!(
+                "semi-axes {:.3} / {:.3} µm, inclination {:.1}°",
+                e.semi_major, e.semi_minor, e.inclination_deg
+            ))
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+            });
         chart
             .configure_series_labels()
             .position(SeriesLabelPosition::UpperLeft)

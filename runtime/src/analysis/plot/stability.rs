@@ -14,7 +14,14 @@ pub fn log_dec_svg(diagram: &CampbellDiagram) -> Result<String, AnalysisError> {
         let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
         root.fill(&WHITE).map_err(plot_err)?;
         let (x0, x1) = padded(diagram.speeds_rpm.iter().copied(), 0.0, false);
-        let (y0, y1) = padded(diagram.tracks.iter().flat_map(|t| t.points.iter().map(|p| p.log_dec)), 0.05, true);
+        let (y0, y1) = padded(
+            diagram
+                .tracks
+                .iter()
+                .flat_map(|t| t.points.iter().map(|p| p.log_dec)),
+            0.05,
+            true,
+        );
         // Head room for the legend.
         let y1 = y1 + 0.3 * (y1 - y0);
         let mut chart = ChartBuilder::on(&root)
@@ -36,28 +43,51 @@ pub fn log_dec_svg(diagram: &CampbellDiagram) -> Result<String, AnalysisError> {
             .light_line_style(RGBColor(235, 235, 235))
             .draw()
             .map_err(plot_err)?;
-        chart.draw_series(LineSeries::new([(x0, 0.0), (x1, 0.0)], BLACK.stroke_width(2))).map_err(plot_err)?;
+        chart
+            .draw_series(LineSeries::new(
+                [(x0, 0.0), (x1, 0.0)],
+                BLACK.stroke_width(2),
+            ))
+            .map_err(plot_err)?;
         // Tracks, in runs of equal whirl.
         for t in &diagram.tracks {
-            let pts: Vec<(f64, f64, _)> = t.points.iter().map(|p| (p.speed_rpm, p.log_dec, p.whirl)).collect();
+            let pts: Vec<(f64, f64, _)> = t
+                .points
+                .iter()
+                .map(|p| (p.speed_rpm, p.log_dec, p.whirl))
+                .collect();
             for (whirl, run) in whirl_runs(&pts) {
                 let (color, dashed) = whirl_style(whirl);
                 if dashed {
-                    chart.draw_series(DashedLineSeries::new(run, 8, 5, color.stroke_width(2))).map_err(plot_err)?;
+                    chart
+                        .draw_series(DashedLineSeries::new(run, 8, 5, color.stroke_width(2)))
+                        .map_err(plot_err)?;
                 } else {
-                    chart.draw_series(LineSeries::new(run, color.stroke_width(2))).map_err(plot_err)?;
+                    chart
+                        .draw_series(LineSeries::new(run, color.stroke_width(2)))
+                        .map_err(plot_err)?;
                 }
             }
         }
-        for (label, color, dashed) in [("forward whirl", FORWARD, false), ("backward whirl", BACKWARD, true), ("planar / mixed whirl", OTHER, false)] {
+        for (label, color, dashed) in [
+            ("forward whirl", FORWARD, false),
+            ("backward whirl", BACKWARD, true),
+            ("planar / mixed whirl", OTHER, false),
+        ] {
             chart
-                .draw_series(LineSeries::new(std::iter::empty::<(f64, f64)>(), color.stroke_width(2)))
+                .draw_series(LineSeries::new(
+                    std::iter::empty::<(f64, f64)>(),
+                    color.stroke_width(2),
+                ))
                 .map_err(plot_err)?
                 .label(label)
                 .legend(move |(x, y)| legend_line!((x, y), color.stroke_width(2), dashed));
         }
         chart
-            .draw_series(LineSeries::new(std::iter::empty::<(f64, f64)>(), BLACK.stroke_width(2)))
+            .draw_series(LineSeries::new(
+                std::iter::empty::<(f64, f64)>(),
+                BLACK.stroke_width(2),
+            ))
             .map_err(plot_err)?
             .label("stability limit (δ = 0)")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(2)));
