@@ -429,3 +429,23 @@ fn analyses_run_on_a_model_info_implementation() {
         Err(AnalysisError::Model(ModelError::NotPositive { .. }))
     ));
 }
+
+/// The 336-DOF beam model (672 states): every mode's residual. Slow in debug builds; run with
+/// `cargo test --release -p rotorgen --test matrix_model -- --ignored`.
+#[test]
+#[ignore]
+fn a_336_dof_model_has_small_residuals() {
+    use nalgebra::DVector;
+    use num_complex::Complex64;
+    let model = beam_model(84);
+    let spin = 1000.0;
+    let modal = modal_analysis(&model, spin).unwrap();
+    assert_eq!(modal.modes.len() + modal.real_eigenvalues.len() / 2, 336);
+    let a = model.matrices_at(spin).unwrap().state_matrix(spin).unwrap();
+    let ac = a.map(|v| Complex64::new(v, 0.0));
+    for mode in &modal.modes {
+        let v = mode.state_vector();
+        let r: DVector<Complex64> = &ac * &v - &v * mode.eigenvalue;
+        assert!(r.norm() <= 1e-10 * a.norm() * v.norm());
+    }
+}
