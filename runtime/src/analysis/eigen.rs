@@ -127,7 +127,7 @@ fn small_eigenpairs(
     let (re, im) = small_eigenvalues(a, pencil.n, speed)?;
     let mut oscillatory: Vec<(Complex64, Vec<Complex64>)> = Vec::with_capacity(pencil.n);
     let mut real = Vec::new();
-    let mut work = Vec::new();
+    let mut work = PencilWork::default();
     let mut cluster: Vec<Vec<Complex64>> = Vec::new();
     for (j, (&r, &i)) in re.iter().zip(&im).enumerate() {
         if i == 0.0 {
@@ -500,12 +500,17 @@ pub(crate) fn pencil_vector(
     lambda: Complex64,
     start: usize,
     cluster: &[Vec<Complex64>],
-    work: &mut Vec<Complex64>,
+    ws: &mut PencilWork,
 ) -> Option<Vec<Complex64>> {
     let n = mats.n;
     let l2 = lambda * lambda;
+    let PencilWork { lu: work, perm, b } = ws;
     work.clear();
     work.resize(n * n, Complex64::new(0.0, 0.0));
+    perm.clear();
+    perm.extend(0..n);
+    b.clear();
+    b.resize(n, Complex64::new(0.0, 0.0));
     // P(λ), row-major.
     let mut pnorm: f64 = 0.0;
     for i in 0..n {
@@ -517,7 +522,6 @@ pub(crate) fn pencil_vector(
         }
     }
     // LU with partial pivoting in place (pivot by |re| + |im|).
-    let mut perm: Vec<usize> = (0..n).collect();
     let tiny = f64::EPSILON * pnorm.max(f64::MIN_POSITIVE);
     let l1 = |v: Complex64| v.re.abs() + v.im.abs();
     for c in 0..n {
@@ -556,7 +560,6 @@ pub(crate) fn pencil_vector(
             Complex64::new(0.5 + t as f64 / 1000.0, 0.1)
         })
         .collect();
-    let mut b = vec![Complex64::new(0.0, 0.0); n];
     let mut previous = f64::INFINITY;
     for _ in 0..INVERSE_STEPS {
         orthogonalize(&mut x, cluster);
@@ -578,12 +581,12 @@ pub(crate) fn pencil_vector(
             }
             b[i] = acc / work[i * n + i];
         }
-        orthogonalize(&mut b, cluster);
+        orthogonalize(b, cluster);
         let bn = b.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
         if !(bn > 0.0 && bn.is_finite()) {
             return None;
         }
-        for (xi, bi) in x.iter_mut().zip(&b) {
+        for (xi, bi) in x.iter_mut().zip(b.iter()) {
             *xi = bi / bn;
         }
         // Residual ‖P x‖ (‖x‖ = 1). It bottoms out at |λ̂ − λ|·‖P′x‖, the eigenvalue's own
@@ -618,6 +621,14 @@ const ACCEPT: f64 = 1e-10;
 
 fn scale_of(pnorm: f64, n: usize) -> f64 {
     pnorm * n as f64
+}
+
+/// Reused buffers of [`pencil_vector`].
+#[derive(Default)]
+pub(crate) struct PencilWork {
+    lu: Vec<Complex64>,
+    perm: Vec<usize>,
+    b: Vec<Complex64>,
 }
 
 /// Steps of inverse iteration before giving up on a vector.

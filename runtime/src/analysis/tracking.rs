@@ -38,8 +38,8 @@ pub(crate) fn match_modes(previous: &[Mode], next: &[Mode]) -> Vec<Option<(usize
     let mut pairs: Vec<(f64, f64, usize, usize)> = Vec::with_capacity(previous.len() * next.len());
     for (i, a) in previous.iter().enumerate() {
         for (j, b) in next.iter().enumerate() {
-            let distance =
-                (a.eigenvalue - b.eigenvalue).norm() / a.eigenvalue.norm().max(f64::MIN_POSITIVE);
+            // Squared distance: only its order matters.
+            let distance = (a.eigenvalue - b.eigenvalue).norm_sqr();
             pairs.push((mac(&a.shape, &b.shape), distance, i, j));
         }
     }

@@ -66,7 +66,11 @@ pub struct Whirl {
 #[inline]
 pub fn circular_components(x: Complex64, y: Complex64) -> (f64, f64) {
     let iy = Complex64::new(-y.im, y.re);
-    ((x + iy).norm() / 2.0, (x - iy).norm() / 2.0)
+    // √|z|² rather than hypot: these are mode shapes and amplitudes, far from overflow.
+    (
+        (x + iy).norm_sqr().sqrt() / 2.0,
+        (x - iy).norm_sqr().sqrt() / 2.0,
+    )
 }
 
 /// The direction of a ratio, as classified for one station.
@@ -87,7 +91,11 @@ pub fn classify(shape: &[Complex64], stations: &[Station]) -> Whirl {
         .iter()
         .map(|s| circular_components(shape[s.x], shape[s.y]))
         .collect();
-    let biggest = shape.iter().map(|v| v.norm()).fold(0.0, f64::max);
+    let biggest = shape
+        .iter()
+        .map(|v| v.norm_sqr())
+        .fold(0.0, f64::max)
+        .sqrt();
     let mut overall: Option<WhirlDirection> = None;
     let (mut sf, mut sb) = (0.0, 0.0);
     let per_station = stations
