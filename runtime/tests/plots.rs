@@ -1,5 +1,6 @@
 //! The plots of the default 8-DOF model. With `ROTORGEN_WRITE_PLOTS=<dir>` the SVGs are also
-//! written there (the repository's copies live in `docs/plots/`).
+//! written there, a relative `<dir>` taken from the workspace root (the repository's copies
+//! live in `docs/plots/`).
 
 use rotorgen::DynMatrices;
 use rotorgen::analysis::plot::*;
@@ -14,7 +15,8 @@ fn check(name: &str, svg: &str, texts: &[&str]) {
         assert!(svg.contains(t), "{name} lacks `{t}`");
     }
     if let Ok(dir) = std::env::var("ROTORGEN_WRITE_PLOTS") {
-        write_svg(std::path::Path::new(&dir).join(name), svg).unwrap();
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+        write_svg(root.join(dir).join(name), svg).unwrap();
     }
 }
 
