@@ -16,6 +16,7 @@ use faer::linalg::evd::{self, ComputeEigenvectors};
 use faer::{Mat, Par};
 use nalgebra::DMatrix;
 use num_complex::Complex64;
+use std::cell::RefCell;
 
 use super::error::AnalysisError;
 
@@ -124,32 +125,66 @@ fn small_eigenpairs(
     pencil: &PencilRef<'_>,
     speed: f64,
 ) -> Result<Option<Eigenpairs>, AnalysisError> {
-    let (re, im) = small_eigenvalues(a, pencil.n, speed)?;
-    let mut oscillatory: Vec<(Complex64, Vec<Complex64>)> = Vec::with_capacity(pencil.n);
-    let mut real = Vec::new();
-    let mut work = PencilWork::default();
-    let mut cluster: Vec<Vec<Complex64>> = Vec::new();
-    for (j, (&r, &i)) in re.iter().zip(&im).enumerate() {
-        if i == 0.0 {
-            real.push(r);
-            continue;
-        }
-        if i < 0.0 {
-            continue;
-        }
-        let lambda = Complex64::new(r, i);
-        cluster.clear();
-        for (l, v) in &oscillatory {
-            if (l - lambda).norm() <= CLUSTER_TOLERANCE * lambda.norm() {
-                cluster.push(v.clone());
+    SMALL_WORK.with(|cell| {
+        let mut guard = cell.borrow_mut();
+        let SmallWork {
+            hqr,
+            re,
+            im,
+            pencil: work,
+        } = &mut *guard;
+        hessenberg_eigenvalues(a, pencil.n, speed, hqr, re, im)?;
+        work.load(pencil);
+        let mut oscillatory: Vec<(Complex64, Vec<Complex64>)> = Vec::with_capacity(pencil.n);
+        let mut real = Vec::new();
+        let mut cluster: Vec<Vec<Complex64>> = Vec::new();
+        for (j, (&r, &i)) in re.iter().zip(im.iter()).enumerate() {
+            if i == 0.0 {
+                real.push(r);
+                continue;
+            }
+            if i < 0.0 {
+                continue;
+            }
+            let lambda = Complex64::new(r, i);
+            cluster.clear();
+            // Same test as `(l − λ).norm() ≤ tol·|λ|`, with the hypot only for close pairs.
+            let near = CLUSTER_TOLERANCE * lambda.norm();
+            for (l, v) in &oscillatory {
+                let d = l - lambda;
+                if d.re.abs() <= near && d.im.abs() <= near && d.norm() <= near {
+                    cluster.push(v.clone());
+                }
+            }
+            match pencil_vector_loaded(lambda, j, &cluster, work) {
+                Some(v) => oscillatory.push((lambda, v)),
+                None => return Ok(None),
             }
         }
-        match pencil_vector(pencil, lambda, j, &cluster, &mut work) {
-            Some(v) => oscillatory.push((lambda, v)),
-            None => return Ok(None),
-        }
-    }
-    Ok(Some(Eigenpairs { oscillatory, real }))
+        Ok(Some(Eigenpairs { oscillatory, real }))
+    })
+}
+
+/// Reused buffers of the small solver, one set per thread (sweeps run one speed per rayon
+/// worker, so each worker keeps its own).
+#[derive(Default)]
+struct SmallWork {
+    hqr: HqrWork,
+    re: Vec<f64>,
+    im: Vec<f64>,
+    pencil: PencilWork,
+}
+
+thread_local! {
+    static SMALL_WORK: RefCell<SmallWork> = RefCell::new(SmallWork::default());
+}
+
+/// Reused buffers of [`hessenberg_eigenvalues`].
+#[derive(Default)]
+pub(crate) struct HqrWork {
+    h: Vec<f64>,
+    ort: Vec<f64>,
+    fbuf: Vec<f64>,
 }
 
 /// faer's real eigendecomposition.
@@ -196,43 +231,64 @@ pub(crate) fn faer_eigen(a: &DMatrix<f64>, speed: f64) -> Result<RealEigen, Anal
 /// Eigenvalues only: Householder reduction to Hessenberg form and the Francis double-shift QR
 /// iteration restricted to the active block (EISPACK `orthes` + `hqr`). Returns (re, im), a
 /// complex pair in consecutive slots with the positive imaginary part first.
-#[allow(clippy::many_single_char_names)]
 ///
 /// `split` = n marks `a` as a state matrix `[[0, I], [X, Y]]` of n DOFs: the velocity half is
 /// then rescaled by `s = √max|X|` (a diagonal similarity, eigenvalues unchanged), which evens
 /// the two halves and saves QR sweeps. `split = 0` leaves `a` as it is.
+#[cfg(test)]
 pub(crate) fn small_eigenvalues(
     a: &DMatrix<f64>,
     split: usize,
     speed: f64,
 ) -> Result<(Vec<f64>, Vec<f64>), AnalysisError> {
+    let (mut d, mut e) = (Vec::new(), Vec::new());
+    hessenberg_eigenvalues(a, split, speed, &mut HqrWork::default(), &mut d, &mut e)?;
+    Ok((d, e))
+}
+
+/// [`small_eigenvalues`] into reused buffers: `d`, `e` receive the real and imaginary parts.
+#[allow(clippy::many_single_char_names)]
+pub(crate) fn hessenberg_eigenvalues(
+    a: &DMatrix<f64>,
+    split: usize,
+    speed: f64,
+    work: &mut HqrWork,
+    d: &mut Vec<f64>,
+    e: &mut Vec<f64>,
+) -> Result<(), AnalysisError> {
     let nn = a.nrows();
-    let mut d = vec![0.0; nn];
-    let mut e = vec![0.0; nn];
+    d.clear();
+    d.resize(nn, 0.0);
+    e.clear();
+    e.resize(nn, 0.0);
     if nn == 0 {
-        return Ok((d, e));
+        return Ok(());
     }
     // Row-major working copy, velocity half scaled.
     let mut scale = 1.0;
     if split > 0 && 2 * split == nn {
         let xmax = (0..split)
-            .flat_map(|j| (split..nn).map(move |i| (i, j)))
-            .fold(0.0f64, |m, (i, j)| m.max(a[(i, j)].abs()));
+            .map(|j| a.column(j).rows(split, split).amax())
+            .fold(0.0f64, f64::max);
         if xmax > 0.0 && xmax.is_finite() {
             scale = xmax.sqrt();
         }
     }
-    let mut h = vec![0.0; nn * nn];
-    for i in 0..nn {
-        for j in 0..nn {
+    let HqrWork { h, ort, fbuf } = work;
+    h.clear();
+    h.resize(nn * nn, 0.0);
+    let inv_scale = 1.0 / scale;
+    for (j, col) in a.column_iter().enumerate() {
+        for (i, &v) in col.iter().enumerate() {
             let f = match (i < split, j < split) {
                 (true, false) => scale,
-                (false, true) => 1.0 / scale,
+                (false, true) => inv_scale,
                 _ => 1.0,
             };
-            h[i * nn + j] = a[(i, j)] * f;
+            h[i * nn + j] = v * f;
         }
     }
+    let h = &mut h[..];
     macro_rules! h {
         ($i:expr, $j:expr) => {
             h[($i) * nn + ($j)]
@@ -240,8 +296,10 @@ pub(crate) fn small_eigenvalues(
     }
     // --- orthes: Householder reduction to Hessenberg form.
     let high = nn - 1;
-    let mut ort = vec![0.0; nn];
-    let mut fbuf = vec![0.0; nn];
+    ort.clear();
+    ort.resize(nn, 0.0);
+    fbuf.clear();
+    fbuf.resize(nn, 0.0);
     for m in 1..high {
         let scale: f64 = (m..=high).map(|i| h!(i, m - 1).abs()).sum();
         if scale != 0.0 {
@@ -257,23 +315,23 @@ pub(crate) fn small_eigenvalues(
             hh -= ort[m] * g;
             ort[m] -= g;
             // H ← (I − u uᵀ/hh) H, row-oriented: f = uᵀ H / hh, then H −= u f.
-            fbuf.iter_mut().for_each(|f| *f = 0.0);
-            for i in m..=high {
-                let oi = ort[i];
-                for (f, hv) in fbuf[m..].iter_mut().zip(&h[i * nn + m..(i + 1) * nn]) {
+            let fb = &mut fbuf[m..];
+            fb.iter_mut().for_each(|f| *f = 0.0);
+            for (row, &oi) in h[m * nn..].chunks_exact(nn).zip(&ort[m..]) {
+                for (f, hv) in fb.iter_mut().zip(&row[m..]) {
                     *f += oi * hv;
                 }
             }
-            for i in m..=high {
-                let oi = ort[i] / hh;
-                for (hv, f) in h[i * nn + m..(i + 1) * nn].iter_mut().zip(&fbuf[m..]) {
+            for (row, &oi) in h[m * nn..].chunks_exact_mut(nn).zip(&ort[m..]) {
+                let oi = oi / hh;
+                for (hv, f) in row[m..].iter_mut().zip(fb.iter()) {
                     *hv -= oi * f;
                 }
             }
             // H ← H (I − u uᵀ/hh).
-            for i in 0..=high {
-                let row = &mut h[i * nn + m..(i + 1) * nn];
-                let u = &ort[m..];
+            let u = &ort[m..];
+            for row in h.chunks_exact_mut(nn) {
+                let row = &mut row[m..];
                 let f: f64 = row.iter().zip(u).map(|(a, b)| a * b).sum::<f64>() / hh;
                 for (hv, o) in row.iter_mut().zip(u) {
                     *hv -= f * o;
@@ -290,9 +348,9 @@ pub(crate) fn small_eigenvalues(
     let (mut p, mut q, mut r, mut s, mut z): (f64, f64, f64, f64, f64);
     let (mut w, mut x, mut y);
     let mut norm = 0.0;
-    for i in 0..nn {
-        for j in i.saturating_sub(1)..nn {
-            norm += h!(i, j).abs();
+    for (i, row) in h.chunks_exact(nn).enumerate() {
+        for v in &row[i.saturating_sub(1)..] {
+            norm += v.abs();
         }
     }
     let max_iterations = 60 * nn.max(10);
@@ -448,79 +506,117 @@ pub(crate) fn small_eigenvalues(
                 z = r * inv_s;
                 q *= inv_p;
                 r *= inv_p;
-                // Row modification.
+                // Row modification: rows k, k+1 (, k+2), columns k..=nu.
+                let width = nu + 1 - k;
                 let (top, rest) = h.split_at_mut((k + 1) * nn);
-                let r0 = &mut top[k * nn + k..k * nn + nu + 1];
+                let r0 = &mut top[k * nn + k..][..width];
+                // Column modification: rows l..=min(k+3, nu), columns k, k+1 (, k+2); each
+                // chunk below starts at column k of one row.
+                let rows = nu.min(k + 3) + 1 - l;
                 if notlast {
                     let (mid, bot) = rest.split_at_mut(nn);
-                    let r1 = &mut mid[k..=nu];
-                    let r2 = &mut bot[k..=nu];
-                    for ((a0, a1), a2) in r0.iter_mut().zip(r1.iter_mut()).zip(r2.iter_mut()) {
-                        let t = *a0 + q * *a1 + r * *a2;
-                        *a2 -= t * z;
-                        *a0 -= t * x;
-                        *a1 -= t * y;
-                    }
+                    let r1 = &mut mid[k..][..width];
+                    let r2 = &mut bot[k..][..width];
+                    rows3(r0, r1, r2, [q, r], [x, y, z]);
+                    cols3(&mut h[l * nn..(l + rows) * nn], nn, k, [x, y, z], [q, r]);
                 } else {
-                    let r1 = &mut rest[k..=nu];
-                    for (a0, a1) in r0.iter_mut().zip(r1.iter_mut()) {
-                        let t = *a0 + q * *a1;
-                        *a0 -= t * x;
-                        *a1 -= t * y;
-                    }
-                }
-                // Column modification.
-                for i in l..=nu.min(k + 3) {
-                    if notlast {
-                        let seg = &mut h[i * nn + k..i * nn + k + 3];
-                        let t = x * seg[0] + y * seg[1] + z * seg[2];
-                        seg[0] -= t;
-                        seg[1] -= t * q;
-                        seg[2] -= t * r;
-                    } else {
-                        let seg = &mut h[i * nn + k..i * nn + k + 2];
-                        let t = x * seg[0] + y * seg[1];
-                        seg[0] -= t;
-                        seg[1] -= t * q;
-                    }
+                    let r1 = &mut rest[k..][..width];
+                    rows2(r0, r1, q, [x, y]);
+                    cols2(&mut h[l * nn..(l + rows) * nn], nn, k, [x, y], q);
                 }
             }
         }
     }
-    Ok((d, e))
+    Ok(())
 }
 
-/// Eigenvector of the quadratic pencil `P(λ) = λ²M + λC + K` for a computed eigenvalue λ, by
-/// inverse iteration (complex LU with partial pivoting, at most [`INVERSE_STEPS`] steps, until
-/// the residual stops decreasing), made
-/// independent of the vectors in `cluster` (already found for numerically equal eigenvalues)
-/// by Gram–Schmidt. Returns `None` if the residual stays above [`ACCEPT`].
-pub(crate) fn pencil_vector(
-    mats: &PencilRef<'_>,
+/// Row part of a 3×3 Householder reflection of the QR sweep: `t = a0 + v·[a1, a2]`, then
+/// `[a0, a1, a2] −= t·w`, column by column.
+fn rows3(r0: &mut [f64], r1: &mut [f64], r2: &mut [f64], v: [f64; 2], w: [f64; 3]) {
+    let n = r0.len();
+    let (r1, r2) = (&mut r1[..n], &mut r2[..n]);
+    for j in 0..n {
+        let t = r0[j] + v[0] * r1[j] + v[1] * r2[j];
+        r2[j] -= t * w[2];
+        r0[j] -= t * w[0];
+        r1[j] -= t * w[1];
+    }
+}
+
+/// Column part: in each row (of length `stride`) of `h`, on columns `k..k + 3`,
+/// `t = w·[a0, a1, a2]`, then `[a0, a1, a2] −= t·[1, v]`.
+fn cols3(h: &mut [f64], stride: usize, k: usize, w: [f64; 3], v: [f64; 2]) {
+    for row in h.chunks_exact_mut(stride) {
+        if let [a0, a1, a2] = &mut row[k..k + 3] {
+            let t = w[0] * *a0 + w[1] * *a1 + w[2] * *a2;
+            *a0 -= t;
+            *a1 -= t * v[0];
+            *a2 -= t * v[1];
+        }
+    }
+}
+
+/// [`rows3`] for the last, 2×2 reflection of a sweep.
+fn rows2(r0: &mut [f64], r1: &mut [f64], v: f64, w: [f64; 2]) {
+    let n = r0.len();
+    let r1 = &mut r1[..n];
+    for j in 0..n {
+        let t = r0[j] + v * r1[j];
+        r0[j] -= t * w[0];
+        r1[j] -= t * w[1];
+    }
+}
+
+/// [`cols3`] for the last, 2×2 reflection of a sweep.
+fn cols2(h: &mut [f64], stride: usize, k: usize, w: [f64; 2], v: f64) {
+    for row in h.chunks_exact_mut(stride) {
+        if let [a0, a1] = &mut row[k..k + 2] {
+            let t = w[0] * *a0 + w[1] * *a1;
+            *a0 -= t;
+            *a1 -= t * v;
+        }
+    }
+}
+
+/// Eigenvector of the quadratic pencil `P(λ) = λ²M + λC + K` (last
+/// [`load`](PencilWork::load)ed into `ws`) for a computed eigenvalue λ, by inverse iteration
+/// (complex LU with partial pivoting, at most [`INVERSE_STEPS`] steps, until the residual stops
+/// decreasing: from an eigenvalue of the QR one step usually suffices), made independent of the vectors in
+/// `cluster` (already found for numerically equal eigenvalues) by Gram–Schmidt. Returns `None`
+/// if the residual stays above [`ACCEPT`].
+fn pencil_vector_loaded(
     lambda: Complex64,
     start: usize,
     cluster: &[Vec<Complex64>],
     ws: &mut PencilWork,
 ) -> Option<Vec<Complex64>> {
-    let n = mats.n;
+    let n = ws.n;
     let l2 = lambda * lambda;
-    let PencilWork { lu: work, perm, b } = ws;
-    work.clear();
-    work.resize(n * n, Complex64::new(0.0, 0.0));
+    let PencilWork {
+        m,
+        c,
+        k,
+        p,
+        lu: work,
+        perm,
+        b,
+        ..
+    } = ws;
+    let zero = Complex64::new(0.0, 0.0);
+    p.clear();
+    p.resize(n * n, zero);
     perm.clear();
     perm.extend(0..n);
     b.clear();
-    b.resize(n, Complex64::new(0.0, 0.0));
+    b.resize(n, zero);
     // P(λ), row-major.
     let mut pnorm: f64 = 0.0;
-    for i in 0..n {
-        for j in 0..n {
-            let idx = i * n + j;
-            let v = l2 * mats.m[(i, j)] + lambda * mats.c[(i, j)] + mats.k[(i, j)];
-            pnorm = pnorm.max(v.re.abs().max(v.im.abs()));
-            work[idx] = v;
-        }
+    for ((v, (&mv, &cv)), &kv) in p.iter_mut().zip(m.iter().zip(c.iter())).zip(k.iter()) {
+        *v = l2 * mv + lambda * cv + kv;
+        pnorm = pnorm.max(v.re.abs().max(v.im.abs()));
     }
+    work.clear();
+    work.extend_from_slice(p);
     // LU with partial pivoting in place (pivot by |re| + |im|).
     let tiny = f64::EPSILON * pnorm.max(f64::MIN_POSITIVE);
     let l1 = |v: Complex64| v.re.abs() + v.im.abs();
@@ -530,9 +626,8 @@ pub(crate) fn pencil_vector(
             if v > acc.1 { (r, v) } else { acc }
         });
         if piv != c {
-            for j in 0..n {
-                work.swap(c * n + j, piv * n + j);
-            }
+            let (upper, lower) = work.split_at_mut(piv * n);
+            upper[c * n..(c + 1) * n].swap_with_slice(&mut lower[..n]);
             perm.swap(c, piv);
         }
         if l1(work[c * n + c]) < tiny {
@@ -540,12 +635,12 @@ pub(crate) fn pencil_vector(
         }
         let inv = work[c * n + c].inv();
         let (upper, lower) = work.split_at_mut((c + 1) * n);
-        let pivot_row = &upper[c * n + c + 1..(c + 1) * n];
-        for r in 0..n - c - 1 {
-            let row = &mut lower[r * n + c..(r + 1) * n];
+        let pivot_row = &upper[c * n + c + 1..];
+        for row in lower.chunks_exact_mut(n) {
+            let row = &mut row[c..];
             let f = row[0] * inv;
             row[0] = f;
-            if f != Complex64::new(0.0, 0.0) {
+            if f != zero {
                 for (a, u) in row[1..].iter_mut().zip(pivot_row) {
                     *a -= f * u;
                 }
@@ -560,60 +655,57 @@ pub(crate) fn pencil_vector(
             Complex64::new(0.5 + t as f64 / 1000.0, 0.1)
         })
         .collect();
+    let scale = scale_of(pnorm, n);
     let mut previous = f64::INFINITY;
     for _ in 0..INVERSE_STEPS {
         orthogonalize(&mut x, cluster);
         // Solve P y = x: permute, forward, backward.
-        for i in 0..n {
-            b[i] = x[perm[i]];
+        for (bi, &pi) in b.iter_mut().zip(perm.iter()) {
+            *bi = x[pi];
         }
-        for i in 0..n {
-            let mut acc = b[i];
-            for j in 0..i {
-                acc -= work[i * n + j] * b[j];
+        for (i, row) in work.chunks_exact(n).enumerate() {
+            let (done, rest) = b.split_at_mut(i);
+            let mut acc = rest[0];
+            for (l, bj) in row[..i].iter().zip(done.iter()) {
+                acc -= l * bj;
             }
-            b[i] = acc;
+            rest[0] = acc;
         }
-        for i in (0..n).rev() {
-            let mut acc = b[i];
-            for j in i + 1..n {
-                acc -= work[i * n + j] * b[j];
+        for (i, row) in work.chunks_exact(n).enumerate().rev() {
+            let (head, done) = b.split_at_mut(i + 1);
+            let mut acc = head[i];
+            for (u, bj) in row[i + 1..].iter().zip(done.iter()) {
+                acc -= u * bj;
             }
-            b[i] = acc / work[i * n + i];
+            head[i] = acc / row[i];
         }
         orthogonalize(b, cluster);
         let bn = b.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
         if !(bn > 0.0 && bn.is_finite()) {
             return None;
         }
+        let inv_bn = 1.0 / bn;
         for (xi, bi) in x.iter_mut().zip(b.iter()) {
-            *xi = bi / bn;
+            *xi = bi * inv_bn;
         }
         // Residual ‖P x‖ (‖x‖ = 1). It bottoms out at |λ̂ − λ|·‖P′x‖, the eigenvalue's own
         // rounding error: stop there.
-        let res = (0..n)
-            .map(|i| {
-                let (mut am, mut ac, mut ak) = (
-                    Complex64::default(),
-                    Complex64::default(),
-                    Complex64::default(),
-                );
-                for (j, xj) in x.iter().enumerate() {
-                    am += xj * mats.m[(i, j)];
-                    ac += xj * mats.c[(i, j)];
-                    ak += xj * mats.k[(i, j)];
-                }
-                (l2 * am + lambda * ac + ak).norm_sqr()
+        let res = p
+            .chunks_exact(n)
+            .map(|row| {
+                row.iter()
+                    .zip(x.iter())
+                    .fold(zero, |acc, (pij, xj)| acc + pij * xj)
+                    .norm_sqr()
             })
             .sum::<f64>()
             .sqrt();
-        let scale = pnorm * n as f64;
         if res <= 1e-12 * scale || (res >= 0.5 * previous && res <= ACCEPT * scale) {
             return Some(x);
         }
         previous = res;
     }
-    (previous <= ACCEPT * scale_of(pnorm, n)).then_some(x)
+    (previous <= ACCEPT * scale).then_some(x)
 }
 
 /// Accepted inverse-iteration residual `‖P(λ̂)x‖/(n max|P_ij| ‖x‖)` once it stops decreasing.
@@ -623,12 +715,35 @@ fn scale_of(pnorm: f64, n: usize) -> f64 {
     pnorm * n as f64
 }
 
-/// Reused buffers of [`pencil_vector`].
+/// Reused buffers of [`pencil_vector_loaded`]: the pencil's matrices (row-major) and the LU.
 #[derive(Default)]
 pub(crate) struct PencilWork {
+    n: usize,
+    m: Vec<f64>,
+    c: Vec<f64>,
+    k: Vec<f64>,
+    p: Vec<Complex64>,
     lu: Vec<Complex64>,
     perm: Vec<usize>,
     b: Vec<Complex64>,
+}
+
+impl PencilWork {
+    /// Copies M, C, K of `mats` (row-major) for the vectors that follow.
+    pub(crate) fn load(&mut self, mats: &PencilRef<'_>) {
+        let n = mats.n;
+        self.n = n;
+        for (dst, src) in [
+            (&mut self.m, mats.m),
+            (&mut self.c, mats.c),
+            (&mut self.k, mats.k),
+        ] {
+            dst.clear();
+            for i in 0..n {
+                dst.extend(src.row(i).iter().copied());
+            }
+        }
+    }
 }
 
 /// Steps of inverse iteration before giving up on a vector.
