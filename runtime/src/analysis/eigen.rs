@@ -659,6 +659,7 @@ fn pencil_vector_loaded(
     let mut previous = f64::INFINITY;
     for _ in 0..INVERSE_STEPS {
         orthogonalize(&mut x, cluster);
+        let xn = x.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
         // Solve P y = x: permute, forward, backward.
         for (bi, &pi) in b.iter_mut().zip(perm.iter()) {
             *bi = x[pi];
@@ -687,6 +688,12 @@ fn pencil_vector_loaded(
         let inv_bn = 1.0 / bn;
         for (xi, bi) in x.iter_mut().zip(b.iter()) {
             *xi = bi * inv_bn;
+        }
+        // The LU is backward stable, (P + E) y = x with ‖E‖ ≈ n ε max|P_ij|, so the residual
+        // of y/‖y‖ is at most ‖x‖/‖y‖ + ‖E‖: when that bound is already far below the
+        // acceptance level, the explicit residual is not needed.
+        if cluster.is_empty() && xn / bn <= 1e-13 * scale {
+            return Some(x);
         }
         // Residual ‖P x‖ (‖x‖ = 1). It bottoms out at |λ̂ − λ|·‖P′x‖, the eigenvalue's own
         // rounding error: stop there.

@@ -215,7 +215,10 @@ pub(crate) fn state_matrix_of(
         && square(&mats.damping)
         && square(&mats.gyroscopic)
         && square(&mats.stiffness)
-        && (0..n).all(|j| (0..n).all(|i| i == j || m[(i, j)] == 0.0));
+        && m.as_slice()
+            .chunks_exact(n.max(1))
+            .enumerate()
+            .all(|(j, col)| col.iter().enumerate().all(|(i, v)| i == j || *v == 0.0));
     if !diagonal {
         if n <= 32 {
             return Ok(mats.state_matrix(spin)?);
@@ -241,13 +244,30 @@ pub(crate) fn state_matrix_of(
     if n > 0 && (0..n).any(|i| !above(m[(i, i)].abs(), scale * 1e-14)) {
         return Err(ModelError::SingularMass.into());
     }
+    let inv: Vec<f64> = (0..n).map(|i| 1.0 / m[(i, i)]).collect();
     let mut a = DMatrix::zeros(2 * n, 2 * n);
-    for i in 0..n {
-        a[(i, n + i)] = 1.0;
-        let inv = 1.0 / m[(i, i)];
-        for j in 0..n {
-            a[(n + i, j)] = -inv * mats.stiffness[(i, j)];
-            a[(n + i, n + j)] = -inv * (mats.damping[(i, j)] + spin * mats.gyroscopic[(i, j)]);
+    // Column by column (nalgebra is column-major): column j of the top half is e_{j−n} for
+    // j ≥ n; the bottom half is −M⁻¹K, then −M⁻¹(C_b + ΩG).
+    let (k, c, g) = (
+        mats.stiffness.as_slice(),
+        mats.damping.as_slice(),
+        mats.gyroscopic.as_slice(),
+    );
+    for (j, col) in a.as_mut_slice().chunks_exact_mut(2 * n).enumerate() {
+        let (top, bottom) = col.split_at_mut(n);
+        if j < n {
+            let kj = &k[j * n..(j + 1) * n];
+            for ((out, &kv), &iv) in bottom.iter_mut().zip(kj).zip(&inv) {
+                *out = -iv * kv;
+            }
+        } else {
+            let jj = j - n;
+            top[jj] = 1.0;
+            let cj = &c[jj * n..(jj + 1) * n];
+            let gj = &g[jj * n..(jj + 1) * n];
+            for (((out, &cv), &gv), &iv) in bottom.iter_mut().zip(cj).zip(gj).zip(&inv) {
+                *out = -iv * (cv + spin * gv);
+            }
         }
     }
     Ok(a)

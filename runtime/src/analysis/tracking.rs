@@ -35,15 +35,36 @@ pub fn mac(u: &[Complex64], v: &[Complex64]) -> f64 {
 /// of its continuation in `next` (or `None`), and its MAC. Greedy on descending MAC, ties
 /// broken by closeness of the eigenvalues, so each mode is used once.
 pub(crate) fn match_modes(previous: &[Mode], next: &[Mode]) -> Vec<Option<(usize, f64)>> {
+    // The shapes' norms once per mode (the MAC below sums them in the same order as `mac`).
+    let norm2 = |m: &Mode| m.shape.iter().map(|a| a.norm_sqr()).sum::<f64>();
+    let next_norms: Vec<f64> = next.iter().map(norm2).collect();
     let mut pairs: Vec<(f64, f64, usize, usize)> = Vec::with_capacity(previous.len() * next.len());
     for (i, a) in previous.iter().enumerate() {
-        for (j, b) in next.iter().enumerate() {
+        let uu = norm2(a);
+        for (j, (b, &vv)) in next.iter().zip(&next_norms).enumerate() {
             // Squared distance: only its order matters.
             let distance = (a.eigenvalue - b.eigenvalue).norm_sqr();
-            pairs.push((mac(&a.shape, &b.shape), distance, i, j));
+            let m = if uu == 0.0 || vv == 0.0 {
+                0.0
+            } else {
+                let dot = a
+                    .shape
+                    .iter()
+                    .zip(&b.shape)
+                    .fold(Complex64::new(0.0, 0.0), |acc, (x, y)| acc + x.conj() * y);
+                dot.norm_sqr() / (uu * vv)
+            };
+            pairs.push((m, distance, i, j));
         }
     }
-    pairs.sort_by(|x, y| y.0.total_cmp(&x.0).then(x.1.total_cmp(&y.1)));
+    // Descending MAC, then ascending distance, then the order the pairs were made in (what a
+    // stable sort on the first two keys gives).
+    pairs.sort_unstable_by(|x, y| {
+        y.0.total_cmp(&x.0)
+            .then(x.1.total_cmp(&y.1))
+            .then(x.2.cmp(&y.2))
+            .then(x.3.cmp(&y.3))
+    });
     let mut out = vec![None; previous.len()];
     let mut used = vec![false; next.len()];
     let mut left = previous.len().min(next.len());

@@ -87,10 +87,6 @@ pub fn direction_of_ratio(ratio: f64) -> WhirlDirection {
 
 /// Classifies the whirl of a shape vector (complex amplitudes per coordinate) at `stations`.
 pub fn classify(shape: &[Complex64], stations: &[Station]) -> Whirl {
-    let comps: Vec<(f64, f64)> = stations
-        .iter()
-        .map(|s| circular_components(shape[s.x], shape[s.y]))
-        .collect();
     let biggest = shape
         .iter()
         .map(|v| v.norm_sqr())
@@ -100,8 +96,8 @@ pub fn classify(shape: &[Complex64], stations: &[Station]) -> Whirl {
     let (mut sf, mut sb) = (0.0, 0.0);
     let per_station = stations
         .iter()
-        .zip(&comps)
-        .map(|(s, &(f, b))| {
+        .map(|s| {
+            let (f, b) = circular_components(shape[s.x], shape[s.y]);
             let size = f + b;
             let moving = biggest > 0.0 && size > STILL_TOLERANCE * biggest;
             let (ratio, direction) = if moving {
