@@ -256,7 +256,28 @@ pub(crate) fn hessenberg_eigenvalues(
     d: &mut Vec<f64>,
     e: &mut Vec<f64>,
 ) -> Result<(), AnalysisError> {
-    let nn = a.nrows();
+    // The usual sizes get their own copy with the dimension a constant (index arithmetic
+    // folds, most bounds checks go).
+    match a.nrows() {
+        16 => hessenberg_eigenvalues_n::<16>(a, split, speed, work, d, e),
+        8 => hessenberg_eigenvalues_n::<8>(a, split, speed, work, d, e),
+        4 => hessenberg_eigenvalues_n::<4>(a, split, speed, work, d, e),
+        _ => hessenberg_eigenvalues_n::<0>(a, split, speed, work, d, e),
+    }
+}
+
+/// [`hessenberg_eigenvalues`] for `a.nrows() == NN`, or any size when `NN == 0`.
+#[allow(clippy::many_single_char_names)]
+fn hessenberg_eigenvalues_n<const NN: usize>(
+    a: &DMatrix<f64>,
+    split: usize,
+    speed: f64,
+    work: &mut HqrWork,
+    d: &mut Vec<f64>,
+    e: &mut Vec<f64>,
+) -> Result<(), AnalysisError> {
+    let nn = if NN > 0 { NN } else { a.nrows() };
+    debug_assert_eq!(nn, a.nrows());
     d.clear();
     d.resize(nn, 0.0);
     e.clear();
@@ -288,7 +309,7 @@ pub(crate) fn hessenberg_eigenvalues(
             h[i * nn + j] = v * f;
         }
     }
-    let h = &mut h[..];
+    let h = &mut h[..nn * nn];
     macro_rules! h {
         ($i:expr, $j:expr) => {
             h[($i) * nn + ($j)]
@@ -441,29 +462,35 @@ pub(crate) fn hessenberg_eigenvalues(
                     reason: format!("QR iteration did not converge in {max_iterations} steps"),
                 });
             }
-            // Look for two consecutive small subdiagonal elements.
+            // Look for two consecutive small subdiagonal elements. The test is homogeneous in
+            // (p, q, r): it runs on them scaled by h(m+1, m)·s, without the divisions, and
+            // the scaled first column is formed for the chosen m only.
             let mut m = nu - 2;
-            loop {
-                z = h!(m, m);
-                r = x - z;
-                s = y - z;
-                p = (r * s - w) / h!(m + 1, m) + h!(m, m + 1);
-                q = h!(m + 1, m + 1) - z - r - s;
-                r = h!(m + 2, m + 1);
-                s = p.abs() + q.abs() + r.abs();
-                p /= s;
-                q /= s;
-                r /= s;
-                if m == l {
-                    break;
-                }
-                if h!(m, m - 1).abs() * (q.abs() + r.abs())
-                    < eps * (p.abs() * (h!(m - 1, m - 1).abs() + z.abs() + h!(m + 1, m + 1).abs()))
+            while m > l {
+                let zz = h!(m, m);
+                let (rr, ss) = (x - zz, y - zz);
+                let hm = h!(m + 1, m);
+                let pt = (rr * ss - w) + h!(m, m + 1) * hm;
+                let qt = (h!(m + 1, m + 1) - zz - rr - ss) * hm;
+                let rt = h!(m + 2, m + 1) * hm;
+                if h!(m, m - 1).abs() * (qt.abs() + rt.abs())
+                    < eps
+                        * (pt.abs() * (h!(m - 1, m - 1).abs() + zz.abs() + h!(m + 1, m + 1).abs()))
                 {
                     break;
                 }
                 m -= 1;
             }
+            z = h!(m, m);
+            r = x - z;
+            s = y - z;
+            p = (r * s - w) / h!(m + 1, m) + h!(m, m + 1);
+            q = h!(m + 1, m + 1) - z - r - s;
+            r = h!(m + 2, m + 1);
+            s = p.abs() + q.abs() + r.abs();
+            p /= s;
+            q /= s;
+            r /= s;
             for i in m + 2..=nu {
                 h!(i, i - 2) = 0.0;
                 if i > m + 2 {
@@ -481,7 +508,16 @@ pub(crate) fn hessenberg_eigenvalues(
                     if x == 0.0 {
                         continue;
                     }
-                    let inv = 1.0 / x;
+                    // Scale (p, q, r) to order 1 against over- and underflow: by the power of
+                    // 2 nearest 1/x (exact, and no division on the sweep's critical path),
+                    // outside the normal range by 1/x itself.
+                    let e = (x.to_bits() >> 52) & 0x7ff;
+                    let inv = if (1..=2045).contains(&e) {
+                        x = f64::from_bits(e << 52);
+                        f64::from_bits((2046 - e) << 52)
+                    } else {
+                        1.0 / x
+                    };
                     p *= inv;
                     q *= inv;
                     r *= inv;
@@ -590,7 +626,24 @@ fn pencil_vector_loaded(
     cluster: &[Vec<Complex64>],
     ws: &mut PencilWork,
 ) -> Option<Vec<Complex64>> {
-    let n = ws.n;
+    // As for the QR: the usual sizes with the dimension a constant.
+    match ws.n {
+        8 => pencil_vector_n::<8>(lambda, start, cluster, ws),
+        4 => pencil_vector_n::<4>(lambda, start, cluster, ws),
+        2 => pencil_vector_n::<2>(lambda, start, cluster, ws),
+        _ => pencil_vector_n::<0>(lambda, start, cluster, ws),
+    }
+}
+
+/// [`pencil_vector_loaded`] for `ws.n == N`, or any size when `N == 0`.
+fn pencil_vector_n<const N: usize>(
+    lambda: Complex64,
+    start: usize,
+    cluster: &[Vec<Complex64>],
+    ws: &mut PencilWork,
+) -> Option<Vec<Complex64>> {
+    let n = if N > 0 { N } else { ws.n };
+    debug_assert_eq!(n, ws.n);
     let l2 = lambda * lambda;
     let PencilWork {
         m,
@@ -609,6 +662,8 @@ fn pencil_vector_loaded(
     perm.extend(0..n);
     b.clear();
     b.resize(n, zero);
+    let (p, perm, b) = (&mut p[..n * n], &mut perm[..n], &mut b[..n]);
+    let (m, c, k) = (&m[..n * n], &c[..n * n], &k[..n * n]);
     // P(λ), row-major.
     let mut pnorm: f64 = 0.0;
     for ((v, (&mv, &cv)), &kv) in p.iter_mut().zip(m.iter().zip(c.iter())).zip(k.iter()) {
@@ -617,6 +672,7 @@ fn pencil_vector_loaded(
     }
     work.clear();
     work.extend_from_slice(p);
+    let work = &mut work[..n * n];
     // LU with partial pivoting in place (pivot by |re| + |im|).
     let tiny = f64::EPSILON * pnorm.max(f64::MIN_POSITIVE);
     let l1 = |v: Complex64| v.re.abs() + v.im.abs();
