@@ -159,11 +159,15 @@ pub(crate) fn track(modal: &[ModalAnalysis]) -> Vec<ModeTrack> {
     let mut tracks: Vec<ModeTrack> = Vec::new();
     // For each mode of the current speed, the track it belongs to.
     let mut owner: Vec<usize> = Vec::new();
+    // The pairings of neighbouring speeds are independent of each other: in parallel.
+    let pairings: Vec<Vec<Option<(usize, f64)>>> = modal
+        .par_windows(2)
+        .map(|w| match_modes(&w[0].modes, &w[1].modes))
+        .collect();
     for (k, analysis) in modal.iter().enumerate() {
         let mut next_owner = vec![usize::MAX; analysis.modes.len()];
         if k > 0 {
-            let matches = match_modes(&modal[k - 1].modes, &analysis.modes);
-            for (i, m) in matches.into_iter().enumerate() {
+            for (i, m) in pairings[k - 1].iter().copied().enumerate() {
                 if let Some((j, mac)) = m {
                     let t = owner[i];
                     tracks[t].points.push(point(analysis, k, j, mac));

@@ -38,10 +38,12 @@ pub(crate) fn match_modes(previous: &[Mode], next: &[Mode]) -> Vec<Option<(usize
     // The shapes' norms once per mode (the MAC below sums them in the same order as `mac`).
     let norm2 = |m: &Mode| m.shape.iter().map(|a| a.norm_sqr()).sum::<f64>();
     let next_norms: Vec<f64> = next.iter().map(norm2).collect();
-    let mut pairs: Vec<(f64, f64, usize, usize)> = Vec::with_capacity(previous.len() * next.len());
-    for (i, a) in previous.iter().enumerate() {
+    let cols = next.len();
+    // (MAC, squared eigenvalue distance) of every pair, row-major over (previous, next).
+    let mut pairs: Vec<(f64, f64)> = Vec::with_capacity(previous.len() * cols);
+    for a in previous {
         let uu = norm2(a);
-        for (j, (b, &vv)) in next.iter().zip(&next_norms).enumerate() {
+        for (b, &vv) in next.iter().zip(&next_norms) {
             // Squared distance: only its order matters.
             let distance = (a.eigenvalue - b.eigenvalue).norm_sqr();
             let m = if uu == 0.0 || vv == 0.0 {
@@ -54,29 +56,41 @@ pub(crate) fn match_modes(previous: &[Mode], next: &[Mode]) -> Vec<Option<(usize
                     .fold(Complex64::new(0.0, 0.0), |acc, (x, y)| acc + x.conj() * y);
                 dot.norm_sqr() / (uu * vv)
             };
-            pairs.push((m, distance, i, j));
+            pairs.push((m, distance));
         }
     }
-    // Descending MAC, then ascending distance, then the order the pairs were made in (what a
-    // stable sort on the first two keys gives).
-    pairs.sort_unstable_by(|x, y| {
-        y.0.total_cmp(&x.0)
-            .then(x.1.total_cmp(&y.1))
-            .then(x.2.cmp(&y.2))
-            .then(x.3.cmp(&y.3))
-    });
+    // Greedy on the order "descending MAC, then ascending distance, then (i, j)": taking the
+    // pairs in that order whenever both modes are still free is the same as taking, again and
+    // again, the first pair in that order among the free ones, which needs no sort.
     let mut out = vec![None; previous.len()];
-    let mut used = vec![false; next.len()];
-    let mut left = previous.len().min(next.len());
-    for (m, _, i, j) in pairs {
-        if left == 0 {
-            break;
+    let mut used = vec![false; cols];
+    for _ in 0..previous.len().min(cols) {
+        let mut best: Option<(usize, usize)> = None;
+        for (i, row) in pairs.chunks_exact(cols.max(1)).enumerate() {
+            if out[i].is_some() {
+                continue;
+            }
+            for (j, &(m, d)) in row.iter().enumerate() {
+                if used[j] {
+                    continue;
+                }
+                let better = match best {
+                    None => true,
+                    Some((bi, bj)) => {
+                        let (bm, bd) = pairs[bi * cols + bj];
+                        // Strictly before in the order (ties on both keys keep the earlier pair).
+                        m.total_cmp(&bm).is_gt()
+                            || (m.total_cmp(&bm).is_eq() && d.total_cmp(&bd).is_lt())
+                    }
+                };
+                if better {
+                    best = Some((i, j));
+                }
+            }
         }
-        if out[i].is_none() && !used[j] {
-            out[i] = Some((j, m));
-            used[j] = true;
-            left -= 1;
-        }
+        let Some((i, j)) = best else { break };
+        out[i] = Some((j, pairs[i * cols + j].0));
+        used[j] = true;
     }
     out
 }
