@@ -72,7 +72,7 @@ pub(crate) fn eigenpairs(
     speed: f64,
 ) -> Result<Eigenpairs, AnalysisError> {
     let n = pencil.n;
-    if a.iter().any(|v| !v.is_finite()) {
+    if a.as_slice().iter().any(|v| !v.is_finite()) {
         return Err(AnalysisError::EigenSolver {
             speed,
             reason: "the state matrix has non-finite entries (M⁻¹K or M⁻¹C overflows)".to_string(),
@@ -801,9 +801,14 @@ impl PencilWork {
             (&mut self.c, mats.c),
             (&mut self.k, mats.k),
         ] {
+            // Transpose of the column-major storage.
+            let src = &src.as_slice()[..n * n];
             dst.clear();
-            for i in 0..n {
-                dst.extend(src.row(i).iter().copied());
+            dst.resize(n * n, 0.0);
+            for (j, col) in src.chunks_exact(n.max(1)).enumerate() {
+                for (i, &v) in col.iter().enumerate() {
+                    dst[i * n + j] = v;
+                }
             }
         }
     }

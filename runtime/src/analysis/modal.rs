@@ -231,7 +231,7 @@ pub(crate) fn state_matrix_of(
         ("G", &mats.gyroscopic),
         ("K", &mats.stiffness),
     ] {
-        if let Some((i, _)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+        if let Some(i) = x.as_slice().iter().position(|v| !v.is_finite()) {
             return Err(ModelError::NonFiniteMatrix {
                 name: name.to_string(),
                 row: i % n,
