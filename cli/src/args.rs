@@ -78,7 +78,104 @@ pub enum Command {
         )]
         speed_rpm: f64,
     },
-    /// The main job: a summary on stdout and a self-contained HTML report in DIR.
+    /// The modes at one speed: frequency, damping, log dec, whirl.
+    Modal {
+        /// The model.
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Spin speed (rpm).
+        #[arg(
+            long,
+            value_name = "RPM",
+            default_value_t = 0.0,
+            allow_negative_numbers = true
+        )]
+        speed_rpm: f64,
+    },
+    /// The Campbell diagram: tracked modes over a speed sweep.
+    Campbell {
+        /// The model.
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Speeds in rpm, START:STOP:COUNT (default: the model's range, 301 speeds).
+        #[arg(long, value_name = "START:STOP:COUNT", allow_hyphen_values = true)]
+        speeds: Option<String>,
+        /// Also write the diagram as SVG.
+        #[arg(long, value_name = "FILE")]
+        svg: Option<PathBuf>,
+    },
+    /// Critical speeds: where a tracked mode meets the excitation line N × speed.
+    Critical {
+        /// The model.
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Speeds in rpm, START:STOP:COUNT (default: the model's range, 301 speeds).
+        #[arg(long, value_name = "START:STOP:COUNT", allow_hyphen_values = true)]
+        speeds: Option<String>,
+        /// Excitation order(s) N, comma separated (1 = synchronous unbalance).
+        #[arg(
+            long,
+            value_name = "N[,N...]",
+            default_value = "1",
+            allow_hyphen_values = true
+        )]
+        order: String,
+    },
+    /// The onset speed of instability and the largest real part per speed.
+    Stability {
+        /// The model.
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Speeds in rpm, START:STOP:COUNT (default: the model's range, 301 speeds).
+        #[arg(long, value_name = "START:STOP:COUNT", allow_hyphen_values = true)]
+        speeds: Option<String>,
+    },
+    /// The steady-state unbalance response over a sweep, its peaks, AF and separation margin.
+    Unbalance {
+        /// The model.
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Speeds in rpm, START:STOP:COUNT (default: the model's range, 301 speeds).
+        #[arg(long, value_name = "START:STOP:COUNT", allow_hyphen_values = true)]
+        speeds: Option<String>,
+        /// Coordinates to report and plot, comma separated (default: all; the plot shows the
+        /// station with the largest response).
+        #[arg(long, value_name = "DOF[,DOF...]")]
+        dofs: Option<String>,
+        /// Operating speed range MIN:MAX (rpm) of the separation margin (default: the top
+        /// quarter of the sweep).
+        #[arg(long, value_name = "MIN:MAX", allow_hyphen_values = true)]
+        operating_rpm: Option<String>,
+        /// Also write a Bode plot as SVG.
+        #[arg(long, value_name = "FILE")]
+        svg: Option<PathBuf>,
+    },
+    /// The time response at constant speed to the model's unbalance.
+    Time {
+        /// The model.
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Spin speed (rpm).
+        #[arg(long, value_name = "RPM", allow_negative_numbers = true)]
+        speed_rpm: f64,
+        /// Duration (s); default 20 revolutions (1 s at 0 rpm).
+        #[arg(long, value_name = "T", allow_negative_numbers = true)]
+        duration: Option<f64>,
+        /// Time step (s); default duration/2000. The integration is exact for any step.
+        #[arg(long, value_name = "DT", allow_negative_numbers = true)]
+        dt: Option<f64>,
+        /// Start at rest or on the steady-state response.
+        #[arg(long, value_enum, default_value_t = crate::commands::time::Initial::Rest)]
+        initial: crate::commands::time::Initial,
+        /// Initial displacements, e.g. `x2=1e-4,theta_x=0.001` (with `--initial rest`).
+        #[arg(long, value_name = "DOF=VALUE[,...]", allow_hyphen_values = true)]
+        q0: Option<String>,
+        /// Also write the history as CSV (`t,dof1,dof2,...`).
+        #[arg(long, value_name = "FILE")]
+        csv: Option<PathBuf>,
+    },
+    /// The main job: every analysis at sensible defaults, a summary on stdout and a
+    /// self-contained HTML report (plots inline), the SVGs and results.json in DIR.
     Report {
         /// The model.
         #[command(flatten)]
@@ -86,5 +183,13 @@ pub enum Command {
         /// The output directory (created if needed).
         #[arg(long, value_name = "DIR", default_value = "report")]
         out: PathBuf,
+        /// Speeds in rpm, START:STOP:COUNT (default: 0 to 30000 rpm for the 8-DOF rotor,
+        /// else from the first modes; 301 speeds).
+        #[arg(long, value_name = "START:STOP:COUNT", allow_hyphen_values = true)]
+        speeds: Option<String>,
+        /// Operating speed range MIN:MAX (rpm) of the separation margins (default: the top
+        /// quarter of the sweep).
+        #[arg(long, value_name = "MIN:MAX", allow_hyphen_values = true)]
+        operating_rpm: Option<String>,
     },
 }

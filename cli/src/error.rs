@@ -42,6 +42,17 @@ pub enum CliError {
     /// A built-in model that failed to derive (a bug).
     #[error("built-in model `{0}` failed: {1}")]
     Builtin(String, String),
+    /// An analysis failed (bad input or a numerical failure).
+    #[error("{model}: {source}")]
+    Analysis {
+        /// The model's label.
+        model: String,
+        /// The problem.
+        source: rotorgen::analysis::AnalysisError,
+    },
+    /// A matrix file with a problem (one line, located).
+    #[error("{0}")]
+    MatrixFile(String),
     /// What the command asks for does not apply to this model.
     #[error("{0}")]
     Unsupported(String),

@@ -10,6 +10,8 @@ pub mod commands;
 pub mod error;
 pub mod model;
 pub mod output;
+pub mod svg;
+pub mod sweep;
 
 use std::ffi::OsString;
 
@@ -40,9 +42,77 @@ pub fn run_cli(cli: Cli) -> Result<String> {
             let m = load(&model)?;
             commands::matrices::run(&m, speed_rpm, json)
         }
-        Command::Report { model, out } => {
+        Command::Modal { model, speed_rpm } => {
             let m = load(&model)?;
-            commands::report::run(&m, &out, json)
+            commands::modal::run(&m, speed_rpm, json)
+        }
+        Command::Campbell { model, speeds, svg } => {
+            let m = load(&model)?;
+            commands::campbell::run_campbell(&m, speeds.as_deref(), svg.as_deref(), json)
+        }
+        Command::Critical {
+            model,
+            speeds,
+            order,
+        } => {
+            let m = load(&model)?;
+            commands::campbell::run_critical(&m, speeds.as_deref(), &order, json)
+        }
+        Command::Stability { model, speeds } => {
+            let m = load(&model)?;
+            commands::campbell::run_stability(&m, speeds.as_deref(), json)
+        }
+        Command::Unbalance {
+            model,
+            speeds,
+            dofs,
+            operating_rpm,
+            svg,
+        } => {
+            let m = load(&model)?;
+            commands::unbalance::run(
+                &m,
+                speeds.as_deref(),
+                dofs.as_deref(),
+                operating_rpm.as_deref(),
+                svg.as_deref(),
+                json,
+            )
+        }
+        Command::Time {
+            model,
+            speed_rpm,
+            duration,
+            dt,
+            initial,
+            q0,
+            csv,
+        } => {
+            let m = load(&model)?;
+            commands::time::run(
+                &m,
+                speed_rpm,
+                duration,
+                dt,
+                initial,
+                q0.as_deref(),
+                csv.as_deref(),
+                json,
+            )
+        }
+        Command::Report {
+            model,
+            out,
+            speeds,
+            operating_rpm,
+        } => {
+            let m = load(&model)?;
+            let opts = commands::report::Options {
+                speeds: speeds.as_deref(),
+                operating_rpm: operating_rpm.as_deref(),
+                progress: !json && std::io::IsTerminal::is_terminal(&std::io::stdout()),
+            };
+            commands::report::run(&m, &out, &opts, json)
         }
     }
 }

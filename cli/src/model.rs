@@ -4,7 +4,8 @@
 use std::path::Path;
 
 use nalgebra::Complex;
-use rotorgen::file_model::{DerivedModel, apply_param_file, load_model_path};
+use rotorgen::analysis::{AnalysisError, Forcing, MatrixModel, Station};
+use rotorgen::file_model::{DerivedModel, apply_param_file, load_model_path, type_name_from_stem};
 use rotorgen::lagrange::Derivation;
 use rotorgen::lagrange::print::{Printed, PrintedEquations};
 use rotorgen::{DynMatrices, MatrixEquations, ModelError, ModelInfo, SystemMatrices};
@@ -20,6 +21,9 @@ pub enum Backend {
     Derived(DerivedModel),
     /// Compiled with `#[derive(Model)]` (the fixed built-ins).
     Compiled(Compiled),
+    /// A matrix file (`.json`, the [`MatrixModel`] schema): numbers only, no symbolic
+    /// equations and no parameters.
+    Matrix(MatrixModel),
 }
 
 /// A macro-compiled model, used through its object-safe trait.
@@ -71,6 +75,15 @@ impl DynMatrices for Compiled {
         self.model.validate()?;
         Ok(self.model.system_matrices())
     }
+
+    fn speed_dependent(&self) -> bool {
+        false
+    }
+
+    /// The stations of the model file, with their axial positions.
+    fn stations(&self) -> Vec<Station> {
+        self.meta.stations()
+    }
 }
 
 fn owned(m: &MatrixEquations) -> Printed {
@@ -114,25 +127,46 @@ pub struct Loaded {
 }
 
 impl Loaded {
-    /// The run-time model carrying the parameter metadata, unbalance and stations.
-    fn meta(&self) -> &DerivedModel {
+    /// The run-time model carrying the parameter metadata, unbalance and stations (none for
+    /// a matrix file).
+    fn meta(&self) -> Option<&DerivedModel> {
         match &self.backend {
-            Backend::Derived(m) => m,
-            Backend::Compiled(c) => &c.meta,
+            Backend::Derived(m) => Some(m),
+            Backend::Compiled(c) => Some(&c.meta),
+            Backend::Matrix(_) => None,
         }
     }
 
     /// The model's type name.
-    pub fn name(&self) -> &str {
+    pub fn name(&self) -> String {
         match &self.backend {
-            Backend::Derived(m) => m.name(),
-            Backend::Compiled(c) => c.model.name(),
+            Backend::Derived(m) => m.name().to_string(),
+            Backend::Compiled(c) => c.model.name().to_string(),
+            Backend::Matrix(_) => {
+                let stem = Path::new(&self.label)
+                    .file_stem()
+                    .and_then(|s| s.to_str())
+                    .unwrap_or("matrices");
+                type_name_from_stem(stem)
+            }
         }
     }
 
     /// One line.
-    pub fn description(&self) -> &str {
-        self.meta().description()
+    pub fn description(&self) -> String {
+        match self.meta() {
+            Some(m) => m.description().to_string(),
+            None => format!(
+                "matrix model read from {} ({} DOFs)",
+                self.label,
+                self.dofs().len()
+            ),
+        }
+    }
+
+    /// Whether this is a matrix file (no symbolic equations, no parameters).
+    pub fn is_matrix(&self) -> bool {
+        matches!(self.backend, Backend::Matrix(_))
     }
 
     /// Whether the matrices come from macro-generated code.
@@ -143,6 +177,7 @@ impl Loaded {
     /// The printed symbolic equations: the macro's, or printed from the run-time derivation.
     pub fn equations(&self) -> Option<PrintedEquations> {
         match &self.backend {
+            Backend::Matrix(_) => None,
             Backend::Derived(m) => Some(PrintedEquations::new(m.derivation())),
             Backend::Compiled(c) => {
                 let e = c.model.equations();
@@ -168,26 +203,31 @@ impl Loaded {
         match &self.backend {
             Backend::Derived(m) => m.spin_symbol(),
             Backend::Compiled(c) => c.model.spin_symbol(),
+            Backend::Matrix(_) => None,
         }
     }
 
-    /// The model as the analyses see it.
+    /// The model as the analyses see it (stations with the axial positions of the model
+    /// file's `[[stations]]` or the matrix file's `station_positions`).
     pub fn as_dyn(&self) -> &dyn DynMatrices {
         match &self.backend {
             Backend::Derived(m) => m,
             Backend::Compiled(c) => c,
+            Backend::Matrix(m) => m,
         }
     }
 
     /// The run-time derivation (for a compiled model: of its model file, which gives the
-    /// same matrices).
+    /// same matrices). None for a matrix file.
     pub fn derivation(&self) -> Option<&Derivation> {
-        Some(self.meta().derivation())
+        self.meta().map(|m| m.derivation())
     }
 
-    /// Every parameter.
+    /// Every parameter (none for a matrix file).
     pub fn params(&self) -> Vec<ParamEntry> {
-        let m = self.meta();
+        let Some(m) = self.meta() else {
+            return Vec::new();
+        };
         {
             m.params()
                 .iter()
@@ -213,6 +253,10 @@ impl Loaded {
         match &mut self.backend {
             Backend::Derived(m) => m.set_param(key, value),
             Backend::Compiled(c) => c.set_param(key, value),
+            Backend::Matrix(_) => Err(ModelError::UnknownParameter {
+                name: key.to_string(),
+                known: String::new(),
+            }),
         }
     }
 
@@ -228,18 +272,33 @@ impl Loaded {
 
     /// The complex unbalance forcing amplitude at `spin`, if the model declares unbalance.
     pub fn unbalance_forcing(&self, spin: f64) -> Option<Vec<Complex<f64>>> {
-        let m = self.meta();
+        let m = self.meta()?;
         (!m.unbalance().is_empty()).then(|| m.unbalance_forcing(spin))
     }
 
-    /// Axial positions of the declared stations: (name, x index, y index, z).
-    pub fn stations(&self) -> Vec<(String, usize, usize, Option<f64>)> {
-        let m = self.meta();
-        m.station_places()
-            .iter()
-            .zip(m.station_positions())
-            .map(|(s, z)| (s.name.clone(), s.x, s.y, z))
-            .collect()
+    /// The model's unbalance as rotating loads (the model file's `[[unbalance]]` at the
+    /// current parameters, or the matrix file's `unbalance`), if it declares any.
+    pub fn forcing(&self) -> Option<Forcing> {
+        match &self.backend {
+            Backend::Matrix(m) => m.unbalance().cloned().filter(|f| !f.loads.is_empty()),
+            _ => {
+                let m = self.meta()?;
+                (!m.unbalance().is_empty()).then(|| m.forcing())
+            }
+        }
+    }
+
+    /// The stations (x–y pairs) with their axial positions, when known.
+    pub fn stations(&self) -> Vec<Station> {
+        self.as_dyn().stations()
+    }
+
+    /// An analysis error, attributed to this model.
+    pub fn analysis_error(&self, source: AnalysisError) -> CliError {
+        CliError::Analysis {
+            model: self.label.clone(),
+            source,
+        }
     }
 }
 
@@ -252,11 +311,7 @@ pub fn resolve(model: &str, stations: Option<usize>, params: Option<&Path>) -> R
         let path = Path::new(model);
         match path.extension().and_then(|e| e.to_str()) {
             Some("toml") => Backend::Derived(load_model_path(path)?),
-            Some("json") => {
-                return Err(CliError::Unsupported(format!(
-                    "{model}: matrix files need the analyses, which this build does not have yet"
-                )));
-            }
+            Some("json") => Backend::Matrix(load_matrix_file(path)?),
             _ => {
                 return Err(CliError::UnknownModel {
                     name: model.to_string(),
@@ -270,6 +325,12 @@ pub fn resolve(model: &str, stations: Option<usize>, params: Option<&Path>) -> R
         backend,
     };
     if let Some(p) = params {
+        if loaded.is_matrix() {
+            return Err(CliError::Argument(format!(
+                "--params {}: a matrix file has no parameters to set",
+                p.display()
+            )));
+        }
         apply_params(&mut loaded, p)?;
     }
     Ok(loaded)
@@ -283,4 +344,61 @@ pub fn apply_params(model: &mut Loaded, path: &Path) -> Result<()> {
         model.set_param(k, v)
     })?;
     Ok(())
+}
+
+/// Reads a matrix file (`.json`, the [`MatrixModel`] schema plus an optional `unbalance`).
+/// Errors name the file and, where the JSON parser or the key at fault gives one, the line
+/// and column: `file.json:4:12: ...`.
+pub fn load_matrix_file(path: &Path) -> Result<MatrixModel> {
+    let text = std::fs::read_to_string(path).map_err(|e| CliError::io(path.display(), e))?;
+    MatrixModel::from_json_str(&text).map_err(|e| {
+        CliError::MatrixFile(locate_matrix_error(&path.display().to_string(), &text, &e))
+    })
+}
+
+/// One line `file:line:column: message` for an error of a matrix file.
+fn locate_matrix_error(file: &str, text: &str, e: &AnalysisError) -> String {
+    let message = match e {
+        AnalysisError::MatrixFile(m) => m.clone(),
+        other => other.to_string(),
+    };
+    let message = message.replace('\n', " ");
+    // serde_json: "... at line 3 column 7".
+    if let Some(i) = message.rfind(" at line ") {
+        let mut it = message[i + 9..].split(" column ");
+        if let (Some(l), Some(c)) = (it.next(), it.next())
+            && let (Ok(l), Ok(c)) = (l.trim().parse::<usize>(), c.trim().parse::<usize>())
+        {
+            return format!("{file}:{l}:{c}: {}", &message[..i]);
+        }
+    }
+    // A key named in the message: `mass`, `speed_table.stiffness[0]`, or a matrix symbol.
+    let key = match e {
+        AnalysisError::Shape { name, .. } => Some(name.clone()),
+        AnalysisError::Model(ModelError::NonFiniteMatrix { name, .. }) => Some(name.clone()),
+        AnalysisError::Model(ModelError::NotPositive { .. } | ModelError::SingularMass) => {
+            Some("mass".to_string())
+        }
+        _ => message.split('`').nth(1).map(str::to_string),
+    };
+    let key = key.map(|k| {
+        let k = k.split('[').next().unwrap_or(&k).to_string();
+        let k = k.rsplit('.').next().unwrap_or(&k).to_string();
+        match k.as_str() {
+            "M" => "mass".to_string(),
+            "C_b" => "damping".to_string(),
+            "G" => "gyroscopic".to_string(),
+            "K" => "stiffness".to_string(),
+            _ => k,
+        }
+    });
+    if let Some(k) = key {
+        let needle = format!("\"{k}\"");
+        if let Some(pos) = text.find(&needle) {
+            let line = text[..pos].matches('\n').count() + 1;
+            let col = pos - text[..pos].rfind('\n').map_or(0, |p| p + 1) + 1;
+            return format!("{file}:{line}:{col}: {k}: {message}");
+        }
+    }
+    format!("{file}: {message}")
 }

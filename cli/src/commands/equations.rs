@@ -67,7 +67,7 @@ fn matrix(p: &Printed, dofs: &[String], vector: bool) -> Matrix {
 pub fn printed(model: &Loaded) -> Result<PrintedEquations> {
     model.equations().ok_or_else(|| {
         CliError::Unsupported(format!(
-            "{}: a matrix model has no symbolic equations",
+            "{}: `equations` does not apply to a matrix file: it holds numeric matrices, not symbolic equations (try `matrices`)",
             model.label
         ))
     })
@@ -78,7 +78,7 @@ pub fn symbolic(model: &Loaded) -> Result<serde_json::Value> {
     let eq = printed(model)?;
     let dofs = model.dofs();
     let j = Json {
-        model: model.name().to_string(),
+        model: model.name(),
         spin: model.spin_symbol().map(str::to_string),
         mass: matrix(&eq.mass, &dofs, false),
         damping: matrix(&eq.damping, &dofs, false),

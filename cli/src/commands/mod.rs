@@ -1,11 +1,15 @@
 //! One module per command; each returns the text for stdout.
 
+pub mod campbell;
 pub mod equations;
 pub mod generated;
 pub mod matrices;
+pub mod modal;
 pub mod models;
 pub mod params;
 pub mod report;
+pub mod time;
+pub mod unbalance;
 
 use crate::error::{CliError, Result};
 

@@ -28,7 +28,7 @@ pub fn run(json: bool) -> Result<String> {
         };
         rows.push(ModelRow {
             name: b.name,
-            type_name: m.name().to_string(),
+            type_name: m.name(),
             description: b.description,
             coordinates: m.dofs(),
             parameters: m.params().into_iter().map(|p| p.key).collect(),

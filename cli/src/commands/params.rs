@@ -16,6 +16,12 @@ struct Json<'a> {
 
 /// Runs the command (values are the current ones: defaults, or those of `--params`).
 pub fn run(model: &Loaded, json: bool) -> Result<String> {
+    if model.is_matrix() {
+        return Err(crate::error::CliError::Unsupported(format!(
+            "{}: a matrix file has no parameters (its matrices are numbers)",
+            model.label
+        )));
+    }
     let params = model.params();
     if json {
         return Ok(output::json(&Json {

@@ -1,31 +1,50 @@
-//! `rotorgen report MODEL --out DIR`: the model's summary on stdout, and `DIR/index.html`
-//! (one self-contained page: description, parameters, symbolic equations, numeric matrices,
-//! an SVG sketch of the rotor inline), `DIR/rotor.svg` and `DIR/results.json`.
-//!
-//! The analyses (modes, Campbell diagram, critical speeds, stability, unbalance response)
-//! join the page once `rotorgen::analysis` is available.
+//! `rotorgen report MODEL --out DIR`: the main job. Runs every analysis at sensible defaults
+//! (modes at a few speeds, the Campbell diagram with 1X critical speeds, the stability onset,
+//! the unbalance sweep with its peaks, a short time response), prints a short summary, and
+//! writes `DIR/index.html` (one self-contained page: equations, tables, every plot inline as
+//! SVG; no scripts, no links), each plot as `DIR/*.svg`, and `DIR/results.json`.
 
 use std::fmt::Write;
 use std::path::Path;
+use std::time::Instant;
 
-use crate::commands::{equations, matrices, params};
+use rotorgen::analysis::{ModalAnalysis, modal_analysis, plot};
+
+use crate::commands::campbell::{
+    CampbellJson, CriticalJson, StabilityJson, campbell_json, critical_json, criticals, diagram,
+    stability, stability_line,
+};
+use crate::commands::modal::{ModalJson, whirl_name};
+use crate::commands::time::{Initial, TimeJson, TimeSpec};
+use crate::commands::unbalance::{
+    PeakJson, UnbalanceJson, amplitude_text, default_plot_dofs, peak_table,
+};
+use crate::commands::{equations, matrices, modal, params, time, unbalance};
 use crate::error::{CliError, Result};
 use crate::model::Loaded;
 use crate::output;
+use crate::svg::{Series, esc, line_plot};
+use crate::sweep::{default_operating, parse_operating, speeds_or_default};
 
-/// Escapes text for HTML.
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
+/// Options of the report.
+#[derive(Debug, Clone, Default)]
+pub struct Options<'a> {
+    /// `--speeds`, if given.
+    pub speeds: Option<&'a str>,
+    /// `--operating-rpm`, if given.
+    pub operating_rpm: Option<&'a str>,
+    /// Show a progress bar (on a terminal, without `--json`).
+    pub progress: bool,
 }
+
+/// Number of speeds of the report's sweeps.
+pub const SPEEDS: usize = 301;
 
 /// An SVG sketch of the rotor: the shaft along z, each station a disk, bearings as
 /// triangles under the stations they act on. `None` without station positions.
 pub fn rotor_svg(model: &Loaded) -> Option<String> {
     let stations = model.stations();
-    let zs: Vec<f64> = stations.iter().filter_map(|s| s.3).collect();
+    let zs: Vec<f64> = stations.iter().filter_map(|s| s.position).collect();
     if zs.is_empty() || zs.len() != stations.len() {
         return None;
     }
@@ -36,19 +55,32 @@ pub fn rotor_svg(model: &Loaded) -> Option<String> {
         });
     let span = if hi > lo { hi - lo } else { 1.0 };
     let (w, h, pad) = (640.0, 220.0, 60.0);
-    let x = |z: f64| pad + (z - lo) / span * (w - 2.0 * pad);
-    let bearing_dofs: Vec<usize> = model
-        .derivation()
-        .map(|d| {
-            d.damping
-                .entries
-                .iter()
-                .chain(&d.stiffness.entries)
-                .filter(|(i, j, e)| i == j && d.names.text(e).contains("bearing"))
-                .map(|(i, _, _)| *i)
-                .collect()
-        })
-        .unwrap_or_default();
+    let x = |z: f64| {
+        if hi > lo {
+            pad + (z - lo) / span * (w - 2.0 * pad)
+        } else {
+            w / 2.0
+        }
+    };
+    let bearing_dofs: Vec<usize> = match model.derivation() {
+        Some(d) => d
+            .damping
+            .entries
+            .iter()
+            .chain(&d.stiffness.entries)
+            .filter(|(i, j, e)| i == j && d.names.text(e).contains("bearing"))
+            .map(|(i, _, _)| *i)
+            .collect(),
+        // A matrix model: stations with damping to ground.
+        None => model
+            .matrices_at(0.0)
+            .map(|m| {
+                (0..m.ndof())
+                    .filter(|&i| m.damping[(i, i)] != 0.0)
+                    .collect()
+            })
+            .unwrap_or_default(),
+    };
     let mut s = String::new();
     let _ = write!(
         s,
@@ -61,16 +93,17 @@ pub fn rotor_svg(model: &Loaded) -> Option<String> {
         x(lo) - 20.0,
         x(hi) + 20.0
     );
-    for (name, xi, _, z) in &stations {
-        let (cx, z) = (x(z.unwrap_or(lo)), z.unwrap_or(lo));
+    for st in &stations {
+        let z = st.position.unwrap_or(lo);
+        let cx = x(z);
         let _ = write!(
             s,
             r##"<rect x="{}" y="70" width="12" height="60" rx="3" fill="#2a6fb0"/><text x="{cx}" y="55" text-anchor="middle">station {}</text><text x="{cx}" y="190" text-anchor="middle">z = {} m</text>"##,
             cx - 6.0,
-            esc(name),
+            esc(&st.name),
             output::num(z)
         );
-        if bearing_dofs.contains(xi) {
+        if bearing_dofs.contains(&st.x) {
             let _ = write!(
                 s,
                 r##"<polygon points="{},160 {},135 {},160" fill="#c0392b"/>"##,
@@ -84,13 +117,8 @@ pub fn rotor_svg(model: &Loaded) -> Option<String> {
     Some(s)
 }
 
-fn table_html(headers: &[&str], rows: &[Vec<String>]) -> String {
-    let mut s = String::from("<table><thead><tr>");
-    table_body(&mut s, headers, rows);
-    s
-}
-
-fn table_body(s: &mut String, headers: &[&str], rows: &[Vec<String>]) {
+fn table_html(class: &str, headers: &[&str], rows: &[Vec<String>]) -> String {
+    let mut s = format!("<table class=\"{class}\"><thead><tr>");
     for h in headers {
         let _ = write!(s, "<th>{}</th>", esc(h));
     }
@@ -102,7 +130,8 @@ fn table_body(s: &mut String, headers: &[&str], rows: &[Vec<String>]) {
         }
         s.push_str("</tr>");
     }
-    s.push_str("</tbody></table>");
+    s.push_str("</tbody></table>\n");
+    s
 }
 
 fn matrix_html(m: &nalgebra::DMatrix<f64>, dofs: &[String]) -> String {
@@ -116,60 +145,440 @@ fn matrix_html(m: &nalgebra::DMatrix<f64>, dofs: &[String]) -> String {
                 .collect()
         })
         .collect();
-    table_html(&headers, &rows)
+    table_html("matrix", &headers, &rows)
 }
 
-const STYLE: &str = "body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}\
+const STYLE: &str = "body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222;line-height:1.4}\
 table{border-collapse:collapse;margin:1em 0;font-size:13px}td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}\
-th{background:#eef}.params td{text-align:left}.params td:nth-child(2){text-align:right}pre{background:#f6f6f6;padding:1em;overflow-x:auto;font-size:12px}h1{color:#2a6fb0}";
+th{background:#eef}.params td{text-align:left}.params td:nth-child(2){text-align:right}\
+pre{background:#f6f6f6;padding:1em;overflow-x:auto;font-size:12px}h1{color:#2a6fb0}h2{border-bottom:1px solid #ddd;padding-bottom:.2em;margin-top:2em}\
+figure{margin:1em 0}figure svg{max-width:100%;height:auto;border:1px solid #eee}figcaption{font-size:13px;color:#555}\
+.summary{background:#f3f7fc;border-left:4px solid #2a6fb0;padding:.5em 1em}.summary li{margin:.2em 0}.note{color:#777;font-size:13px}";
 
-/// Runs the command.
-pub fn run(model: &Loaded, out: &Path, json: bool) -> Result<String> {
-    std::fs::create_dir_all(out).map_err(|e| CliError::io(out.display(), e))?;
-    let eq = equations::printed(model)?;
-    let m0 = model.matrices_at(0.0)?;
-    let dofs = model.dofs();
-    let svg = rotor_svg(model);
-    let params = model.params();
-    let results = serde_json::json!({
-        "model": model.label,
-        "type_name": model.name(),
-        "description": model.description(),
-        "dofs": dofs,
-        "parameters": params,
-        "equations": equations::symbolic(model)?,
-        "matrices": serde_json::from_str::<serde_json::Value>(&matrices::run(model, 0.0, true)?)
-            .unwrap_or_default(),
-    });
-    let mut html = format!(
-        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>rotorgen report: {}</title><style>{STYLE}</style></head><body>\n<h1>{}</h1>\n<p>{}</p>\n",
-        esc(&model.label),
-        esc(model.name()),
-        esc(model.description())
-    );
-    if let Some(svg) = &svg {
-        let _ = write!(html, "<h2>The rotor</h2>\n<figure>{svg}</figure>\n");
+/// One plot of the report.
+struct Plot {
+    /// File name (and element id without `.svg`).
+    file: &'static str,
+    /// Caption.
+    caption: String,
+    /// The SVG document.
+    svg: String,
+}
+
+/// Removes an XML declaration (plotters writes none, but be safe) for inline use.
+fn inline(svg: &str) -> &str {
+    match svg.find("<svg") {
+        Some(i) => &svg[i..],
+        None => svg,
     }
-    html.push_str("<h2>Parameters</h2>\n");
-    let rows: Vec<Vec<String>> = params
+}
+
+fn figure(p: &Plot) -> String {
+    format!(
+        "<figure id=\"{}\" class=\"plot-figure\">{}<figcaption>{}</figcaption></figure>\n",
+        p.file.trim_end_matches(".svg"),
+        inline(&p.svg),
+        esc(&p.caption)
+    )
+}
+
+/// A stage-by-stage progress bar on stderr (a no-op when hidden).
+struct Progress(Option<indicatif::ProgressBar>);
+
+impl Progress {
+    fn new(show: bool, stages: u64) -> Self {
+        if !show {
+            return Progress(None);
+        }
+        let bar = indicatif::ProgressBar::new(stages);
+        if let Ok(style) =
+            indicatif::ProgressStyle::with_template("{spinner} [{bar:30}] {pos}/{len} {msg}")
+        {
+            bar.set_style(style.progress_chars("=> "));
+        }
+        Progress(Some(bar))
+    }
+    fn stage(&self, msg: &'static str) {
+        if let Some(b) = &self.0 {
+            b.set_message(msg);
+            b.inc(1);
+        }
+    }
+    fn done(&self) {
+        if let Some(b) = &self.0 {
+            b.finish_and_clear();
+        }
+    }
+}
+
+fn modes_line(m: &ModalJson) -> String {
+    let list: Vec<String> = m
+        .modes
         .iter()
-        .map(|p| {
-            vec![
-                p.key.clone(),
-                output::num(p.value),
-                p.unit.clone(),
-                p.description.clone(),
-            ]
+        .take(6)
+        .map(|x| {
+            format!(
+                "{} {}",
+                output::num(x.frequency_hz),
+                &whirl_name(x.whirl)[..1].to_uppercase()
+            )
         })
         .collect();
-    html.push_str("<table class=\"params\"><thead><tr>");
-    table_body(&mut html, &["key", "value", "unit", "description"], &rows);
-    let _ = write!(
-        html,
-        "<h2>Equations of motion</h2>\n<pre>{}</pre>\n",
-        esc(&eq.to_text(model.spin_symbol().unwrap_or("")))
+    let more = if m.modes.len() > 6 {
+        format!(" … ({} modes)", m.modes.len())
+    } else {
+        String::new()
+    };
+    format!("{}{more}", list.join(", "))
+}
+
+fn critical_line(c: &[CriticalJson]) -> String {
+    if c.is_empty() {
+        return "none in the range".into();
+    }
+    c.iter()
+        .map(|c| format!("{} rpm ({})", output::num(c.rpm), whirl_name(c.whirl)))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn peak_line(p: &PeakJson) -> String {
+    let sm = p
+        .separation_margin
+        .as_ref()
+        .map(|s| {
+            format!(
+                ", SM {:.1} % (required {:.1} %, {})",
+                s.actual_percent,
+                s.required_percent,
+                if s.meets { "meets" } else { "does NOT meet" }
+            )
+        })
+        .unwrap_or_default();
+    format!(
+        "{} {} at {} rpm, AF {}{sm}",
+        p.dof,
+        amplitude_text(&p.dof, p.amplitude),
+        output::num(p.rpm),
+        p.amplification_factor
+            .map_or("undefined".to_string(), |a| format!("{a:.2}"))
+    )
+}
+
+/// The largest peak of the translational DOFs (all DOFs if none is translational).
+fn largest_peak(u: &UnbalanceJson) -> Option<&PeakJson> {
+    let cmp = |a: &&PeakJson, b: &&PeakJson| a.amplitude.total_cmp(&b.amplitude);
+    u.peaks
+        .iter()
+        .filter(|p| !p.dof.starts_with("theta"))
+        .max_by(cmp)
+        .or_else(|| u.peaks.iter().max_by(cmp))
+}
+
+/// Runs the command.
+pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result<String> {
+    let started = Instant::now();
+    std::fs::create_dir_all(out).map_err(|e| CliError::io(out.display(), e))?;
+    let progress = Progress::new(opts.progress, 8);
+    let dofs = model.dofs();
+    let m0 = model.matrices_at(0.0)?;
+    let eq = model.equations();
+    let params = model.params();
+    let spec = speeds_or_default(model, opts.speeds, SPEEDS)?;
+    let operating = match opts.operating_rpm {
+        Some(o) => parse_operating(o)?,
+        None => default_operating(&spec),
+    };
+    let err = |e| model.analysis_error(e);
+
+    // Modes at a few speeds.
+    progress.stage("modes");
+    let mut modal_speeds = vec![spec.start_rpm];
+    if spec.stop_rpm > spec.start_rpm {
+        modal_speeds.push(0.5 * (spec.start_rpm + spec.stop_rpm));
+        modal_speeds.push(spec.stop_rpm);
+    }
+    let modal_results: Vec<ModalAnalysis> = modal_speeds
+        .iter()
+        .map(|&s| modal_analysis(model.as_dyn(), crate::commands::rpm_to_rad_s(s)))
+        .collect::<std::result::Result<_, _>>()
+        .map_err(err)?;
+    let modal_json: Vec<ModalJson> = modal_speeds
+        .iter()
+        .zip(&modal_results)
+        .map(|(&s, m)| modal::to_json(model, s, m))
+        .collect();
+
+    // Campbell diagram, critical speeds, stability.
+    progress.stage("Campbell diagram");
+    let d = diagram(model, &spec)?;
+    progress.stage("critical speeds");
+    let crit = criticals(model, &d, &[1.0])?;
+    let camp: CampbellJson = campbell_json(model, &d, &crit);
+    progress.stage("stability");
+    let stab: StabilityJson = stability(model, &d)?;
+
+    // Unbalance response.
+    progress.stage("unbalance response");
+    let unb = match model.forcing() {
+        Some(_) => {
+            let centers: Vec<f64> = crit.iter().map(|c| c.speed_rpm).collect();
+            let speeds = crate::sweep::refine_around(&spec, &centers, 0.04, 121);
+            Some(unbalance::compute(model, &speeds, &[], operating)?)
+        }
+        None => None,
+    };
+
+    // Time response: at the speed of the largest peak (or of the first critical speed, or the
+    // middle of the range), 30 revolutions from rest.
+    progress.stage("time response");
+    let peak = unb.as_ref().and_then(|u| largest_peak(&u.json));
+    let t_speed = peak
+        .map(|p| p.rpm)
+        .or_else(|| crit.first().map(|c| c.speed_rpm))
+        .unwrap_or(0.5 * (spec.start_rpm + spec.stop_rpm));
+    let forced = model.forcing().is_some();
+    let lowest_hz = modal_json
+        .first()
+        .and_then(|m| m.modes.first())
+        .map(|m| m.frequency_hz);
+    let (duration, q0) = if forced && t_speed > 0.0 {
+        (30.0 * 60.0 / t_speed, None)
+    } else {
+        // Unforced: free vibration from a small displacement of the first DOF.
+        let mut q = vec![0.0; dofs.len()];
+        if let Some(x) = q.first_mut() {
+            *x = 1e-3;
+        }
+        (lowest_hz.map_or(1.0, |f| 10.0 / f.max(1e-6)), Some(q))
+    };
+    let tspec = TimeSpec {
+        speed_rpm: t_speed,
+        duration,
+        dt: duration / 1500.0,
+        initial: Initial::Rest,
+    };
+    let (_, tj): (_, TimeJson) = time::compute(model, &tspec, q0)?;
+
+    // Plots.
+    progress.stage("plots");
+    let mut plots: Vec<Plot> = Vec::new();
+    let mut notes: Vec<String> = Vec::new();
+    if let Some(svg) = rotor_svg(model) {
+        plots.push(Plot {
+            file: "rotor.svg",
+            caption: "The rotor: stations (blue) at their axial positions, bearings (red)".into(),
+            svg,
+        });
+    }
+    plots.push(Plot {
+        file: "campbell.svg",
+        caption: format!(
+            "Campbell diagram, {} speeds; circles mark the 1X critical speeds",
+            spec.count
+        ),
+        svg: plot::campbell_svg(&d, &crit, &[1.0]).map_err(err)?,
+    });
+    plots.push(Plot {
+        file: "log_dec.svg",
+        caption: "Logarithmic decrement of each tracked mode; below 0 is unstable".into(),
+        svg: plot::log_dec_svg(&d).map_err(err)?,
+    });
+    let shown: Vec<usize> = (0..modal_results[0].modes.len().min(4)).collect();
+    match plot::mode_shapes_svg(&modal_results[0], &model.stations(), &shown) {
+        Ok(svg) if !shown.is_empty() => plots.push(Plot {
+            file: "mode_shapes.svg",
+            caption: format!(
+                "The first {} mode shapes at {} rpm",
+                shown.len(),
+                output::num(modal_speeds[0])
+            ),
+            svg,
+        }),
+        Ok(_) => notes.push("No modes to draw.".into()),
+        Err(e) => notes.push(format!("No mode-shape plot: {e}.")),
+    }
+    let mut plot_dofs: Vec<String> = Vec::new();
+    if let Some(u) = &unb {
+        plot_dofs = default_plot_dofs(model, &u.response);
+        let refs: Vec<&str> = plot_dofs.iter().map(String::as_str).collect();
+        plots.push(Plot {
+            file: "bode.svg",
+            caption: format!("Unbalance response (Bode) of {}", plot_dofs.join(", ")),
+            svg: plot::bode_svg(&u.response, &refs).map_err(err)?,
+        });
+        if let Some(first) = refs.first() {
+            plots.push(Plot {
+                file: "polar.svg",
+                caption: format!("Unbalance response of {first} (polar)"),
+                svg: plot::polar_svg(&u.response, first).map_err(err)?,
+            });
+        }
+        // The orbit of that station at the sweep point nearest the largest peak.
+        let names = &dofs;
+        let station = model
+            .stations()
+            .into_iter()
+            .find(|s| plot_dofs.first() == names.get(s.x) && plot_dofs.get(1) == names.get(s.y));
+        if let Some(st) = station {
+            let k = u
+                .response
+                .speeds_rpm
+                .iter()
+                .enumerate()
+                .min_by(|a, b| (a.1 - t_speed).abs().total_cmp(&(b.1 - t_speed).abs()))
+                .map_or(0, |(k, _)| k);
+            plots.push(Plot {
+                file: "orbit.svg",
+                caption: format!(
+                    "Orbit of station {} at {} rpm",
+                    st.name,
+                    output::num(u.response.speeds_rpm[k])
+                ),
+                svg: plot::orbit_svg(&u.response, &model.stations(), &st.name, k).map_err(err)?,
+            });
+        }
+    } else {
+        notes.push("The model declares no unbalance: no unbalance response, no peaks.".to_string());
+    }
+    {
+        let idx: Vec<usize> = if plot_dofs.is_empty() {
+            (0..dofs.len().min(2)).collect()
+        } else {
+            plot_dofs
+                .iter()
+                .filter_map(|p| dofs.iter().position(|d| d == p))
+                .collect()
+        };
+        let colors = ["#1f5ac8", "#cd2828", "#2e8b57", "#9650be"];
+        let scaled: Vec<Vec<f64>> = idx
+            .iter()
+            .map(|&i| {
+                let f = if dofs[i].starts_with("theta") || !forced {
+                    1.0
+                } else {
+                    1e6
+                };
+                tj.displacements[i].iter().map(|v| v * f).collect()
+            })
+            .collect();
+        let series: Vec<Series<'_>> = idx
+            .iter()
+            .zip(&scaled)
+            .enumerate()
+            .map(|(k, (&i, y))| Series {
+                name: &dofs[i],
+                color: colors[k % colors.len()],
+                y,
+            })
+            .collect();
+        let unit = if forced && idx.iter().all(|&i| !dofs[i].starts_with("theta")) {
+            "Displacement (µm)"
+        } else {
+            "Displacement (model units)"
+        };
+        let title = format!(
+            "Time response at {} rpm{}",
+            output::num(t_speed),
+            if forced {
+                ", from rest, unbalance forcing"
+            } else {
+                ", free vibration"
+            }
+        );
+        plots.push(Plot {
+            file: "time.svg",
+            caption: format!(
+                "{title}: {} s in {} exact steps",
+                output::num(tj.duration),
+                tj.steps
+            ),
+            svg: line_plot(&title, "Time (s)", unit, &tj.times, &series),
+        });
+    }
+
+    // The page.
+    progress.stage("writing");
+    let find = |f: &str| plots.iter().find(|p| p.file == f);
+    let mut summary: Vec<String> = Vec::new();
+    summary.push(format!(
+        "speeds {} to {} rpm ({} points)",
+        output::num(spec.start_rpm),
+        output::num(spec.stop_rpm),
+        spec.count
+    ));
+    for m in &modal_json {
+        summary.push(format!(
+            "modes at {} rpm (Hz): {}",
+            output::num(m.speed_rpm),
+            modes_line(m)
+        ));
+    }
+    summary.push(format!(
+        "1X critical speeds: {}",
+        critical_line(&camp.critical_speeds)
+    ));
+    summary.push(stability_line(&stab));
+    match (&unb, peak) {
+        (Some(_), Some(p)) => summary.push(format!("peak unbalance response: {}", peak_line(p))),
+        (Some(_), None) => summary.push("unbalance response: no peak inside the range".into()),
+        (None, _) => summary.push("unbalance response: the model declares no unbalance".into()),
+    }
+
+    let mut html = format!(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>rotorgen report: {}</title><style>{STYLE}</style></head><body>\n<h1>{}</h1>\n<p>{} &mdash; <code>{}</code>, {} DOFs: {}</p>\n",
+        esc(&model.label),
+        esc(&model.name()),
+        esc(&model.description()),
+        esc(&model.label),
+        dofs.len(),
+        esc(&dofs.join(", "))
     );
-    html.push_str("<h2>Matrices (SI units)</h2>\n");
+    html.push_str("<h2 id=\"summary\">Summary</h2>\n<ul class=\"summary\">");
+    for s in &summary {
+        let _ = write!(html, "<li>{}</li>", esc(s));
+    }
+    html.push_str("</ul>\n");
+    if let Some(p) = find("rotor.svg") {
+        html.push_str("<h2>The rotor</h2>\n");
+        html.push_str(&figure(p));
+    }
+    if !params.is_empty() {
+        html.push_str("<h2>Parameters</h2>\n");
+        let rows: Vec<Vec<String>> = params
+            .iter()
+            .map(|p| {
+                vec![
+                    p.key.clone(),
+                    output::num(p.value),
+                    p.unit.clone(),
+                    p.description.clone(),
+                ]
+            })
+            .collect();
+        html.push_str(&table_html(
+            "params",
+            &["key", "value", "unit", "description"],
+            &rows,
+        ));
+    }
+    html.push_str("<h2>Equations of motion</h2>\n");
+    match &eq {
+        Some(eq) => {
+            let _ = writeln!(
+                html,
+                "<pre id=\"equations\">{}</pre>",
+                esc(&eq.to_text(model.spin_symbol().unwrap_or("")))
+            );
+            if eq.forcing.entries.is_empty() && unb.is_some() {
+                html.push_str("<p class=\"note\">R(t) above holds the declared generalized forces only; the unbalance forcing R(t) = Re(F e<sup>iΩt</sup>) is the set of rotating loads under <a href=\"#unbalance\">Unbalance response</a>.</p>\n");
+            }
+        }
+        None => html.push_str(
+            "<p id=\"equations\">M q'' + (C_b + Ω G) q' + K q = F(t). A matrix model holds numbers only: no symbolic equations.</p>\n",
+        ),
+    }
+    html.push_str("<h2>Matrices at 0 rpm (SI units)</h2>\n");
     for (label, mat) in [
         ("M", &m0.mass),
         ("C_b", &m0.damping),
@@ -178,35 +587,242 @@ pub fn run(model: &Loaded, out: &Path, json: bool) -> Result<String> {
     ] {
         let _ = write!(html, "<h3>{label}</h3>{}", matrix_html(mat, &dofs));
     }
-    let _ = write!(
-        html,
-        "<h2>Parameter file</h2>\n<pre>{}</pre>\n</body></html>\n",
-        esc(&params::run(model, false)?)
-    );
+    html.push_str("<h2 id=\"modes\">Modes</h2>\n");
+    for m in &modal_json {
+        let _ = writeln!(
+            html,
+            "<h3>At {} rpm: {}</h3>",
+            output::num(m.speed_rpm),
+            if m.stable { "stable" } else { "unstable" }
+        );
+        let rows: Vec<Vec<String>> = m
+            .modes
+            .iter()
+            .map(|x| {
+                vec![
+                    (x.index + 1).to_string(),
+                    output::num(x.frequency_hz),
+                    output::num(x.eigenvalue.re),
+                    output::num(x.damping_ratio),
+                    output::num(x.log_dec),
+                    whirl_name(x.whirl).to_string(),
+                    format!("{:.3}", x.whirl_ratio),
+                ]
+            })
+            .collect();
+        html.push_str(&table_html(
+            "modes",
+            &[
+                "mode",
+                "f_d (Hz)",
+                "Re λ (1/s)",
+                "ζ",
+                "log dec",
+                "whirl",
+                "whirl ratio",
+            ],
+            &rows,
+        ));
+    }
+    if let Some(p) = find("mode_shapes.svg") {
+        html.push_str(&figure(p));
+    }
+    html.push_str("<h2 id=\"campbell-diagram\">Campbell diagram and critical speeds</h2>\n");
+    if let Some(p) = find("campbell.svg") {
+        html.push_str(&figure(p));
+    }
+    if camp.critical_speeds.is_empty() {
+        html.push_str("<p>No 1X critical speed in the range.</p>\n");
+    } else {
+        let rows: Vec<Vec<String>> = camp
+            .critical_speeds
+            .iter()
+            .map(|c| {
+                vec![
+                    output::num(c.rpm),
+                    output::num(c.frequency_hz),
+                    whirl_name(c.whirl).to_string(),
+                    output::num(c.log_dec),
+                    output::num(c.damping_ratio),
+                ]
+            })
+            .collect();
+        html.push_str(&table_html(
+            "critical",
+            &["1X critical speed (rpm)", "f (Hz)", "whirl", "log dec", "ζ"],
+            &rows,
+        ));
+    }
+    html.push_str("<h2 id=\"stability\">Stability</h2>\n");
+    let _ = writeln!(html, "<p>{}</p>", esc(&stability_line(&stab)));
+    if let Some(p) = find("log_dec.svg") {
+        html.push_str(&figure(p));
+    }
+    html.push_str("<h2 id=\"unbalance\">Unbalance response</h2>\n");
+    if let Some(u) = &unb {
+        let rows: Vec<Vec<String>> = u
+            .forcing
+            .loads
+            .iter()
+            .map(|l| {
+                vec![
+                    l.dof_a.clone(),
+                    l.dof_b.clone(),
+                    output::num(l.magnitude),
+                    format!("{:.1}", l.phase_deg),
+                ]
+            })
+            .collect();
+        html.push_str(&table_html(
+            "forcing",
+            &[
+                "along",
+                "then",
+                "magnitude (kg m or kg m²) × Ω²",
+                "phase (°)",
+            ],
+            &rows,
+        ));
+        let _ = writeln!(
+            html,
+            "<p>Peaks with the API 684 amplification factor and the separation margin from the operating range {} to {} rpm (API 617 requirement):</p>",
+            output::num(operating.0),
+            output::num(operating.1)
+        );
+        let mut s = String::new();
+        let rows: Vec<Vec<String>> = u
+            .json
+            .peaks
+            .iter()
+            .map(|p| {
+                let sm = p.separation_margin.as_ref();
+                vec![
+                    p.dof.clone(),
+                    output::num(p.rpm),
+                    amplitude_text(&p.dof, p.amplitude),
+                    format!("{:.1}", p.phase_deg),
+                    p.amplification_factor
+                        .map_or("-".into(), |a| format!("{a:.2}")),
+                    sm.map_or("-".into(), |s| format!("{:.1}", s.actual_percent)),
+                    sm.map_or("-".into(), |s| format!("{:.1}", s.required_percent)),
+                    sm.map_or("-".into(), |s| if s.meets { "yes" } else { "no" }.into()),
+                ]
+            })
+            .collect();
+        s.push_str(&table_html(
+            "peaks",
+            &[
+                "dof",
+                "rpm",
+                "amplitude",
+                "phase (°)",
+                "AF",
+                "SM (%)",
+                "required SM (%)",
+                "meets",
+            ],
+            &rows,
+        ));
+        html.push_str(&s);
+        for f in ["bode.svg", "polar.svg", "orbit.svg"] {
+            if let Some(p) = find(f) {
+                html.push_str(&figure(p));
+            }
+        }
+    } else {
+        html.push_str("<p>The model declares no unbalance.</p>\n");
+    }
+    html.push_str("<h2 id=\"time-response\">Time response</h2>\n");
+    if let Some(p) = find("time.svg") {
+        html.push_str(&figure(p));
+    }
+    for n in &notes {
+        let _ = writeln!(html, "<p class=\"note\">{}</p>", esc(n));
+    }
+    if !params.is_empty() {
+        let _ = writeln!(
+            html,
+            "<h2>Parameter file</h2>\n<pre>{}</pre>",
+            esc(&params::run(model, false)?)
+        );
+    }
+
+    let results = serde_json::json!({
+        "model": model.label,
+        "type_name": model.name(),
+        "description": model.description(),
+        "dofs": dofs,
+        "parameters": params,
+        "equations": if eq.is_some() { equations::symbolic(model)? } else { serde_json::Value::Null },
+        "matrices": serde_json::from_str::<serde_json::Value>(&matrices::run(model, 0.0, true)?)
+            .unwrap_or_default(),
+        "speeds": spec,
+        "operating_range_rpm": operating,
+        "modal": modal_json,
+        "campbell": camp,
+        "critical_speeds": critical_json(&crit),
+        "stability": stab,
+        "unbalance": unb.as_ref().map(|u| &u.json),
+        "time": tj,
+        "summary": summary,
+        "plots": plots.iter().map(|p| p.file).collect::<Vec<_>>(),
+    });
     let write = |name: &str, text: &str| {
         let p = out.join(name);
         std::fs::write(&p, text).map_err(|e| CliError::io(p.display(), e))
     };
+    for p in &plots {
+        write(p.file, &p.svg)?;
+    }
+    let results_text = output::json(&results);
+    write("results.json", &results_text)?;
+    let _ = writeln!(
+        html,
+        "<p class=\"note\">Written by <code>rotorgen report {}</code> in {:.0} ms; the numbers are in <code>results.json</code>, each plot also as an SVG file.</p>\n</body></html>",
+        esc(&model.label),
+        started.elapsed().as_secs_f64() * 1e3
+    );
     write("index.html", &html)?;
-    if let Some(svg) = &svg {
-        write("rotor.svg", svg)?;
-    }
-    write("results.json", &output::json(&results))?;
+    progress.done();
     if json {
-        return Ok(output::json(&results));
+        return Ok(results_text);
     }
-    Ok(format!(
-        "{} ({}, {} DOFs): {}\nwrote {}, {}{}\n",
+    let mut text = format!(
+        "{} ({}, {} DOFs): {}\n",
         model.label,
         model.name(),
         dofs.len(),
-        model.description(),
+        model.description()
+    );
+    for s in &summary {
+        let _ = writeln!(text, "  {s}");
+    }
+    if let Some(u) = &unb
+        && !u.json.peaks.is_empty()
+    {
+        let lateral: Vec<PeakJson> = u
+            .json
+            .peaks
+            .iter()
+            .filter(|p| plot_dofs.contains(&p.dof))
+            .cloned()
+            .collect();
+        if !lateral.is_empty() {
+            let _ = write!(
+                text,
+                "\npeaks of {}\n{}",
+                plot_dofs.join(", "),
+                peak_table(&lateral)
+            );
+        }
+    }
+    let _ = writeln!(
+        text,
+        "\nwrote {}, {} and {} SVG plots in {}",
         out.join("index.html").display(),
         out.join("results.json").display(),
-        if svg.is_some() {
-            format!(", {}", out.join("rotor.svg").display())
-        } else {
-            String::new()
-        }
-    ))
+        plots.len(),
+        out.display()
+    );
+    Ok(text)
 }

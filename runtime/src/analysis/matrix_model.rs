@@ -28,6 +28,10 @@
 //!   default zero), `stiffness` (K; required unless `speed_table.stiffness` is given): each an
 //!   n×n matrix, **row-major**, either as an array of n rows or as a flat array of n² numbers.
 //!   The equations are `M q̈ + (C_b + Ω G) q̇ + K q = F`, Ω in rad/s.
+//! - `unbalance` (optional): the rotating loads of the model's unbalance, as a
+//!   [`Forcing`](super::Forcing) (`{"loads": [{"dof_a", "dof_b", "magnitude", "phase_deg",
+//!   "scaling"}]}`); the analyses do not use it themselves, but a caller can take it from
+//!   [`MatrixModel::unbalance`] (the command line does).
 //! - `speed_table` (optional): bearing coefficients that depend on speed. `speeds_rad_s` is
 //!   strictly increasing; `stiffness` and `damping` (each optional) hold one full n×n matrix per
 //!   speed and **replace** the top-level `stiffness`/`damping`. Between tabulated speeds each
@@ -41,6 +45,7 @@ use serde::{Deserialize, Serialize};
 
 use super::error::AnalysisError;
 use super::stations::{Station, detect_stations};
+use super::unbalance::Forcing;
 use crate::error::ModelError;
 use crate::state_space::{DynMatrices, SystemMatrices};
 
@@ -59,6 +64,7 @@ pub struct MatrixModel {
     stations: Vec<Station>,
     mats: SystemMatrices,
     table: Option<SpeedTable>,
+    unbalance: Option<Forcing>,
 }
 
 impl MatrixModel {
@@ -97,6 +103,7 @@ impl MatrixModel {
                 stiffness,
             },
             table: None,
+            unbalance: None,
         })
     }
 
@@ -182,8 +189,20 @@ impl MatrixModel {
                 stiffness: t.stiffness.as_ref().map(|l| l.iter().map(rows).collect()),
                 damping: t.damping.as_ref().map(|l| l.iter().map(rows).collect()),
             }),
+            unbalance: self.unbalance.clone(),
         };
         serde_json::to_string_pretty(&file).map_err(|e| AnalysisError::MatrixFile(e.to_string()))
+    }
+
+    /// Attaches the model's unbalance (kept with the model and written to its JSON).
+    pub fn with_unbalance(mut self, unbalance: Forcing) -> Self {
+        self.unbalance = Some(unbalance);
+        self
+    }
+
+    /// The unbalance given with the model (the file's `unbalance`), if any.
+    pub fn unbalance(&self) -> Option<&Forcing> {
+        self.unbalance.as_ref()
     }
 
     /// The constant matrices (K and C_b as given at the top level).
@@ -367,6 +386,8 @@ struct MatrixFile {
     stiffness: Option<MatrixJson>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     speed_table: Option<SpeedTableJson>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    unbalance: Option<Forcing>,
 }
 
 impl MatrixFile {
@@ -422,6 +443,9 @@ impl MatrixFile {
         }
         if let Some((speeds, k, c)) = table {
             model = model.with_speed_table(speeds, k, c)?;
+        }
+        if let Some(u) = self.unbalance {
+            model = model.with_unbalance(u);
         }
         Ok(model)
     }

@@ -343,6 +343,32 @@ impl DerivedModel {
             .collect()
     }
 
+    /// The declared unbalance as the analyses' [`Forcing`](crate::analysis::Forcing), at the
+    /// current parameters: a force on (x, y) is a [`RotatingLoad`](crate::analysis::RotatingLoad)
+    /// at phase φ; a moment on (θx, θy) one at phase φ + 90° (`M_θx = iΩ²A e^{iφ}`,
+    /// `M_θy = Ω²A e^{iφ}`). Both scale with Ω². It gives the same force vector as
+    /// [`unbalance_forcing`](Self::unbalance_forcing).
+    pub fn forcing(&self) -> crate::analysis::Forcing {
+        let names = self.coordinates();
+        let name = |i: usize| names.get(i).cloned().unwrap_or_default();
+        crate::analysis::Forcing::new(
+            self.unbalance
+                .iter()
+                .map(|u| crate::analysis::RotatingLoad {
+                    dof_a: name(u.first),
+                    dof_b: name(u.second),
+                    magnitude: self.eval(&u.amount),
+                    phase_deg: self.eval(&u.phase_deg)
+                        + match u.kind {
+                            UnbalanceKind::Force => 0.0,
+                            UnbalanceKind::Moment => 90.0,
+                        },
+                    scaling: crate::analysis::LoadScaling::SpeedSquared,
+                })
+                .collect(),
+        )
+    }
+
     /// The complex amplitude `F` of the unbalance forcing `R(t) = Re(F e^{iΩt})` at spin
     /// speed `spin` (rad/s), one entry per coordinate (see [`UnbalanceKind`]).
     pub fn unbalance_forcing(&self, spin: f64) -> Vec<Complex<f64>> {
@@ -396,5 +422,28 @@ impl DynMatrices for DerivedModel {
     fn matrices_at(&self, _spin: f64) -> Result<SystemMatrices, ModelError> {
         self.validate()?;
         Ok(self.system_matrices())
+    }
+
+    /// The matrices of a derived model do not depend on the speed (Ω multiplies G only).
+    fn speed_dependent(&self) -> bool {
+        false
+    }
+
+    /// The declared `[[stations]]` with their axial positions; without any, the stations
+    /// detected from the coordinate names.
+    fn stations(&self) -> Vec<crate::analysis::Station> {
+        if self.stations.is_empty() {
+            return crate::analysis::detect_stations(self.coordinates());
+        }
+        self.stations
+            .iter()
+            .zip(self.station_positions())
+            .map(|(s, z)| crate::analysis::Station {
+                name: s.name.clone(),
+                x: s.x,
+                y: s.y,
+                position: z.filter(|z| z.is_finite()),
+            })
+            .collect()
     }
 }

@@ -215,15 +215,16 @@ pub fn polar_svg(response: &UnbalanceResponse, dof: &str) -> Result<String, Anal
                     continue;
                 }
                 placed.push((x, y));
+                // The label is offset in pixels: SVG collapses a leading space, which left
+                // the dot over the label's first digit.
                 chart
-                    .draw_series([Circle::new((x, y), 4, BLACK.filled())])
-                    .map_err(plot_err)?;
-                chart
-                    .draw_series([Text::new(
-                        format!(" {:.0} rpm", response.speeds_rpm[k]),
-                        (x, y),
-                        (FONT, 15).into_font().color(&BLACK),
-                    )])
+                    .draw_series([EmptyElement::at((x, y))
+                        + Circle::new((0, 0), 4, BLACK.filled())
+                        + Text::new(
+                            format!("{:.0} rpm", response.speeds_rpm[k]),
+                            (7, 2),
+                            (FONT, 15).into_font().color(&BLACK),
+                        )])
                     .map_err(plot_err)?;
             }
         }
