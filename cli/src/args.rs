@@ -77,6 +77,10 @@ pub enum Command {
             allow_negative_numbers = true
         )]
         speed_rpm: f64,
+        /// Also write the model as a matrix file (`.json`, M, C_b, G, K with station
+        /// positions and unbalance), which any command then takes as MODEL.
+        #[arg(long, value_name = "FILE")]
+        export: Option<PathBuf>,
     },
     /// The modes at one speed: frequency, damping, log dec, whirl.
     Modal {

@@ -38,8 +38,15 @@ pub fn run_cli(cli: Cli) -> Result<String> {
             let m = load(&model)?;
             commands::generated::run(&m, json)
         }
-        Command::Matrices { model, speed_rpm } => {
+        Command::Matrices {
+            model,
+            speed_rpm,
+            export,
+        } => {
             let m = load(&model)?;
+            if let Some(path) = &export {
+                commands::matrices::export(&m, speed_rpm, path)?;
+            }
             commands::matrices::run(&m, speed_rpm, json)
         }
         Command::Modal { model, speed_rpm } => {

@@ -89,6 +89,78 @@ pub fn json(v: &impl serde::Serialize) -> String {
     s
 }
 
+/// The key order of a matrix file (other keys follow, alphabetically).
+const KEY_ORDER: [&str; 13] = [
+    "dof_names",
+    "station_positions",
+    "mass",
+    "damping",
+    "gyroscopic",
+    "stiffness",
+    "speed_table",
+    "unbalance",
+    "dof_a",
+    "dof_b",
+    "magnitude",
+    "phase_deg",
+    "scaling",
+];
+
+/// Pretty JSON with every array of numbers or strings (a matrix row, the DOF names) on one
+/// line, the keys of a matrix file in their documented order, and a trailing newline: a
+/// matrix reads as a matrix.
+pub fn json_rows(v: &serde_json::Value) -> String {
+    fn go(v: &serde_json::Value, indent: usize, out: &mut String) {
+        use serde_json::Value;
+        let pad = |n: usize| "  ".repeat(n);
+        match v {
+            Value::Array(a) if a.iter().all(|x| x.is_number() || x.is_string()) => {
+                let items: Vec<String> = a.iter().map(|x| x.to_string()).collect();
+                out.push('[');
+                out.push_str(&items.join(", "));
+                out.push(']');
+            }
+            Value::Array(a) => {
+                out.push_str("[\n");
+                for (i, x) in a.iter().enumerate() {
+                    out.push_str(&pad(indent + 1));
+                    go(x, indent + 1, out);
+                    out.push_str(if i + 1 < a.len() { ",\n" } else { "\n" });
+                }
+                out.push_str(&pad(indent));
+                out.push(']');
+            }
+            Value::Object(m) => {
+                out.push_str("{\n");
+                let mut keys: Vec<(&String, &Value)> = m.iter().collect();
+                keys.sort_by_key(|(k, _)| {
+                    (
+                        KEY_ORDER
+                            .iter()
+                            .position(|o| o == k)
+                            .unwrap_or(KEY_ORDER.len()),
+                        k.as_str(),
+                    )
+                });
+                for (i, (k, x)) in keys.into_iter().enumerate() {
+                    out.push_str(&pad(indent + 1));
+                    out.push_str(&Value::String(k.clone()).to_string());
+                    out.push_str(": ");
+                    go(x, indent + 1, out);
+                    out.push_str(if i + 1 < m.len() { ",\n" } else { "\n" });
+                }
+                out.push_str(&pad(indent));
+                out.push('}');
+            }
+            other => out.push_str(&other.to_string()),
+        }
+    }
+    let mut s = String::new();
+    go(v, 0, &mut s);
+    s.push('\n');
+    s
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

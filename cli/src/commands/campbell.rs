@@ -183,9 +183,25 @@ pub fn campbell_json(model: &Loaded, d: &CampbellDiagram, c: &[CriticalSpeed]) -
     }
 }
 
-/// The stability scan.
-pub fn stability(model: &Loaded, d: &CampbellDiagram) -> Result<StabilityJson> {
-    let onset = stability_onset(model.as_dyn(), d).map_err(|e| model.analysis_error(e))?;
+/// The stability scan. Real parts within [`marginal_tolerance`] of zero count as zero (an
+/// undamped mode is marginally stable, not unstable by rounding).
+pub fn stability(model: &Loaded, d: &mut CampbellDiagram) -> Result<StabilityJson> {
+    let clamped: Vec<f64> = d
+        .max_real_part
+        .iter()
+        .zip(&d.modal)
+        .map(|(&v, m)| {
+            if v.abs() <= marginal_tolerance(m) {
+                0.0
+            } else {
+                v
+            }
+        })
+        .collect();
+    let raw = std::mem::replace(&mut d.max_real_part, clamped);
+    let onset = stability_onset(model.as_dyn(), d);
+    d.max_real_part = raw;
+    let onset = onset.map_err(|e| model.analysis_error(e))?;
     let onset_rpm = match &onset {
         StabilityOnset::Stable { .. } => None,
         StabilityOnset::UnstableAtStart { speed_rpm, .. } => Some(*speed_rpm),
@@ -200,6 +216,17 @@ pub fn stability(model: &Loaded, d: &CampbellDiagram) -> Result<StabilityJson> {
         onset,
         max_real_part: d.max_real_part.clone(),
     })
+}
+
+/// The size under which a real part counts as zero at one speed: 1e-9 × the largest |λ|.
+pub fn marginal_tolerance(m: &rotorgen::analysis::ModalAnalysis) -> f64 {
+    let top = m
+        .modes
+        .iter()
+        .map(|x| x.eigenvalue.norm())
+        .chain(m.real_eigenvalues.iter().map(|v| v.abs()))
+        .fold(0.0, f64::max);
+    1e-9 * top
 }
 
 /// One line on stability.
@@ -394,8 +421,8 @@ pub fn run_critical(
 /// Runs `stability`.
 pub fn run_stability(model: &Loaded, speeds: Option<&str>, json: bool) -> Result<String> {
     let spec = speeds_or_default(model, speeds, DEFAULT_COUNT)?;
-    let d = diagram(model, &spec)?;
-    let s = stability(model, &d)?;
+    let mut d = diagram(model, &spec)?;
+    let s = stability(model, &mut d)?;
     if json {
         return Ok(output::json(&s));
     }

@@ -3,7 +3,7 @@
 use serde::Serialize;
 
 use crate::commands::{check_speed, rpm_to_rad_s};
-use crate::error::Result;
+use crate::error::{CliError, Result};
 use crate::model::Loaded;
 use crate::output;
 
@@ -61,4 +61,54 @@ pub fn run(model: &Loaded, speed_rpm: f64, json: bool) -> Result<String> {
         out.push_str(&output::matrix(mat, &dofs));
     }
     Ok(out)
+}
+
+/// The model as a matrix model (M, C_b, G, K at `speed_rpm`, the station positions where the
+/// matrix model's stations, detected from the names, are the model's, and the unbalance).
+pub fn matrix_model(model: &Loaded, speed_rpm: f64) -> Result<rotorgen::analysis::MatrixModel> {
+    let speed_rpm = check_speed("speed-rpm", speed_rpm)?;
+    let m = model.matrices_at(rpm_to_rad_s(speed_rpm))?;
+    let err = |e| model.analysis_error(e);
+    let mut mm = rotorgen::analysis::MatrixModel::new(
+        model.dofs(),
+        m.mass,
+        m.damping,
+        m.gyroscopic,
+        m.stiffness,
+    )
+    .map_err(err)?;
+    let declared = model.stations();
+    let positions: Option<Vec<f64>> = rotorgen::DynMatrices::stations(&mm)
+        .iter()
+        .map(|s| {
+            declared
+                .iter()
+                .find(|d| d.x == s.x && d.y == s.y)
+                .and_then(|d| d.position)
+                .map(|z| z + 0.0) // no -0
+        })
+        .collect();
+    if let Some(p) = positions.filter(|p| !p.is_empty()) {
+        mm = mm.with_station_positions(&p).map_err(err)?;
+    }
+    if let Some(f) = model.forcing() {
+        mm = mm.with_unbalance(f);
+    }
+    Ok(mm)
+}
+
+/// Writes the model as a matrix file.
+pub fn export(model: &Loaded, speed_rpm: f64, path: &std::path::Path) -> Result<()> {
+    let mm = matrix_model(model, speed_rpm)?;
+    let text = mm.to_json_string().map_err(|e| model.analysis_error(e))?;
+    let text = serde_json::from_str::<serde_json::Value>(&text)
+        .map(|v| output::json_rows(&v))
+        .unwrap_or(text);
+    if model.as_dyn().speed_dependent() {
+        return Err(CliError::Unsupported(format!(
+            "{}: its matrices depend on the speed; a matrix file of one speed would not be the same model",
+            model.label
+        )));
+    }
+    std::fs::write(path, text).map_err(|e| CliError::io(path.display(), e))
 }

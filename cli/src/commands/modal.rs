@@ -68,12 +68,15 @@ pub struct ModalJson {
 }
 
 /// The JSON form of a modal analysis.
+/// Real parts within 1e-9 × the largest |λ| of zero count as zero: an undamped mode is
+/// marginally stable, not unstable by rounding.
 pub fn to_json(model: &Loaded, speed_rpm: f64, m: &ModalAnalysis) -> ModalJson {
+    let tol = crate::commands::campbell::marginal_tolerance(m);
     ModalJson {
         model: model.label.clone(),
         speed_rpm,
         speed_rad_s: m.speed_rad_s,
-        stable: m.stable,
+        stable: m.max_real_part <= tol,
         max_real_part: m.max_real_part,
         dofs: model.dofs(),
         modes: m
@@ -93,7 +96,7 @@ pub fn to_json(model: &Loaded, speed_rpm: f64, m: &ModalAnalysis) -> ModalJson {
                 log_dec: mode.log_dec,
                 whirl: mode.whirl.direction,
                 whirl_ratio: mode.whirl.ratio,
-                stable: mode.stable,
+                stable: mode.eigenvalue.re <= tol,
                 shape: mode
                     .shape
                     .iter()

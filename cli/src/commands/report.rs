@@ -311,12 +311,12 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
 
     // Campbell diagram, critical speeds, stability.
     progress.stage("Campbell diagram");
-    let d = diagram(model, &spec)?;
+    let mut d = diagram(model, &spec)?;
     progress.stage("critical speeds");
     let crit = criticals(model, &d, &[1.0])?;
     let camp: CampbellJson = campbell_json(model, &d, &crit);
     progress.stage("stability");
-    let stab: StabilityJson = stability(model, &d)?;
+    let stab: StabilityJson = stability(model, &mut d)?;
 
     // Unbalance response.
     progress.stage("unbalance response");

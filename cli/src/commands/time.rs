@@ -183,7 +183,7 @@ pub fn csv(r: &TimeResponse) -> String {
     for (k, t) in r.times.iter().enumerate() {
         let _ = write!(s, "{t}");
         for d in &r.displacements {
-            let _ = write!(s, ",{}", d[k]);
+            let _ = write!(s, ",{:e}", d[k]);
         }
         s.push('\n');
     }
