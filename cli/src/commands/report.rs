@@ -196,12 +196,16 @@ impl Progress {
         {
             bar.set_style(style.progress_chars("=> "));
         }
+        bar.enable_steady_tick(std::time::Duration::from_millis(120));
         Progress(Some(bar))
     }
+    /// Starts stage `msg` (the previous one, if any, is done).
     fn stage(&self, msg: &'static str) {
         if let Some(b) = &self.0 {
+            if !b.message().is_empty() {
+                b.inc(1);
+            }
             b.set_message(msg);
-            b.inc(1);
         }
     }
     fn done(&self) {
