@@ -351,9 +351,13 @@ pub fn apply_params(model: &mut Loaded, path: &Path) -> Result<()> {
 /// and column: `file.json:4:12: ...`.
 pub fn load_matrix_file(path: &Path) -> Result<MatrixModel> {
     let text = std::fs::read_to_string(path).map_err(|e| CliError::io(path.display(), e))?;
-    MatrixModel::from_json_str(&text).map_err(|e| {
-        CliError::MatrixFile(locate_matrix_error(&path.display().to_string(), &text, &e))
-    })
+    parse_matrix_file(&path.display().to_string(), &text)
+}
+
+/// Reads the text of a matrix file named `file` (for error messages).
+pub fn parse_matrix_file(file: &str, text: &str) -> Result<MatrixModel> {
+    MatrixModel::from_json_str(text)
+        .map_err(|e| CliError::MatrixFile(locate_matrix_error(file, text, &e)))
 }
 
 /// One line `file:line:column: message` for an error of a matrix file.

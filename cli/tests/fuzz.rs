@@ -1,5 +1,6 @@
-//! Fuzzing the model-file and parameter-file paths with proptest: random text and random
-//! mutations of the shipped model files must give `Ok` or a located error, never a panic.
+//! Fuzzing the model-file, matrix-file and parameter-file paths with proptest: random text
+//! and random mutations of the shipped model and matrix files must give `Ok` or a located
+//! one-line error, never a panic.
 
 use proptest::prelude::*;
 
@@ -123,6 +124,25 @@ fn check(text: &str) {
     }
 }
 
+const MATRIX_FILE: &str = include_str!("../../examples/models/eight_dof_matrices.json");
+
+fn check_matrix(text: &str) {
+    match rotorgen_cli::model::parse_matrix_file("fuzz.json", text) {
+        Ok(model) => {
+            // A model that loads is analysed without panicking, whatever its numbers.
+            let _ = rotorgen::analysis::modal_analysis(&model, 100.0);
+            if let Some(f) = model.unbalance() {
+                let _ = rotorgen::analysis::unbalance_response(&model, f, &[10.0, 100.0]);
+            }
+        }
+        Err(e) => {
+            let line = e.to_string();
+            assert!(line.starts_with("fuzz.json"), "{line}");
+            assert!(!line.contains('\n'), "{line}");
+        }
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 400, failure_persistence: None, ..ProptestConfig::default() })]
 
@@ -133,6 +153,18 @@ proptest! {
     ) {
         let text = mutations.iter().fold(FILES[file].to_string(), apply);
         check(&text);
+    }
+
+    #[test]
+    fn mutated_matrix_files_never_panic(mutations in proptest::collection::vec(mutation(), 1..6)) {
+        let text = mutations.iter().fold(MATRIX_FILE.to_string(), apply);
+        check_matrix(&text);
+    }
+
+    #[test]
+    fn random_matrix_text_never_panics(text in "[ -~\n]{0,120}") {
+        check_matrix(&text);
+        check_matrix(&format!("{{\"dof_names\": [\"x\"], \"mass\": [[1]], \"stiffness\": {text}}}"));
     }
 
     #[test]

@@ -298,7 +298,7 @@ pub fn campbell_table(j: &CampbellJson) -> String {
     let shown: Vec<&TrackJson> = j.modes.iter().take(8).collect();
     let step = n.div_ceil(12).max(1);
     let mut idx: Vec<usize> = (0..n).step_by(step).collect();
-    if idx.last() != Some(&(n - 1)) && n > 0 {
+    if n > 0 && idx.last() != Some(&(n - 1)) {
         idx.push(n - 1);
     }
     let headers: Vec<String> = std::iter::once("rpm".to_string())
