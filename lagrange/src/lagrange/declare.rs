@@ -1,0 +1,130 @@
+//! The symbol table and the generalized forces of a declaration.
+
+use super::{Context, Force, has_acceleration, lower_bound};
+use crate::error::{Error, ErrorKind};
+use crate::expr::{Atom, Expr};
+use crate::lower::Symbols;
+use crate::rational::Rational;
+
+impl Context<'_> {
+    /// Builds the symbol table and lowers the definitions and every generalized force
+    /// (explicit forces, bearings, gyroscopic moments).
+    pub(super) fn declare(&mut self) -> (Symbols, Vec<Force>) {
+        let spec = self.spec;
+        let time = spec.time.as_ref().map_or("t", |d| d.name.as_str());
+        let mut symbols = Symbols::new(time);
+        if spec.coordinates.is_empty() {
+            self.errors.push(Error::new(ErrorKind::NoCoordinates));
+        }
+        for d in &spec.coordinates {
+            let r = symbols.add_coordinate(&d.name, d.loc);
+            self.push(r);
+        }
+        for d in &spec.params {
+            let r = symbols.add_param(&d.name, d.loc);
+            self.push(r);
+        }
+        if let Some(d) = &spec.spin {
+            let r = symbols.set_spin(&d.name, d.loc);
+            self.push(r);
+        }
+        for d in &spec.variables {
+            let r = symbols.add_variable(&d.name, d.loc);
+            self.push(r);
+        }
+        for def in &spec.definitions {
+            let value = symbols.lower(&def.value);
+            if let Some(v) = self.push(value) {
+                let r = symbols.define(&def.name.name, v, def.name.loc);
+                self.push(r);
+            }
+        }
+        let mut forces = Vec::new();
+        for f in &spec.forces {
+            let i = self.coordinate(&symbols, &f.coordinate);
+            let v = lower_bound(&symbols, &f.value);
+            if let (Some(i), Some(v)) = (i, self.push(v)) {
+                forces.push(Force {
+                    coordinate: i,
+                    value: v,
+                    loc: f.value.loc,
+                });
+            }
+        }
+        for b in &spec.bearings {
+            let (x, y) = (
+                self.coordinate(&symbols, &b.x),
+                self.coordinate(&symbols, &b.y),
+            );
+            let mut k = Vec::with_capacity(8);
+            for key in &b.coefficients {
+                match symbols.param(key) {
+                    Some(p) => k.push(Expr::atom(Atom::Param(p))),
+                    None => self.fail(
+                        b.loc,
+                        ErrorKind::UnknownSymbol {
+                            name: key.clone(),
+                            hint: String::new(),
+                        },
+                    ),
+                }
+            }
+            let (Some(x), Some(y), [kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy]) = (x, y, k.as_slice())
+            else {
+                continue;
+            };
+            let (qx, qy) = (Expr::atom(Atom::Coord(x)), Expr::atom(Atom::Coord(y)));
+            let (vx, vy) = (Expr::atom(Atom::Vel(x)), Expr::atom(Atom::Vel(y)));
+            let fx = -(&(&(kxx * &qx) + &(kxy * &qy)) + &(&(cxx * &vx) + &(cxy * &vy)));
+            let fy = -(&(&(kyx * &qx) + &(kyy * &qy)) + &(&(cyx * &vx) + &(cyy * &vy)));
+            forces.push(Force {
+                coordinate: x,
+                value: fx,
+                loc: b.loc,
+            });
+            forces.push(Force {
+                coordinate: y,
+                value: fy,
+                loc: b.loc,
+            });
+        }
+        for g in &spec.gyroscopic {
+            let tx = self.coordinate(&symbols, &g.theta_x);
+            let ty = self.coordinate(&symbols, &g.theta_y);
+            if !symbols.has_spin() {
+                self.fail(g.loc, ErrorKind::MissingSpin);
+            }
+            let ip = lower_bound(&symbols, &g.polar_inertia);
+            let (Some(tx), Some(ty), Some(ip)) = (tx, ty, self.push(ip)) else {
+                continue;
+            };
+            if !symbols.has_spin() {
+                continue;
+            }
+            let ip_spin = &ip * &Expr::atom(Atom::Spin);
+            let mx = -(&ip_spin * &Expr::atom(Atom::Vel(ty)));
+            let my = &ip_spin * &Expr::atom(Atom::Vel(tx));
+            forces.push(Force {
+                coordinate: tx,
+                value: mx,
+                loc: g.loc,
+            });
+            forces.push(Force {
+                coordinate: ty,
+                value: my,
+                loc: g.loc,
+            });
+        }
+        for f in &forces {
+            if let Some((m, _)) = f.value.terms().iter().find(|(m, _)| has_acceleration(m)) {
+                let coordinate = symbols.names().coordinates[f.coordinate as usize].clone();
+                let term = symbols.names().monomial_text(m, &Rational::one());
+                self.fail(
+                    f.loc,
+                    ErrorKind::ForceDependsOnAcceleration { coordinate, term },
+                );
+            }
+        }
+        (symbols, forces)
+    }
+}

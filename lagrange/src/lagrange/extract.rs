@@ -1,0 +1,176 @@
+//! Reading M, C_b, G, K and the forcing off the linear residuals, and checking them.
+
+use super::{Context, Derivation, ParamConstraint, Residual, SparseMatrix};
+use crate::error::{Error, ErrorKind};
+use crate::expr::{Atom, Expr};
+use crate::lower::Symbols;
+use crate::print::Names;
+
+impl Context<'_> {
+    /// Reads M, C, K and the forcing off the linear residuals and checks them.
+    pub(super) fn extract(&mut self, symbols: &Symbols, residuals: Vec<Residual>) -> Derivation {
+        let names = symbols.names().clone();
+        let n = names.coordinates.len();
+        let (mut m, mut c, mut k) = (Vec::new(), Vec::new(), Vec::new());
+        let mut forcing = vec![Expr::zero(); n];
+        for (i, r) in residuals.iter().enumerate() {
+            for (mono, coef) in r.value.terms() {
+                let small: Vec<&(Atom, i32)> = mono
+                    .factors()
+                    .iter()
+                    .filter(|(a, _)| a.is_small())
+                    .collect();
+                match small.as_slice() {
+                    [] => forcing[i].add_assign(&Expr::term(mono.clone(), -coef.clone())),
+                    [(a, 1)] => {
+                        let entry = Expr::term(mono.without(a), coef.clone());
+                        match a {
+                            Atom::Acc(j) => m.push((i, *j as usize, entry)),
+                            Atom::Vel(j) => c.push((i, *j as usize, entry)),
+                            Atom::Coord(j) => k.push((i, *j as usize, entry)),
+                            _ => {}
+                        }
+                    }
+                    _ => {
+                        let coordinate = names.coordinates[i].clone();
+                        let term = names.monomial_text(mono, &coef.abs());
+                        self.fail(r.loc, ErrorKind::Nonlinear { coordinate, term });
+                    }
+                }
+            }
+        }
+        let mass = SparseMatrix::from_entries(n, m);
+        let full_damping = SparseMatrix::from_entries(n, c);
+        let stiffness = SparseMatrix::from_entries(n, k);
+        let mut has_inertia = vec![false; n];
+        for (r, _, _) in &mass.entries {
+            has_inertia[*r] = true;
+        }
+        for (i, has) in has_inertia.iter().enumerate() {
+            if !has {
+                let coordinate = names.coordinates[i].clone();
+                self.fail(
+                    self.spec.coordinates[i].loc,
+                    ErrorKind::NoInertia { coordinate },
+                );
+            }
+        }
+        let (mut cb, mut g) = (Vec::new(), Vec::new());
+        for (i, j, e) in &full_damping.entries {
+            for (mono, coef) in e.terms() {
+                match mono.exponent(&Atom::Spin) {
+                    0 => cb.push((*i, *j, Expr::term(mono.clone(), coef.clone()))),
+                    1 => g.push((*i, *j, Expr::term(mono.without(&Atom::Spin), coef.clone()))),
+                    _ => self.matrix_error(&names, "C", *i, *j, e, true),
+                }
+            }
+        }
+        let damping = SparseMatrix::from_entries(n, cb);
+        let gyroscopic = SparseMatrix::from_entries(n, g);
+        for (label, matrix, spin_ok) in [
+            ("M", &mass, false),
+            ("C", &full_damping, true),
+            ("K", &stiffness, false),
+        ] {
+            for (i, j, e) in &matrix.entries {
+                if e.contains(&Atom::Time) {
+                    self.matrix_error(&names, label, *i, *j, e, false);
+                } else if !spin_ok && e.contains(&Atom::Spin) {
+                    self.matrix_error(&names, label, *i, *j, e, true);
+                } else if e.contains_any(&Atom::is_function) {
+                    let entry = names.text(e);
+                    let (row, col) = (names.coordinates[*i].clone(), names.coordinates[*j].clone());
+                    let matrix = label.to_string();
+                    self.errors
+                        .push(Error::new(ErrorKind::UnsupportedCoefficient {
+                            matrix,
+                            row,
+                            col,
+                            entry,
+                        }));
+                }
+            }
+        }
+        let constraints = constraints(
+            names.params.len(),
+            &mass,
+            [&damping, &gyroscopic, &stiffness, &mass],
+        );
+        Derivation {
+            name: self.spec.name.clone(),
+            has_spin: symbols.has_spin(),
+            names,
+            mass,
+            damping,
+            gyroscopic,
+            stiffness,
+            forcing,
+            constraints,
+        }
+    }
+
+    fn matrix_error(
+        &mut self,
+        names: &Names,
+        matrix: &str,
+        i: usize,
+        j: usize,
+        e: &Expr,
+        spin: bool,
+    ) {
+        let (row, col) = (names.coordinates[i].clone(), names.coordinates[j].clone());
+        let entry = names.text(e);
+        let matrix = matrix.to_string();
+        let kind = if spin {
+            ErrorKind::SpinDependence {
+                matrix,
+                row,
+                col,
+                entry,
+            }
+        } else {
+            ErrorKind::TimeVarying {
+                matrix,
+                row,
+                col,
+                entry,
+            }
+        };
+        let loc = self.spec.coordinates.get(i).map(|d| d.loc);
+        self.errors.push(Error { loc, kind });
+    }
+}
+
+/// Parameters on the diagonal of M must be positive; those with negative powers in any
+/// matrix, nonzero.
+fn constraints<'m>(
+    count: usize,
+    mass: &SparseMatrix,
+    all: impl IntoIterator<Item = &'m SparseMatrix>,
+) -> Vec<ParamConstraint> {
+    let mut out = vec![ParamConstraint::default(); count];
+    for (i, j, e) in &mass.entries {
+        if i != j {
+            continue;
+        }
+        for (mono, _) in e.terms() {
+            for (a, _) in mono.factors() {
+                if let Atom::Param(p) = a {
+                    out[*p as usize].positive = true;
+                }
+            }
+        }
+    }
+    for matrix in all {
+        for (_, _, e) in &matrix.entries {
+            for (mono, _) in e.terms() {
+                for (a, exp) in mono.factors() {
+                    if let (Atom::Param(p), true) = (a, *exp < 0) {
+                        out[*p as usize].nonzero = true;
+                    }
+                }
+            }
+        }
+    }
+    out
+}
