@@ -97,14 +97,7 @@ pub fn bode_svg(response: &UnbalanceResponse, dofs: &[&str]) -> Result<String, A
                     PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
                 });
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .label_font((FONT, 16))
-            .background_style(WHITE.mix(0.9))
-            .border_style(BLACK)
-            .draw()
-            .map_err(plot_err)?;
+        draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 16)?;
         let mut chart = ChartBuilder::on(&bottom)
             .margin(16)
             .margin_right(40)

@@ -6,7 +6,6 @@ use super::common::*;
 use crate::analysis::campbell::CampbellDiagram;
 use crate::analysis::critical::CriticalSpeed;
 use crate::analysis::error::AnalysisError;
-use crate::analysis::whirl::WhirlDirection;
 
 /// Campbell diagram: damped natural frequency (Hz) of every tracked mode versus speed (rpm),
 /// coloured by whirl at each point, the excitation lines `harmonics` × running speed, and the
@@ -125,16 +124,8 @@ pub fn campbell_svg(
                 .label("critical speed")
                 .legend(|(x, y)| Circle::new((x + 10, y), 6, BLACK.stroke_width(2)));
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
-            .label_font((FONT, 16))
-            .background_style(WHITE.mix(0.9))
-            .border_style(BLACK)
-            .draw()
-            .map_err(plot_err)?;
+        draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 16)?;
         root.present().map_err(plot_err)?;
     }
-    let _ = WhirlDirection::None;
     Ok(svg)
 }

@@ -1,5 +1,6 @@
 //! Shared plot styling.
 
+use plotters::coord::CoordTranslate;
 use plotters::prelude::*;
 
 use crate::analysis::error::AnalysisError;
@@ -109,6 +110,26 @@ pub(crate) fn tick(v: &f64) -> String {
         let s = format!("{v:.3}");
         s.trim_end_matches('0').trim_end_matches('.').to_string()
     }
+}
+
+/// Draws the legend of `chart` in the common style (white box, black border) at `position`.
+pub(crate) fn draw_legend<'a, DB, CT>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    position: SeriesLabelPosition,
+    font_size: u32,
+) -> Result<(), AnalysisError>
+where
+    DB: DrawingBackend + 'a,
+    CT: CoordTranslate,
+{
+    chart
+        .configure_series_labels()
+        .position(position)
+        .label_font((FONT, font_size))
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .draw()
+        .map_err(plot_err)
 }
 
 /// A legend sample line, solid or dashed, 20 px long.

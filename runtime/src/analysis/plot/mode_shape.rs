@@ -135,14 +135,7 @@ pub fn mode_shapes_svg(
             .map_err(plot_err)?
             .label("solid: x, dashed: y")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 8, y)], BLACK.stroke_width(1)));
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .label_font((FONT, 15))
-            .background_style(WHITE.mix(0.9))
-            .border_style(BLACK)
-            .draw()
-            .map_err(plot_err)?;
+        draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 15)?;
         root.present().map_err(plot_err)?;
     }
     Ok(svg)

@@ -91,14 +91,7 @@ pub fn log_dec_svg(diagram: &CampbellDiagram) -> Result<String, AnalysisError> {
             .map_err(plot_err)?
             .label("stability limit (δ = 0)")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(2)));
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .label_font((FONT, 16))
-            .background_style(WHITE.mix(0.9))
-            .border_style(BLACK)
-            .draw()
-            .map_err(plot_err)?;
+        draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 16)?;
         root.present().map_err(plot_err)?;
     }
     Ok(svg)
