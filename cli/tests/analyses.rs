@@ -3,53 +3,14 @@
 //! equal to `rotorgen::analysis` called directly; bad input gives one located line.
 
 use std::path::PathBuf;
-use std::process::Command;
 
 use rotorgen::analysis::{
     Forcing, campbell, critical_speeds, eight_dof_example, forcing_vector, modal_analysis,
     rpm_to_rad_s, unbalance_response,
 };
 
-struct Out {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn rotorgen(args: &[&str]) -> Out {
-    let out = Command::new(env!("CARGO_BIN_EXE_rotorgen"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("run rotorgen");
-    Out {
-        code: out.status.code().unwrap_or(-1),
-        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
-        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
-    }
-}
-
-fn ok(args: &[&str]) -> String {
-    let o = rotorgen(args);
-    assert_eq!(o.code, 0, "{args:?}: {}", o.stderr);
-    o.stdout
-}
-
-/// A failing command: exit status 1, exactly one `error:` line, no panic.
-fn fails(args: &[&str]) -> String {
-    let o = rotorgen(args);
-    assert_eq!(o.code, 1, "{args:?} should fail: {}{}", o.stdout, o.stderr);
-    let lines: Vec<&str> = o.stderr.lines().collect();
-    assert_eq!(
-        lines.len(),
-        1,
-        "{args:?}: one line expected, got {:?}",
-        o.stderr
-    );
-    assert!(lines[0].starts_with("error: "), "{}", o.stderr);
-    assert!(!o.stderr.contains("panicked") && !o.stderr.contains("internal error"));
-    lines[0].to_string()
-}
+mod common;
+use common::{fails, ok};
 
 fn json(s: &str) -> serde_json::Value {
     serde_json::from_str(s).unwrap_or_else(|e| panic!("not JSON ({e}): {s:.300}"))

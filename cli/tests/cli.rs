@@ -2,48 +2,9 @@
 //! input gives a one-line located error with a non-zero exit status, never a panic.
 
 use std::path::PathBuf;
-use std::process::Command;
 
-struct Out {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn rotorgen(args: &[&str]) -> Out {
-    let out = Command::new(env!("CARGO_BIN_EXE_rotorgen"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("run rotorgen");
-    Out {
-        code: out.status.code().unwrap_or(-1),
-        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
-        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
-    }
-}
-
-fn ok(args: &[&str]) -> String {
-    let o = rotorgen(args);
-    assert_eq!(o.code, 0, "{args:?}: {}", o.stderr);
-    o.stdout
-}
-
-/// Runs a failing command: exit status 1, exactly one `error:` line, no panic.
-fn fails(args: &[&str]) -> String {
-    let o = rotorgen(args);
-    assert_eq!(o.code, 1, "{args:?} should fail: {}{}", o.stdout, o.stderr);
-    let lines: Vec<&str> = o.stderr.lines().collect();
-    assert_eq!(
-        lines.len(),
-        1,
-        "{args:?}: one line expected, got {:?}",
-        o.stderr
-    );
-    assert!(lines[0].starts_with("error: "), "{}", o.stderr);
-    assert!(!o.stderr.contains("panicked") && !o.stderr.contains("backtrace"));
-    lines[0].to_string()
-}
+mod common;
+use common::{fails, ok, rotorgen};
 
 fn tmp(name: &str, text: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("rotorgen-cli-test-{}", std::process::id()));
