@@ -119,10 +119,20 @@ pub fn whirl_name(w: WhirlDirection) -> &'static str {
     }
 }
 
-/// The modes as a table.
-pub fn table(j: &ModalJson) -> String {
-    let rows: Vec<Vec<String>> = j
-        .modes
+/// The column headers of the modes table.
+pub const HEADERS: [&str; 7] = [
+    "mode",
+    "f_d (Hz)",
+    "Re λ (1/s)",
+    "ζ",
+    "log dec",
+    "whirl",
+    "whirl ratio",
+];
+
+/// One row of cells per mode, in the order of [`HEADERS`].
+pub fn rows(j: &ModalJson) -> Vec<Vec<String>> {
+    j.modes
         .iter()
         .map(|m| {
             vec![
@@ -135,19 +145,12 @@ pub fn table(j: &ModalJson) -> String {
                 format!("{:.3}", m.whirl_ratio),
             ]
         })
-        .collect();
-    output::table(
-        &[
-            "mode",
-            "f_d (Hz)",
-            "Re λ (1/s)",
-            "ζ",
-            "log dec",
-            "whirl",
-            "whirl ratio",
-        ],
-        &rows,
-    )
+        .collect()
+}
+
+/// The modes as a table.
+pub fn table(j: &ModalJson) -> String {
+    output::table(&HEADERS, &rows(j))
 }
 
 /// Runs the command.

@@ -599,33 +599,10 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
             output::num(m.speed_rpm),
             if m.stable { "stable" } else { "unstable" }
         );
-        let rows: Vec<Vec<String>> = m
-            .modes
-            .iter()
-            .map(|x| {
-                vec![
-                    (x.index + 1).to_string(),
-                    output::num(x.frequency_hz),
-                    output::num(x.eigenvalue.re),
-                    output::num(x.damping_ratio),
-                    output::num(x.log_dec),
-                    whirl_name(x.whirl).to_string(),
-                    format!("{:.3}", x.whirl_ratio),
-                ]
-            })
-            .collect();
         html.push_str(&table_html(
             "modes",
-            &[
-                "mode",
-                "f_d (Hz)",
-                "Re λ (1/s)",
-                "ζ",
-                "log dec",
-                "whirl",
-                "whirl ratio",
-            ],
-            &rows,
+            &super::modal::HEADERS,
+            &super::modal::rows(m),
         ));
     }
     if let Some(p) = find("mode_shapes.svg") {
