@@ -78,6 +78,9 @@ impl<T: crate::ModelInfo + Send + Sync> DynMatrices for T {
     fn speed_dependent(&self) -> bool {
         false
     }
+    fn stations(&self) -> Vec<crate::analysis::Station> {
+        crate::analysis::stations::stations_of_names(crate::ModelInfo::dof_names(self))
+    }
 }
 
 /// Builds `A = [[0, I], [−M⁻¹K, −M⁻¹C]]` for the state `[q; q̇]`.

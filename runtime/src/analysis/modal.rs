@@ -132,11 +132,12 @@ pub fn modal_from_matrices(
 ) -> Result<ModalAnalysis, AnalysisError> {
     let a = state_matrix_of(mats, spin)?;
     let n = mats.ndof();
-    let c = mats.damping_at(spin);
     let pencil = PencilRef {
         n,
         m: &mats.mass,
-        c: &c,
+        c_b: &mats.damping,
+        g: &mats.gyroscopic,
+        spin,
         k: &mats.stiffness,
     };
     let pairs = eigenpairs(&a, &pencil, spin)?;
@@ -210,15 +211,27 @@ pub(crate) fn state_matrix_of(
 ) -> Result<DMatrix<f64>, AnalysisError> {
     let n = mats.ndof();
     let m = &mats.mass;
-    let square = |x: &DMatrix<f64>| x.nrows() == n && x.ncols() == n;
-    let diagonal = square(m)
-        && square(&mats.damping)
-        && square(&mats.gyroscopic)
-        && square(&mats.stiffness)
-        && m.as_slice()
-            .chunks_exact(n.max(1))
-            .enumerate()
-            .all(|(j, col)| col.iter().enumerate().all(|(i, v)| i == j || *v == 0.0));
+    for (name, x) in [
+        ("M", m),
+        ("C", &mats.damping),
+        ("G", &mats.gyroscopic),
+        ("K", &mats.stiffness),
+    ] {
+        if x.nrows() != n || x.ncols() != n {
+            return Err(ModelError::Shape {
+                name: name.to_string(),
+                rows: x.nrows(),
+                cols: x.ncols(),
+                expected: n,
+            }
+            .into());
+        }
+    }
+    let diagonal = m
+        .as_slice()
+        .chunks_exact(n.max(1))
+        .enumerate()
+        .all(|(j, col)| col.iter().enumerate().all(|(i, v)| i == j || *v == 0.0));
     if !diagonal {
         if n <= 32 {
             return Ok(mats.state_matrix(spin)?);

@@ -1,6 +1,7 @@
 //! Stations: the x–y coordinate pairs at which whirl and orbits are defined.
 
 use serde::Serialize;
+use std::sync::Arc;
 
 use super::error::AnalysisError;
 use crate::error::ModelError;
@@ -12,8 +13,9 @@ use crate::state_space::{DynMatrices, SystemMatrices};
 /// of the two coordinates in the model's DOF order), `position` (axial position in m, or null).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Station {
-    /// The station's name: the common suffix of its coordinates (`"2"` for `x2`, `y2`).
-    pub name: String,
+    /// The station's name: the common suffix of its coordinates (`"2"` for `x2`, `y2`);
+    /// shared, since every mode's whirl refers to it.
+    pub name: Arc<str>,
     /// Index of the x coordinate.
     pub x: usize,
     /// Index of the y coordinate.
@@ -32,16 +34,23 @@ pub struct Station {
 ///     .iter().map(|s| s.to_string()).collect();
 /// let st = detect_stations(&names);
 /// assert_eq!(st.len(), 3);
-/// assert_eq!((st[1].name.as_str(), st[1].x, st[1].y), ("2", 2, 3));
+/// assert_eq!((&*st[1].name, st[1].x, st[1].y), ("2", 2, 3));
 /// ```
 pub fn detect_stations(dof_names: &[String]) -> Vec<Station> {
+    stations_of_names(dof_names)
+}
+
+/// [`detect_stations`] over any string slices (the macro models' `&'static str` names).
+pub(crate) fn stations_of_names<S: AsRef<str>>(dof_names: &[S]) -> Vec<Station> {
     let mut out = Vec::new();
     for (i, name) in dof_names.iter().enumerate() {
-        if let Some(suffix) = name.strip_prefix('x') {
-            let partner = format!("y{suffix}");
-            if let Some(j) = dof_names.iter().position(|n| *n == partner) {
+        if let Some(suffix) = name.as_ref().strip_prefix('x') {
+            let partner = dof_names
+                .iter()
+                .position(|n| n.as_ref().strip_prefix('y') == Some(suffix));
+            if let Some(j) = partner {
                 out.push(Station {
-                    name: suffix.to_string(),
+                    name: suffix.into(),
                     x: i,
                     y: j,
                     position: None,

@@ -402,7 +402,7 @@ fn assemble(
     let stations = stations
         .iter()
         .map(|s| StationResponse {
-            station: s.name.clone(),
+            station: s.name.to_string(),
             orbits: complex
                 .iter()
                 .map(|q| OrbitEllipse::from_amplitudes(q[s.x], q[s.y]))

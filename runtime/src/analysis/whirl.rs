@@ -2,6 +2,7 @@
 
 use num_complex::Complex64;
 use serde::Serialize;
+use std::sync::Arc;
 
 use super::stations::Station;
 
@@ -37,7 +38,7 @@ pub enum WhirlDirection {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StationWhirl {
     /// Station name (see [`Station::name`]).
-    pub station: String,
+    pub station: Arc<str>,
     /// Radius of the forward circular component.
     pub forward: f64,
     /// Radius of the backward circular component.

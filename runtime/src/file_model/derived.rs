@@ -439,7 +439,7 @@ impl DynMatrices for DerivedModel {
             .iter()
             .zip(self.station_positions())
             .map(|(s, z)| crate::analysis::Station {
-                name: s.name.clone(),
+                name: s.name.as_str().into(),
                 x: s.x,
                 y: s.y,
                 position: z.filter(|z| z.is_finite()),

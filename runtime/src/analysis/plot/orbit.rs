@@ -18,16 +18,19 @@ pub fn orbit_svg(
     station: &str,
     speed_index: usize,
 ) -> Result<String, AnalysisError> {
-    let st = stations.iter().find(|s| s.name == station).ok_or_else(|| {
-        AnalysisError::InvalidInput(format!(
-            "no station `{station}`; stations: {}",
-            stations
-                .iter()
-                .map(|s| s.name.as_str())
-                .collect::<Vec<_>>()
-                .join(", ")
-        ))
-    })?;
+    let st = stations
+        .iter()
+        .find(|s| &*s.name == station)
+        .ok_or_else(|| {
+            AnalysisError::InvalidInput(format!(
+                "no station `{station}`; stations: {}",
+                stations
+                    .iter()
+                    .map(|s| &*s.name)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ))
+        })?;
     let q = response.complex.get(speed_index).ok_or_else(|| {
         AnalysisError::InvalidInput(format!(
             "speed index {speed_index} outside the sweep of {}",

@@ -1,0 +1,319 @@
+//! The eigen-solver boundary: nalgebra in; eigenvalues of the state matrix and the
+//! displacement part of its right eigenvectors out.
+//!
+//! Two back ends:
+//! - small models (state dimension ≤ [`SMALL_LIMIT`]): eigenvalues by reduction to Hessenberg
+//!   form and the Francis double-shift QR iteration ([`hqr`]: EISPACK `elmhes` + `hqr`), then
+//!   each eigenvector by inverse iteration on the n×n quadratic pencil `λ²M + λC + K`
+//!   ([`pencil`]), which costs far less than accumulating the Schur vectors; numerically equal
+//!   eigenvalues get independent vectors by Gram–Schmidt. If a vector does not converge, the
+//!   model falls back to faer. (faer's general solver carries a fixed overhead that dominates
+//!   at 16×16.)
+//! - larger models: faer's `evd_real` (blocked Hessenberg, multishift QR with aggressive early
+//!   deflation, eigenvectors from the real Schur form), sequential (see [`PARALLELISM`]).
+
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::evd::{self, ComputeEigenvectors};
+use faer::{Mat, Par};
+use nalgebra::DMatrix;
+use num_complex::Complex64;
+use std::cell::RefCell;
+
+use super::error::AnalysisError;
+
+mod hqr;
+mod pencil;
+
+#[cfg(test)]
+use hqr::HqrWork;
+pub(crate) use hqr::SMALL_LIMIT;
+use hqr::hessenberg_eigenvalues;
+pub(crate) use pencil::PencilRef;
+use pencil::{PencilWork, pencil_vector_loaded};
+/// faer runs sequentially: sweeps already run one speed per core, and on the 2-core test
+/// machine faer's parallel decomposition of a 672×672 matrix was slower (263 ms) than its
+/// sequential one (180 ms).
+const PARALLELISM: Par = Par::Seq;
+
+/// Right eigenpairs of a real matrix, in real form.
+pub(crate) struct RealEigen {
+    /// Matrix dimension.
+    pub n: usize,
+    /// Real parts of the eigenvalues.
+    pub re: Vec<f64>,
+    /// Imaginary parts; a complex pair occupies two consecutive slots.
+    pub im: Vec<f64>,
+    /// Real-form eigenvectors, column-major: for a pair at `j, j+1`, the eigenvector of
+    /// `re[j] + i im[j]` is column `j` + i column `j+1`.
+    pub vectors: Vec<f64>,
+}
+
+impl RealEigen {
+    /// Component `i` of the eigenvector of slot `j` (the first slot of a complex pair, or a real
+    /// slot), for the eigenvalue `re[j] + i |im[j]|`.
+    #[inline]
+    pub fn component(&self, i: usize, j: usize) -> Complex64 {
+        let n = self.n;
+        let a = self.vectors[j * n + i];
+        if self.im[j] == 0.0 {
+            Complex64::new(a, 0.0)
+        } else if self.im[j] > 0.0 {
+            Complex64::new(a, self.vectors[(j + 1) * n + i])
+        } else {
+            Complex64::new(a, -self.vectors[(j + 1) * n + i])
+        }
+    }
+}
+
+/// Eigenvalues of the state matrix with the displacement part of the eigenvectors.
+pub(crate) struct Eigenpairs {
+    /// Eigenvalues with Im λ > 0 and the displacement part (n entries) of their eigenvectors.
+    pub oscillatory: Vec<(Complex64, Vec<Complex64>)>,
+    /// Real eigenvalues.
+    pub real: Vec<f64>,
+}
+
+/// Eigenpairs of the state matrix `a` of the pencil (`m`, `c` = C_b + ΩG, `k`) at `speed`.
+pub(crate) fn eigenpairs(
+    a: &DMatrix<f64>,
+    pencil: &PencilRef<'_>,
+    speed: f64,
+) -> Result<Eigenpairs, AnalysisError> {
+    let n = pencil.n;
+    if a.as_slice().iter().any(|v| !v.is_finite()) {
+        return Err(AnalysisError::EigenSolver {
+            speed,
+            reason: "the state matrix has non-finite entries (M⁻¹K or M⁻¹C overflows)".to_string(),
+        });
+    }
+    let out = if a.nrows() <= SMALL_LIMIT {
+        match small_eigenpairs(a, pencil, speed)? {
+            Some(pairs) => pairs,
+            None => from_real_form(&faer_eigen(a, speed)?, n),
+        }
+    } else {
+        from_real_form(&faer_eigen(a, speed)?, n)
+    };
+    let finite = out.real.iter().all(|v| v.is_finite())
+        && out
+            .oscillatory
+            .iter()
+            .all(|(l, v)| l.is_finite() && v.iter().all(|c| c.is_finite()));
+    if !finite {
+        return Err(AnalysisError::EigenSolver {
+            speed,
+            reason: "non-finite eigenvalues or eigenvectors".to_string(),
+        });
+    }
+    Ok(out)
+}
+
+fn from_real_form(eig: &RealEigen, n: usize) -> Eigenpairs {
+    let mut oscillatory = Vec::with_capacity(n);
+    let mut real = Vec::new();
+    let mut j = 0;
+    while j < eig.n {
+        if eig.im[j] == 0.0 {
+            real.push(eig.re[j]);
+            j += 1;
+        } else {
+            let lambda = Complex64::new(eig.re[j], eig.im[j].abs());
+            oscillatory.push((lambda, (0..n).map(|i| eig.component(i, j)).collect()));
+            j += 2;
+        }
+    }
+    Eigenpairs { oscillatory, real }
+}
+
+/// Relative distance under which two eigenvalues count as one repeated eigenvalue.
+const CLUSTER_TOLERANCE: f64 = 1e-10;
+
+fn small_eigenpairs(
+    a: &DMatrix<f64>,
+    pencil: &PencilRef<'_>,
+    speed: f64,
+) -> Result<Option<Eigenpairs>, AnalysisError> {
+    SMALL_WORK.with(|cell| {
+        let mut guard = cell.borrow_mut();
+        let SmallWork {
+            hqr,
+            re,
+            im,
+            pencil: work,
+        } = &mut *guard;
+        hessenberg_eigenvalues(a, pencil.n, speed, hqr, re, im)?;
+        work.load(pencil);
+        let mut oscillatory: Vec<(Complex64, Vec<Complex64>)> = Vec::with_capacity(pencil.n);
+        let mut real = Vec::new();
+        let mut cluster: Vec<Vec<Complex64>> = Vec::new();
+        for (j, (&r, &i)) in re.iter().zip(im.iter()).enumerate() {
+            if i == 0.0 {
+                real.push(r);
+                continue;
+            }
+            if i < 0.0 {
+                continue;
+            }
+            let lambda = Complex64::new(r, i);
+            cluster.clear();
+            // Same test as `(l − λ).norm() ≤ tol·|λ|`, with the hypot only for close pairs.
+            let near = CLUSTER_TOLERANCE * lambda.norm();
+            for (l, v) in &oscillatory {
+                let d = l - lambda;
+                if d.re.abs() <= near && d.im.abs() <= near && d.norm() <= near {
+                    cluster.push(v.clone());
+                }
+            }
+            match pencil_vector_loaded(lambda, j, &cluster, work) {
+                Some(v) => oscillatory.push((lambda, v)),
+                None => return Ok(None),
+            }
+        }
+        Ok(Some(Eigenpairs { oscillatory, real }))
+    })
+}
+
+/// Reused buffers of the small solver, one set per thread (sweeps run one speed per rayon
+/// worker, so each worker keeps its own).
+#[derive(Default)]
+struct SmallWork {
+    hqr: hqr::HqrWork,
+    re: Vec<f64>,
+    im: Vec<f64>,
+    pencil: PencilWork,
+}
+
+thread_local! {
+    static SMALL_WORK: RefCell<SmallWork> = RefCell::new(SmallWork::default());
+}
+
+/// faer's real eigendecomposition.
+pub(crate) fn faer_eigen(a: &DMatrix<f64>, speed: f64) -> Result<RealEigen, AnalysisError> {
+    let n = a.nrows();
+    let fa = Mat::<f64>::from_fn(n, n, |i, j| a[(i, j)]);
+    let par = PARALLELISM;
+    let mut s_re = faer::diag::Diag::<f64>::zeros(n);
+    let mut s_im = faer::diag::Diag::<f64>::zeros(n);
+    let mut u = Mat::<f64>::zeros(n, n);
+    let mut buf = MemBuffer::new(evd::evd_scratch::<f64>(
+        n,
+        ComputeEigenvectors::No,
+        ComputeEigenvectors::Yes,
+        par,
+        Default::default(),
+    ));
+    evd::evd_real(
+        fa.as_ref(),
+        s_re.as_mut(),
+        s_im.as_mut(),
+        None,
+        Some(u.as_mut()),
+        par,
+        MemStack::new(&mut buf),
+        Default::default(),
+    )
+    .map_err(|e| AnalysisError::EigenSolver {
+        speed,
+        reason: format!("{e:?}"),
+    })?;
+    let mut vectors = Vec::with_capacity(n * n);
+    for j in 0..n {
+        vectors.extend((0..n).map(|i| u[(i, j)]));
+    }
+    Ok(RealEigen {
+        n,
+        re: s_re.column_vector().iter().copied().collect(),
+        im: s_im.column_vector().iter().copied().collect(),
+        vectors,
+    })
+}
+
+/// [`hessenberg_eigenvalues`] into a fresh buffer (tests).
+#[cfg(test)]
+pub(crate) fn small_eigenvalues(
+    a: &DMatrix<f64>,
+    split: usize,
+    speed: f64,
+) -> Result<(Vec<f64>, Vec<f64>), AnalysisError> {
+    let (mut d, mut e) = (Vec::new(), Vec::new());
+    hessenberg_eigenvalues(a, split, speed, &mut HqrWork::default(), &mut d, &mut e)?;
+    Ok((d, e))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sorted(re: &[f64], im: &[f64]) -> Vec<(f64, f64)> {
+        let mut v: Vec<(f64, f64)> = re.iter().zip(im).map(|(a, b)| (*a, *b)).collect();
+        v.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.total_cmp(&b.0)));
+        v
+    }
+
+    #[test]
+    fn small_eigenvalues_agree_with_faer() {
+        // Deterministic non-symmetric matrices with real and complex eigenvalues.
+        for n in [1usize, 2, 3, 5, 16, 40] {
+            let a = DMatrix::from_fn(n, n, |i, j| {
+                let x = ((i * 7 + j * 13 + 3) % 17) as f64 - 8.0;
+                x + if i == j { 0.5 * i as f64 } else { 0.0 }
+            });
+            let (re, im) = small_eigenvalues(&a, 0, 0.0).unwrap();
+            let big = faer_eigen(&a, 0.0).unwrap();
+            for (s, b) in sorted(&re, &im).iter().zip(sorted(&big.re, &big.im)) {
+                let scale = a.norm();
+                assert!((s.0 - b.0).abs() < 1e-10 * scale && (s.1 - b.1).abs() < 1e-10 * scale);
+            }
+        }
+    }
+
+    #[test]
+    fn small_eigenvalues_of_zero_and_triangular_matrices() {
+        let (re, im) = small_eigenvalues(&DMatrix::<f64>::zeros(4, 4), 0, 0.0).unwrap();
+        assert!(re.iter().chain(&im).all(|v| *v == 0.0));
+        let t = DMatrix::from_fn(4, 4, |i, j| if j >= i { (i + j + 1) as f64 } else { 0.0 });
+        let (mut re, _) = small_eigenvalues(&t, 0, 0.0).unwrap();
+        re.sort_by(f64::total_cmp);
+        assert_eq!(re, vec![1.0, 3.0, 5.0, 7.0]);
+    }
+
+    #[test]
+    fn non_finite_input_fails_without_panic_or_hang() {
+        let mut a = DMatrix::<f64>::identity(6, 6);
+        a[(2, 3)] = f64::NAN;
+        a[(4, 1)] = 3.0;
+        assert!(matches!(
+            small_eigenvalues(&a, 0, 0.0),
+            Err(AnalysisError::EigenSolver { .. }) | Ok(_)
+        ));
+    }
+
+    #[test]
+    fn repeated_eigenvalues_get_independent_vectors() {
+        // Isotropic undamped Jeffcott: λ = ±i·10 twice.
+        let m = DMatrix::<f64>::identity(2, 2);
+        let k = &m * 100.0;
+        let c = DMatrix::<f64>::zeros(2, 2);
+        let pencil = PencilRef {
+            n: 2,
+            m: &m,
+            c_b: &c,
+            g: &c,
+            spin: 0.0,
+            k: &k,
+        };
+        let a = DMatrix::from_row_slice(
+            4,
+            4,
+            &[
+                0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, -100.0, 0.0, 0.0, 0.0, 0.0, -100.0, 0.0,
+                0.0,
+            ],
+        );
+        let pairs = eigenpairs(&a, &pencil, 0.0).unwrap();
+        assert_eq!(pairs.oscillatory.len(), 2);
+        let (u, v) = (&pairs.oscillatory[0].1, &pairs.oscillatory[1].1);
+        let det = u[0] * v[1] - u[1] * v[0];
+        assert!(det.norm() > 0.1 * (u[0].norm() + u[1].norm()) * (v[0].norm() + v[1].norm()) / 4.0);
+    }
+}

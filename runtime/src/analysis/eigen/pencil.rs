@@ -1,0 +1,239 @@
+//! Eigenvectors of the quadratic pencil `P(λ) = λ²M + λC + K` by inverse iteration, for
+//! eigenvalues already computed by the QR iteration: the displacement part of the state
+//! matrix's right eigenvector, without accumulating Schur vectors.
+
+use nalgebra::DMatrix;
+use num_complex::Complex64;
+
+/// Eigenvector of the quadratic pencil `P(λ) = λ²M + λC + K` (last
+/// [`load`](PencilWork::load)ed into `ws`) for a computed eigenvalue λ, by inverse iteration
+/// (complex LU with partial pivoting, at most [`INVERSE_STEPS`] steps, until the residual stops
+/// decreasing: from an eigenvalue of the QR one step usually suffices), made independent of the vectors in
+/// `cluster` (already found for numerically equal eigenvalues) by Gram–Schmidt. Returns `None`
+/// if the residual stays above [`ACCEPT`].
+pub(crate) fn pencil_vector_loaded(
+    lambda: Complex64,
+    start: usize,
+    cluster: &[Vec<Complex64>],
+    ws: &mut PencilWork,
+) -> Option<Vec<Complex64>> {
+    // As for the QR: the usual sizes with the dimension a constant.
+    match ws.n {
+        8 => pencil_vector_n::<8>(lambda, start, cluster, ws),
+        4 => pencil_vector_n::<4>(lambda, start, cluster, ws),
+        2 => pencil_vector_n::<2>(lambda, start, cluster, ws),
+        _ => pencil_vector_n::<0>(lambda, start, cluster, ws),
+    }
+}
+
+/// [`pencil_vector_loaded`] for `ws.n == N`, or any size when `N == 0`.
+fn pencil_vector_n<const N: usize>(
+    lambda: Complex64,
+    start: usize,
+    cluster: &[Vec<Complex64>],
+    ws: &mut PencilWork,
+) -> Option<Vec<Complex64>> {
+    let n = if N > 0 { N } else { ws.n };
+    debug_assert_eq!(n, ws.n);
+    let l2 = lambda * lambda;
+    let PencilWork {
+        m,
+        c,
+        k,
+        p,
+        lu: work,
+        perm,
+        b,
+        ..
+    } = ws;
+    let zero = Complex64::new(0.0, 0.0);
+    p.clear();
+    p.resize(n * n, zero);
+    perm.clear();
+    perm.extend(0..n);
+    b.clear();
+    b.resize(n, zero);
+    let (p, perm, b) = (&mut p[..n * n], &mut perm[..n], &mut b[..n]);
+    let (m, c, k) = (&m[..n * n], &c[..n * n], &k[..n * n]);
+    // P(λ), row-major.
+    let mut pnorm: f64 = 0.0;
+    for ((v, (&mv, &cv)), &kv) in p.iter_mut().zip(m.iter().zip(c.iter())).zip(k.iter()) {
+        *v = l2 * mv + lambda * cv + kv;
+        pnorm = pnorm.max(v.re.abs().max(v.im.abs()));
+    }
+    work.clear();
+    work.extend_from_slice(p);
+    let work = &mut work[..n * n];
+    // LU with partial pivoting in place (pivot by |re| + |im|).
+    let tiny = f64::EPSILON * pnorm.max(f64::MIN_POSITIVE);
+    let l1 = |v: Complex64| v.re.abs() + v.im.abs();
+    for c in 0..n {
+        let (piv, _) = (c..n).fold((c, -1.0), |acc, r| {
+            let v = l1(work[r * n + c]);
+            if v > acc.1 { (r, v) } else { acc }
+        });
+        if piv != c {
+            let (upper, lower) = work.split_at_mut(piv * n);
+            upper[c * n..(c + 1) * n].swap_with_slice(&mut lower[..n]);
+            perm.swap(c, piv);
+        }
+        if l1(work[c * n + c]) < tiny {
+            work[c * n + c] = Complex64::new(tiny, 0.0);
+        }
+        let inv = work[c * n + c].inv();
+        let (upper, lower) = work.split_at_mut((c + 1) * n);
+        let pivot_row = &upper[c * n + c + 1..];
+        for row in lower.chunks_exact_mut(n) {
+            let row = &mut row[c..];
+            let f = row[0] * inv;
+            row[0] = f;
+            if f != zero {
+                for (a, u) in row[1..].iter_mut().zip(pivot_row) {
+                    *a -= f * u;
+                }
+            }
+        }
+    }
+    // Deterministic start vector, different for each member of a cluster.
+    let mut x: Vec<Complex64> = (0..n)
+        .map(|i| {
+            // A fixed pseudo-random sequence in [0.5, 1.5) per (start, i).
+            let t = ((i as u64 + 1) * 2_654_435_761 + start as u64 * 40_503) % 1000;
+            Complex64::new(0.5 + t as f64 / 1000.0, 0.1)
+        })
+        .collect();
+    let scale = scale_of(pnorm, n);
+    let mut previous = f64::INFINITY;
+    for _ in 0..INVERSE_STEPS {
+        orthogonalize(&mut x, cluster);
+        let xn = x.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
+        // Solve P y = x: permute, forward, backward.
+        for (bi, &pi) in b.iter_mut().zip(perm.iter()) {
+            *bi = x[pi];
+        }
+        for (i, row) in work.chunks_exact(n).enumerate() {
+            let (done, rest) = b.split_at_mut(i);
+            let mut acc = rest[0];
+            for (l, bj) in row[..i].iter().zip(done.iter()) {
+                acc -= l * bj;
+            }
+            rest[0] = acc;
+        }
+        for (i, row) in work.chunks_exact(n).enumerate().rev() {
+            let (head, done) = b.split_at_mut(i + 1);
+            let mut acc = head[i];
+            for (u, bj) in row[i + 1..].iter().zip(done.iter()) {
+                acc -= u * bj;
+            }
+            head[i] = acc / row[i];
+        }
+        orthogonalize(b, cluster);
+        let bn = b.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
+        if !(bn > 0.0 && bn.is_finite()) {
+            return None;
+        }
+        let inv_bn = 1.0 / bn;
+        for (xi, bi) in x.iter_mut().zip(b.iter()) {
+            *xi = bi * inv_bn;
+        }
+        // The LU is backward stable, (P + E) y = x with ‖E‖ ≈ n ε max|P_ij|, so the residual
+        // of y/‖y‖ is at most ‖x‖/‖y‖ + ‖E‖: when that bound is already far below the
+        // acceptance level, the explicit residual is not needed.
+        if cluster.is_empty() && xn / bn <= 1e-13 * scale {
+            return Some(x);
+        }
+        // Residual ‖P x‖ (‖x‖ = 1). It bottoms out at |λ̂ − λ|·‖P′x‖, the eigenvalue's own
+        // rounding error: stop there.
+        let res = p
+            .chunks_exact(n)
+            .map(|row| {
+                row.iter()
+                    .zip(x.iter())
+                    .fold(zero, |acc, (pij, xj)| acc + pij * xj)
+                    .norm_sqr()
+            })
+            .sum::<f64>()
+            .sqrt();
+        if res <= 1e-12 * scale || (res >= 0.5 * previous && res <= ACCEPT * scale) {
+            return Some(x);
+        }
+        previous = res;
+    }
+    (previous <= ACCEPT * scale).then_some(x)
+}
+
+/// Accepted inverse-iteration residual `‖P(λ̂)x‖/(n max|P_ij| ‖x‖)` once it stops decreasing.
+const ACCEPT: f64 = 1e-10;
+
+fn scale_of(pnorm: f64, n: usize) -> f64 {
+    pnorm * n as f64
+}
+
+/// Reused buffers of [`pencil_vector_loaded`]: the pencil's matrices (row-major) and the LU.
+#[derive(Default)]
+pub(crate) struct PencilWork {
+    n: usize,
+    m: Vec<f64>,
+    c: Vec<f64>,
+    k: Vec<f64>,
+    p: Vec<Complex64>,
+    lu: Vec<Complex64>,
+    perm: Vec<usize>,
+    b: Vec<Complex64>,
+}
+
+impl PencilWork {
+    /// Copies M, C_b + ΩG and K of `mats` (row-major) for the vectors that follow.
+    pub(crate) fn load(&mut self, mats: &PencilRef<'_>) {
+        let n = mats.n;
+        self.n = n;
+        for dst in [&mut self.m, &mut self.c, &mut self.k] {
+            dst.clear();
+            dst.resize(n * n, 0.0);
+        }
+        // Row-major copies of the column-major storage (every matrix is n × n).
+        fn columns(x: &DMatrix<f64>, n: usize) -> impl Iterator<Item = &[f64]> {
+            x.as_slice().chunks_exact(n.max(1)).take(n)
+        }
+        let all = columns(mats.m, n)
+            .zip(columns(mats.c_b, n))
+            .zip(columns(mats.g, n))
+            .zip(columns(mats.k, n));
+        for (j, (((m, c), g), k)) in all.enumerate() {
+            let rows = m.iter().zip(c).zip(g).zip(k).enumerate();
+            for (i, (((&mv, &cv), &gv), &kv)) in rows {
+                self.m[i * n + j] = mv;
+                self.c[i * n + j] = cv + gv * mats.spin;
+                self.k[i * n + j] = kv;
+            }
+        }
+    }
+}
+
+/// Steps of inverse iteration before giving up on a vector.
+pub(crate) const INVERSE_STEPS: usize = 4;
+
+/// M, C_b, G and K of the pencil at spin speed `spin`: `C(Ω) = C_b + ΩG`. Every matrix is
+/// `n × n` (checked by the caller).
+pub(crate) struct PencilRef<'a> {
+    pub n: usize,
+    pub m: &'a DMatrix<f64>,
+    pub c_b: &'a DMatrix<f64>,
+    pub g: &'a DMatrix<f64>,
+    pub spin: f64,
+    pub k: &'a DMatrix<f64>,
+}
+
+fn orthogonalize(x: &mut [Complex64], basis: &[Vec<Complex64>]) {
+    for u in basis {
+        let uu: f64 = u.iter().map(|v| v.norm_sqr()).sum();
+        if uu == 0.0 {
+            continue;
+        }
+        let dot: Complex64 = u.iter().zip(x.iter()).map(|(a, b)| a.conj() * b).sum();
+        let f = dot / uu;
+        for (xi, ui) in x.iter_mut().zip(u) {
+            *xi -= f * ui;
+        }
+    }
+}
