@@ -37,7 +37,7 @@ struct Case {
 fn random_model(n: usize, seed: u64, kind: u8) -> Case {
     let mut rng = Rng(seed);
     let eye = DMatrix::<f64>::identity(n, n);
-    let mass = if kind % 2 == 0 {
+    let mass = if kind.is_multiple_of(2) {
         DMatrix::from_diagonal(&DVector::from_fn(n, |_, _| 1.5 + rng.next()))
     } else {
         let a = rng.matrix(n);
@@ -48,10 +48,10 @@ fn random_model(n: usize, seed: u64, kind: u8) -> Case {
     // Non-symmetric cross-coupling, as fluid-film bearings give.
     stiffness += rng.matrix(n) * 2.0e3;
     let d = rng.matrix(n);
-    let mut damping = &d * d.transpose() * if kind % 3 == 0 { 400.0 } else { 5.0 };
+    let mut damping = &d * d.transpose() * if kind.is_multiple_of(3) { 400.0 } else { 5.0 };
     let s = rng.matrix(n);
     let gyroscopic = (&s - s.transpose()) * 2.0;
-    if kind % 5 == 0 && n > 1 {
+    if kind.is_multiple_of(5) && n > 1 {
         // A rigid coordinate: no stiffness and no damping on the last DOF.
         for i in 0..n {
             stiffness[(n - 1, i)] = 0.0;
@@ -60,7 +60,7 @@ fn random_model(n: usize, seed: u64, kind: u8) -> Case {
             damping[(i, n - 1)] = 0.0;
         }
     }
-    if kind % 7 == 0 && n % 2 == 0 {
+    if kind.is_multiple_of(7) && n.is_multiple_of(2) {
         // Isotropic: every matrix the same in x and y (coordinates x_i, y_i interleaved) and
         // G coupling them; at rest every frequency is then a repeated eigenvalue.
         let h = n / 2;
