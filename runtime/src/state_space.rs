@@ -23,13 +23,27 @@ impl SystemMatrices {
         self.mass.nrows()
     }
 
-    /// `C_b + Ω G` at spin speed `spin` (rad/s).
+    /// `C_b + Ω G` at spin speed `spin` (rad/s). C_b and G must have the same shape (nalgebra
+    /// panics otherwise); [`state_matrix`](SystemMatrices::state_matrix) and the analyses check
+    /// it first.
     pub fn damping_at(&self, spin: f64) -> DMatrix<f64> {
         &self.damping + &self.gyroscopic * spin
     }
 
-    /// The state matrix at spin speed `spin` (rad/s); see [`state_matrix`].
+    /// The state matrix at spin speed `spin` (rad/s); see [`state_matrix`]. A C_b or G whose
+    /// shape differs from M's is a [`ModelError::Shape`].
     pub fn state_matrix(&self, spin: f64) -> Result<DMatrix<f64>, ModelError> {
+        let n = self.ndof();
+        for (name, m) in [("C", &self.damping), ("G", &self.gyroscopic)] {
+            if m.nrows() != n || m.ncols() != n {
+                return Err(ModelError::Shape {
+                    name: name.to_string(),
+                    rows: m.nrows(),
+                    cols: m.ncols(),
+                    expected: n,
+                });
+            }
+        }
         state_matrix(&self.mass, &self.damping_at(spin), &self.stiffness)
     }
 }

@@ -119,6 +119,42 @@ fn bad_matrix_input_is_a_typed_error() {
     assert!(MatrixModel::new(names, eye, z.clone(), z, inf).is_err());
 }
 
+/// A model implementing the trait by hand whose G has the wrong shape.
+struct BadShapes;
+
+impl DynMatrices for BadShapes {
+    fn dof_names(&self) -> Vec<String> {
+        common::names(&["x", "y"])
+    }
+    fn matrices_at(&self, _spin: f64) -> Result<SystemMatrices, ModelError> {
+        let eye = DMatrix::<f64>::identity(2, 2);
+        Ok(SystemMatrices {
+            mass: eye.clone(),
+            damping: DMatrix::zeros(2, 2),
+            gyroscopic: DMatrix::zeros(3, 3),
+            stiffness: eye * 100.0,
+        })
+    }
+}
+
+#[test]
+fn inconsistent_matrices_from_a_trait_implementation_are_a_typed_error() {
+    let shape = |r: Result<ModalAnalysis, AnalysisError>| {
+        matches!(
+            r,
+            Err(AnalysisError::Model(ModelError::Shape { ref name, rows: 3, cols: 3, expected: 2 }))
+                if name == "G"
+        )
+    };
+    assert!(shape(modal_analysis(&BadShapes, 0.0)));
+    assert!(shape(modal_analysis(&BadShapes, 10.0)));
+    let mats = BadShapes.matrices_at(0.0).unwrap();
+    assert!(matches!(
+        mats.state_matrix(1.0),
+        Err(ModelError::Shape { .. })
+    ));
+}
+
 #[test]
 fn mismatched_matrix_file_is_a_typed_error() {
     let rows = r#"{"dof_names": ["x", "y"], "mass": [[1, 0], [0, 1], [0, 0]], "stiffness": [[1, 0], [0, 1]]}"#;
