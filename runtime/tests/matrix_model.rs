@@ -467,6 +467,52 @@ fn analyses_run_on_a_model_info_implementation() {
     ));
 }
 
+/// A large, badly scaled model (beam elements: `M⁻¹K` up to ~1e15) with no damping, no
+/// gyroscopic term and symmetric stiffness: every eigenvalue is `±iω` with `ω²` an eigenvalue of
+/// the symmetric-definite `K φ = ω² M φ`, computed here independently (Cholesky of M and a
+/// symmetric eigen-solver). 160 DOFs = 320 states, the faer path.
+#[test]
+fn a_large_conservative_model_has_every_mode_and_the_right_frequencies() {
+    let beam = beam_model(40);
+    let mats = beam.matrices_at(0.0).unwrap();
+    let n = mats.ndof();
+    let k = (&mats.stiffness + mats.stiffness.transpose()) * 0.5;
+    let z = DMatrix::<f64>::zeros(n, n);
+    let model =
+        MatrixModel::new(beam.dof_names(), mats.mass.clone(), z.clone(), z, k.clone()).unwrap();
+    let l_inv = mats
+        .mass
+        .clone()
+        .cholesky()
+        .unwrap()
+        .l()
+        .try_inverse()
+        .unwrap();
+    let s = &l_inv * &k * l_inv.transpose();
+    let mut omega: Vec<f64> = ((&s + s.transpose()) * 0.5)
+        .symmetric_eigenvalues()
+        .iter()
+        .map(|w2| w2.sqrt())
+        .collect();
+    omega.sort_by(f64::total_cmp);
+    let modal = modal_analysis(&model, 0.0).unwrap();
+    assert!(
+        modal.real_eigenvalues.is_empty(),
+        "{:?}",
+        modal.real_eigenvalues
+    );
+    assert_eq!(modal.modes.len(), n);
+    // The reference's own error: ε‖S‖ in ω², i.e. ε ω_max²/2ω in ω (the low modes of a
+    // stiff model are the least accurate in the ω² form).
+    let w_max = omega[n - 1];
+    for (mode, w) in modal.modes.iter().zip(&omega) {
+        let f = mode.damped_natural_frequency_rad_s;
+        let tol = 1e-8 * w + 16.0 * f64::EPSILON * w_max * w_max / (2.0 * w);
+        assert!((f - w).abs() <= tol, "{f} vs {w}");
+        assert!(mode.eigenvalue.re.abs() <= 1e-8 * w, "{}", mode.eigenvalue);
+    }
+}
+
 /// The 336-DOF beam model (672 states): every mode's residual. Slow in debug builds; run with
 /// `cargo test --release -p rotorgen --test matrix_model -- --ignored`.
 #[test]
@@ -477,7 +523,9 @@ fn a_336_dof_model_has_small_residuals() {
     let model = beam_model(84);
     let spin = 1000.0;
     let modal = modal_analysis(&model, spin).unwrap();
-    assert_eq!(modal.modes.len() + modal.real_eigenvalues.len() / 2, 336);
+    // Lightly damped everywhere: every root oscillates.
+    assert!(modal.real_eigenvalues.is_empty());
+    assert_eq!(modal.modes.len(), 336);
     let a = model.matrices_at(spin).unwrap().state_matrix(spin).unwrap();
     let ac = a.map(|v| Complex64::new(v, 0.0));
     for mode in &modal.modes {

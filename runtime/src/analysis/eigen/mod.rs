@@ -21,6 +21,7 @@ use std::cell::RefCell;
 
 use super::error::AnalysisError;
 
+mod balance;
 mod hqr;
 mod pencil;
 
@@ -188,9 +189,13 @@ thread_local! {
 }
 
 /// faer's real eigendecomposition.
+///
+/// The matrix is balanced first ([`balance`](balance::balance)); the vectors returned are
+/// eigenvectors of `a` itself.
 pub(crate) fn faer_eigen(a: &DMatrix<f64>, speed: f64) -> Result<RealEigen, AnalysisError> {
     let n = a.nrows();
-    let fa = Mat::<f64>::from_fn(n, n, |i, j| a[(i, j)]);
+    let mut fa = Mat::<f64>::from_fn(n, n, |i, j| a[(i, j)]);
+    let d = balance::balance(&mut fa);
     let par = PARALLELISM;
     let mut s_re = faer::diag::Diag::<f64>::zeros(n);
     let mut s_im = faer::diag::Diag::<f64>::zeros(n);
@@ -216,9 +221,10 @@ pub(crate) fn faer_eigen(a: &DMatrix<f64>, speed: f64) -> Result<RealEigen, Anal
         speed,
         reason: format!("{e:?}"),
     })?;
+    // Eigenvectors of `a`: v = D v′.
     let mut vectors = Vec::with_capacity(n * n);
     for j in 0..n {
-        vectors.extend((0..n).map(|i| u[(i, j)]));
+        vectors.extend((0..n).map(|i| u[(i, j)] * d[i]));
     }
     Ok(RealEigen {
         n,
