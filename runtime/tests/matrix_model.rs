@@ -467,13 +467,20 @@ fn analyses_run_on_a_model_info_implementation() {
     ));
 }
 
-/// A large, badly scaled model (beam elements: `M⁻¹K` up to ~1e15) with no damping, no
-/// gyroscopic term and symmetric stiffness: every eigenvalue is `±iω` with `ω²` an eigenvalue of
-/// the symmetric-definite `K φ = ω² M φ`, computed here independently (Cholesky of M and a
-/// symmetric eigen-solver). 160 DOFs = 320 states, the faer path.
+/// Badly scaled models (beam elements: `M⁻¹K` up to ~1e15 next to the identity block) with no
+/// damping, no gyroscopic term and symmetric stiffness: every eigenvalue is `±iω` with `ω²` an
+/// eigenvalue of the symmetric-definite `K φ = ω² M φ`, computed here independently (Cholesky
+/// of M and a symmetric eigen-solver). 16 DOFs = 32 states (the small solver) and 160 DOFs =
+/// 320 states (faer).
 #[test]
-fn a_large_conservative_model_has_every_mode_and_the_right_frequencies() {
-    let beam = beam_model(40);
+fn conservative_beam_models_have_every_mode_and_the_right_frequencies() {
+    for nodes in [4, 40] {
+        conservative_beam(nodes);
+    }
+}
+
+fn conservative_beam(nodes: usize) {
+    let beam = beam_model(nodes);
     let mats = beam.matrices_at(0.0).unwrap();
     let n = mats.ndof();
     let k = (&mats.stiffness + mats.stiffness.transpose()) * 0.5;
