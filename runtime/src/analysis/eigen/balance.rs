@@ -5,26 +5,29 @@
 //! to ~1e15 next to the identity block) it is what keeps the QR iteration accurate for the
 //! small eigenvalues.
 
-use faer::Mat;
+use nalgebra::DMatrix;
 
 /// Balances `a` in place; returns the diagonal of D.
-pub(crate) fn balance(a: &mut Mat<f64>) -> Vec<f64> {
+pub(crate) fn balance(a: &mut DMatrix<f64>) -> Vec<f64> {
     const RADIX: f64 = 2.0;
     let n = a.nrows();
     let mut d = vec![1.0; n];
-    // A bounded number of passes (each pass moves every scale by at most the factor the norms
-    // ask for; LAPACK converges in a few).
+    if n == 0 || a.ncols() != n {
+        return d;
+    }
+    let data = a.as_mut_slice();
+    // A bounded number of passes (LAPACK converges in a few).
     for _ in 0..100 {
         let mut converged = true;
         for i in 0..n {
-            let (mut c, mut r) = (0.0f64, 0.0f64);
-            for j in 0..n {
-                if j != i {
-                    c += a[(j, i)].abs();
-                    r += a[(i, j)].abs();
-                }
-            }
-            if c == 0.0 || r == 0.0 || !(c + r).is_finite() {
+            // Column i is contiguous (column-major), row i has stride n.
+            let col = &data[i * n..(i + 1) * n];
+            let c: f64 = col[..i].iter().chain(&col[i + 1..]).map(|v| v.abs()).sum();
+            let r: f64 = (0..n)
+                .filter(|&j| j != i)
+                .map(|j| data[j * n + i].abs())
+                .sum();
+            if c <= 0.0 || r <= 0.0 || !(c + r).is_finite() {
                 continue;
             }
             let total = c + r;
@@ -42,10 +45,8 @@ pub(crate) fn balance(a: &mut Mat<f64>) -> Vec<f64> {
             if (cs + r / (f * f)) * f < 0.95 * total {
                 converged = false;
                 d[i] *= f;
-                for j in 0..n {
-                    a[(i, j)] /= f;
-                    a[(j, i)] *= f;
-                }
+                data[i..].iter_mut().step_by(n).for_each(|v| *v /= f);
+                data[i * n..(i + 1) * n].iter_mut().for_each(|v| *v *= f);
             }
         }
         if converged {
@@ -63,7 +64,7 @@ mod tests {
     fn balancing_is_a_similarity_that_evens_norms() {
         // Badly scaled 3×3: a similarity diag(1, 1e6, 1e-6) of a matrix of ones.
         let s = [1.0, 1e6, 1e-6];
-        let a0 = Mat::<f64>::from_fn(3, 3, |i, j| (1 + i + j) as f64 * s[j] / s[i]);
+        let a0 = DMatrix::<f64>::from_fn(3, 3, |i, j| (1 + i + j) as f64 * s[j] / s[i]);
         let mut a = a0.clone();
         let d = balance(&mut a);
         // D⁻¹ A₀ D = A.
@@ -73,7 +74,7 @@ mod tests {
                 assert!((a[(i, j)] - want).abs() <= 1e-15 * want.abs());
             }
         }
-        let spread = |m: &Mat<f64>| {
+        let spread = |m: &DMatrix<f64>| {
             let v: Vec<f64> = (0..9).map(|k| m[(k / 3, k % 3)].abs()).collect();
             v.iter().copied().fold(0.0, f64::max) / v.iter().copied().fold(f64::MAX, f64::min)
         };

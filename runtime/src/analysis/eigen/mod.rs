@@ -194,8 +194,9 @@ thread_local! {
 /// eigenvectors of `a` itself.
 pub(crate) fn faer_eigen(a: &DMatrix<f64>, speed: f64) -> Result<RealEigen, AnalysisError> {
     let n = a.nrows();
-    let mut fa = Mat::<f64>::from_fn(n, n, |i, j| a[(i, j)]);
-    let d = balance::balance(&mut fa);
+    let mut balanced = a.clone();
+    let d = balance::balance(&mut balanced);
+    let fa = Mat::<f64>::from_fn(n, n, |i, j| balanced[(i, j)]);
     let par = PARALLELISM;
     let mut s_re = faer::diag::Diag::<f64>::zeros(n);
     let mut s_im = faer::diag::Diag::<f64>::zeros(n);
