@@ -5,6 +5,7 @@ mod common;
 use approx::assert_relative_eq;
 use common::{EightDof, disk_and_jeffcott, internally_damped_jeffcott, jeffcott};
 use nalgebra::DMatrix;
+use rotorgen::DynMatrices;
 use rotorgen::analysis::*;
 
 #[test]
@@ -210,4 +211,53 @@ fn default_eight_dof_is_stable_over_its_range() {
         StabilityOnset::Stable { max_real_part, .. } => assert!(max_real_part < 0.0),
         other => panic!("{other:?}"),
     }
+}
+
+/// Conservative gyroscopic rotors (the 8-DOF rotor without bearing damping or cross-coupling;
+/// a 40-DOF beam rotor with symmetric stiffness and no damping): every eigenvalue is
+/// imaginary, so they are marginally stable at every speed. Rounding leaves real parts of
+/// about 1e-16 ‖A‖ of either sign; they must not read as instability.
+#[test]
+fn conservative_gyroscopic_rotors_are_marginally_stable_not_unstable() {
+    let mut eight = EightDof::default();
+    for b in [&mut eight.bearing1, &mut eight.bearing2] {
+        b.kxy = 0.0;
+        b.kyx = 0.0;
+        b.cxx = 0.0;
+        b.cxy = 0.0;
+        b.cyx = 0.0;
+        b.cyy = 0.0;
+    }
+    let beam = common::beam_model(10);
+    let mats = beam.matrices_at(0.0).unwrap();
+    let n = mats.ndof();
+    let beam = MatrixModel::new(
+        beam.dof_names(),
+        mats.mass.clone(),
+        DMatrix::zeros(n, n),
+        mats.gyroscopic.clone(),
+        (&mats.stiffness + mats.stiffness.transpose()) * 0.5,
+    )
+    .unwrap();
+    let mut rounding_positive = 0;
+    let models: [&dyn DynMatrices; 2] = [&eight, &beam];
+    for model in models {
+        let d = campbell(model, &SpeedRange::rpm(0.0, 30_000.0, 21).speeds().unwrap()).unwrap();
+        for m in &d.modal {
+            assert!(
+                m.stable,
+                "{} rpm: max Re λ = {:e}",
+                m.speed_rpm, m.max_real_part
+            );
+            assert!(m.max_real_part.abs() <= m.marginal_tolerance);
+            assert!(m.modes.iter().all(|mode| mode.stable));
+            rounding_positive += usize::from(m.max_real_part > 0.0);
+        }
+        assert!(matches!(
+            stability_onset(model, &d).unwrap(),
+            StabilityOnset::Stable { .. }
+        ));
+    }
+    // The case the tolerance is for does occur.
+    assert!(rounding_positive > 0);
 }

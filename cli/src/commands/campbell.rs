@@ -183,24 +183,10 @@ pub fn campbell_json(model: &Loaded, d: &CampbellDiagram, c: &[CriticalSpeed]) -
     }
 }
 
-/// The stability scan. Real parts within [`marginal_tolerance`] of zero count as zero (an
-/// undamped mode is marginally stable, not unstable by rounding).
+/// The stability scan. Real parts within the runtime's marginal tolerance of zero count as
+/// zero (an undamped mode is marginally stable, not unstable by rounding).
 pub fn stability(model: &Loaded, d: &mut CampbellDiagram) -> Result<StabilityJson> {
-    let clamped: Vec<f64> = d
-        .max_real_part
-        .iter()
-        .zip(&d.modal)
-        .map(|(&v, m)| {
-            if v.abs() <= marginal_tolerance(m) {
-                0.0
-            } else {
-                v
-            }
-        })
-        .collect();
-    let raw = std::mem::replace(&mut d.max_real_part, clamped);
     let onset = stability_onset(model.as_dyn(), d);
-    d.max_real_part = raw;
     let onset = onset.map_err(|e| model.analysis_error(e))?;
     let onset_rpm = match &onset {
         StabilityOnset::Stable { .. } => None,
@@ -218,15 +204,10 @@ pub fn stability(model: &Loaded, d: &mut CampbellDiagram) -> Result<StabilityJso
     })
 }
 
-/// The size under which a real part counts as zero at one speed: 1e-9 × the largest |λ|.
+/// The size under which a real part counts as zero at one speed (the runtime's
+/// `ModalAnalysis::marginal_tolerance`: 1e-9 × the largest |λ|).
 pub fn marginal_tolerance(m: &rotorgen::analysis::ModalAnalysis) -> f64 {
-    let top = m
-        .modes
-        .iter()
-        .map(|x| x.eigenvalue.norm())
-        .chain(m.real_eigenvalues.iter().map(|v| v.abs()))
-        .fold(0.0, f64::max);
-    1e-9 * top
+    m.marginal_tolerance
 }
 
 /// One line on stability.

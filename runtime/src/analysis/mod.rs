@@ -55,7 +55,7 @@ pub use unbalance::{
 
 pub use error::AnalysisError;
 pub use matrix_model::MatrixModel;
-pub use modal::{ModalAnalysis, Mode, modal_analysis, modal_from_matrices};
+pub use modal::{MARGINAL_TOLERANCE, ModalAnalysis, Mode, modal_analysis, modal_from_matrices};
 pub use speeds::{SpeedRange, check_speeds, rad_s_to_rpm, rpm_to_rad_s};
 pub use stations::{Station, WithStations, detect_stations};
 pub use whirl::{StationWhirl, Whirl, WhirlDirection};

@@ -34,7 +34,7 @@ pub struct Mode {
     pub damping_ratio: f64,
     /// Logarithmic decrement δ = −2πσ/ω_d.
     pub log_dec: f64,
-    /// σ ≤ 0.
+    /// σ ≤ the analysis' marginal tolerance (see [`ModalAnalysis`]).
     pub stable: bool,
     /// Whirl at each station and overall.
     pub whirl: Whirl,
@@ -61,7 +61,12 @@ impl Mode {
 ///
 /// JSON fields: `speed_rad_s`, `speed_rpm`, `modes` (ascending damped natural frequency, see
 /// [`Mode`]), `real_eigenvalues` (1/s, overdamped or rigid-body roots, ascending),
-/// `max_real_part` (1/s, over every eigenvalue), `stable` (`max_real_part ≤ 0`).
+/// `max_real_part` (1/s, over every eigenvalue), `marginal_tolerance` (1/s), `stable`
+/// (`max_real_part ≤ marginal_tolerance`).
+///
+/// Real parts within `marginal_tolerance` = [`MARGINAL_TOLERANCE`] × the largest |λ| of zero
+/// count as zero: an undamped or purely gyroscopic model is marginally stable, not unstable by
+/// the rounding of its eigenvalues (about 1e-16 × |λ|).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ModalAnalysis {
     /// Spin speed Ω (rad/s).
@@ -74,9 +79,14 @@ pub struct ModalAnalysis {
     pub real_eigenvalues: Vec<f64>,
     /// The largest real part of any eigenvalue (1/s).
     pub max_real_part: f64,
-    /// True when no eigenvalue has a positive real part.
+    /// Real parts at most this (1/s) count as zero: [`MARGINAL_TOLERANCE`] × the largest |λ|.
+    pub marginal_tolerance: f64,
+    /// True when no eigenvalue has a real part above `marginal_tolerance`.
     pub stable: bool,
 }
+
+/// Relative size (to the largest |λ| at that speed) under which a real part counts as zero.
+pub const MARGINAL_TOLERANCE: f64 = 1e-9;
 
 /// Modal analysis of `model` at spin speed `spin` (rad/s).
 ///
@@ -147,6 +157,13 @@ pub fn modal_from_matrices(
         .copied()
         .chain(pairs.oscillatory.iter().map(|(l, _)| l.re))
         .fold(if n == 0 { 0.0 } else { f64::NEG_INFINITY }, f64::max);
+    let largest = pairs
+        .real
+        .iter()
+        .map(|v| v.abs())
+        .chain(pairs.oscillatory.iter().map(|(l, _)| l.norm()))
+        .fold(0.0, f64::max);
+    let marginal_tolerance = MARGINAL_TOLERANCE * largest;
     let mut real_eigenvalues = pairs.real;
     let mut modes = Vec::with_capacity(pairs.oscillatory.len());
     for (lambda, mut shape) in pairs.oscillatory {
@@ -166,7 +183,7 @@ pub fn modal_from_matrices(
             }
             shape[imax] = Complex64::new(1.0, 0.0);
         }
-        modes.push(mode_from(lambda, shape, stations));
+        modes.push(mode_from(lambda, shape, stations, marginal_tolerance));
     }
     modes.sort_by(|a, b| {
         a.damped_natural_frequency_rad_s
@@ -180,11 +197,17 @@ pub fn modal_from_matrices(
         modes,
         real_eigenvalues,
         max_real_part,
-        stable: max_real_part <= 0.0,
+        marginal_tolerance,
+        stable: max_real_part <= marginal_tolerance,
     })
 }
 
-fn mode_from(lambda: Complex64, shape: Vec<Complex64>, stations: &[Station]) -> Mode {
+fn mode_from(
+    lambda: Complex64,
+    shape: Vec<Complex64>,
+    stations: &[Station],
+    marginal_tolerance: f64,
+) -> Mode {
     let sigma = lambda.re;
     let omega = lambda.im;
     let wn = lambda.norm();
@@ -197,7 +220,7 @@ fn mode_from(lambda: Complex64, shape: Vec<Complex64>, stations: &[Station]) -> 
         undamped_natural_frequency_rad_s: wn,
         damping_ratio: if wn > 0.0 { -sigma / wn } else { 0.0 },
         log_dec: -tau * sigma / omega,
-        stable: sigma <= 0.0,
+        stable: sigma <= marginal_tolerance,
         whirl: classify(&shape, stations),
         shape,
     }

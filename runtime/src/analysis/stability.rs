@@ -21,9 +21,10 @@ pub const ONSET_TOLERANCE_RPM: f64 = 0.01;
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum StabilityOnset {
-    /// No eigenvalue has a positive real part at any speed of the sweep.
+    /// No eigenvalue has a positive real part (beyond the marginal tolerance of
+    /// [`ModalAnalysis`](super::ModalAnalysis)) at any speed of the sweep.
     Stable {
-        /// The largest real part over the sweep (1/s, ≤ 0).
+        /// The largest real part over the sweep (1/s; ≤ 0 up to the marginal tolerance).
         max_real_part: f64,
         /// Where it occurs (rpm).
         at_speed_rpm: f64,
@@ -53,23 +54,30 @@ pub enum StabilityOnset {
 }
 
 /// Finds the lowest speed of the sweep where the largest real part of the eigenvalues turns
-/// positive, brackets it between two sweep speeds and refines it by bisection to
+/// positive (exceeds the speed's marginal tolerance, see
+/// [`ModalAnalysis`](super::ModalAnalysis)), brackets it between two sweep speeds and refines it by bisection to
 /// [`ONSET_TOLERANCE_RPM`]. `model` must be the model of `diagram`.
 pub fn stability_onset<M: DynMatrices + ?Sized>(
     model: &M,
     diagram: &CampbellDiagram,
 ) -> Result<StabilityOnset, AnalysisError> {
     let mr = &diagram.max_real_part;
-    if mr.is_empty() {
+    if mr.is_empty() || diagram.modal.len() != mr.len() {
         return Err(AnalysisError::EmptySpeedRange);
     }
-    if mr[0] > 0.0 {
+    // Above zero by more than the speed's marginal tolerance (see `ModalAnalysis`).
+    let positive: Vec<bool> = mr
+        .iter()
+        .zip(&diagram.modal)
+        .map(|(&v, m)| v > m.marginal_tolerance)
+        .collect();
+    if positive[0] {
         return Ok(StabilityOnset::UnstableAtStart {
             speed_rpm: diagram.speeds_rpm[0],
             max_real_part: mr[0],
         });
     }
-    let Some(k) = mr.iter().position(|&v| v > 0.0) else {
+    let Some(k) = positive.iter().position(|&p| p) else {
         let (i, &m) = mr
             .iter()
             .enumerate()
@@ -82,7 +90,10 @@ pub fn stability_onset<M: DynMatrices + ?Sized>(
     };
     let eval = ModalEvaluator::new(model)?;
     let (lo, hi) = bisect(
-        |s| Ok(eval.at(s)?.max_real_part),
+        |s| {
+            let m = eval.at(s)?;
+            Ok(m.max_real_part - m.marginal_tolerance)
+        },
         diagram.speeds_rad_s[k - 1],
         diagram.speeds_rad_s[k],
         rpm_to_rad_s(ONSET_TOLERANCE_RPM),
