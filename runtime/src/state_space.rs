@@ -30,21 +30,63 @@ impl SystemMatrices {
         &self.damping + &self.gyroscopic * spin
     }
 
-    /// The state matrix at spin speed `spin` (rad/s); see [`state_matrix`]. A C_b or G whose
-    /// shape differs from M's is a [`ModelError::Shape`].
-    pub fn state_matrix(&self, spin: f64) -> Result<DMatrix<f64>, ModelError> {
+    /// Checks that M, C_b, G and K are all square of the same size (a [`ModelError::Shape`]
+    /// naming the first that is not).
+    ///
+    /// ```
+    /// use nalgebra::DMatrix;
+    /// let eye = DMatrix::<f64>::identity(2, 2);
+    /// let mats = rotorgen::SystemMatrices {
+    ///     mass: eye.clone(), damping: eye.clone(), gyroscopic: DMatrix::zeros(3, 3), stiffness: eye,
+    /// };
+    /// assert!(matches!(mats.check_shapes(), Err(rotorgen::ModelError::Shape { .. })));
+    /// ```
+    pub fn check_shapes(&self) -> Result<(), ModelError> {
         let n = self.ndof();
-        for (name, m) in [("C", &self.damping), ("G", &self.gyroscopic)] {
-            if m.nrows() != n || m.ncols() != n {
-                return Err(ModelError::Shape {
-                    name: name.to_string(),
-                    rows: m.nrows(),
-                    cols: m.ncols(),
-                    expected: n,
-                });
-            }
-        }
+        check_square("M", &self.mass, n)?;
+        check_square("C", &self.damping, n)?;
+        check_square("G", &self.gyroscopic, n)?;
+        check_square("K", &self.stiffness, n)
+    }
+
+    /// The state matrix at spin speed `spin` (rad/s); see [`state_matrix`]. Matrices of
+    /// different shapes are a [`ModelError::Shape`].
+    pub fn state_matrix(&self, spin: f64) -> Result<DMatrix<f64>, ModelError> {
+        self.check_shapes()?;
         state_matrix(&self.mass, &self.damping_at(spin), &self.stiffness)
+    }
+}
+
+/// `m` (called `name` in the error) is `n × n`.
+pub(crate) fn check_square<R: Dim, C: Dim, S: Storage<f64, R, C>>(
+    name: &str,
+    m: &Matrix<f64, R, C, S>,
+    n: usize,
+) -> Result<(), ModelError> {
+    if m.nrows() != n || m.ncols() != n {
+        return Err(ModelError::Shape {
+            name: name.to_string(),
+            rows: m.nrows(),
+            cols: m.ncols(),
+            expected: n,
+        });
+    }
+    Ok(())
+}
+
+/// Every entry of `m` (called `name` in the error) is finite.
+pub(crate) fn check_finite<R: Dim, C: Dim, S: Storage<f64, R, C>>(
+    name: &str,
+    m: &Matrix<f64, R, C, S>,
+) -> Result<(), ModelError> {
+    let rows = m.nrows().max(1);
+    match m.iter().position(|v| !v.is_finite()) {
+        Some(i) => Err(ModelError::NonFiniteMatrix {
+            name: name.to_string(),
+            row: i % rows,
+            col: i / rows,
+        }),
+        None => Ok(()),
     }
 }
 
@@ -115,21 +157,8 @@ pub fn state_matrix<R: Dim, S: Storage<f64, R, R>>(
 ) -> Result<DMatrix<f64>, ModelError> {
     let n = mass.nrows();
     for (name, m) in [("M", mass), ("C", damping), ("K", stiffness)] {
-        if m.nrows() != n || m.ncols() != n {
-            return Err(ModelError::Shape {
-                name: name.to_string(),
-                rows: m.nrows(),
-                cols: m.ncols(),
-                expected: n,
-            });
-        }
-        if let Some((i, _)) = m.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-            return Err(ModelError::NonFiniteMatrix {
-                name: name.to_string(),
-                row: i % n,
-                col: i / n,
-            });
-        }
+        check_square(name, m, n)?;
+        check_finite(name, m)?;
     }
     let m = DMatrix::from_fn(n, n, |i, j| mass[(i, j)]);
     let lu = m.lu();

@@ -10,7 +10,7 @@ use super::speeds::rad_s_to_rpm;
 use super::stations::Station;
 use super::whirl::{Whirl, classify};
 use crate::error::ModelError;
-use crate::state_space::{DynMatrices, SystemMatrices};
+use crate::state_space::{DynMatrices, SystemMatrices, check_finite};
 
 /// One vibration mode (an eigenvalue with Im λ > 0 and its eigenvector).
 ///
@@ -234,22 +234,7 @@ pub(crate) fn state_matrix_of(
 ) -> Result<DMatrix<f64>, AnalysisError> {
     let n = mats.ndof();
     let m = &mats.mass;
-    for (name, x) in [
-        ("M", m),
-        ("C", &mats.damping),
-        ("G", &mats.gyroscopic),
-        ("K", &mats.stiffness),
-    ] {
-        if x.nrows() != n || x.ncols() != n {
-            return Err(ModelError::Shape {
-                name: name.to_string(),
-                rows: x.nrows(),
-                cols: x.ncols(),
-                expected: n,
-            }
-            .into());
-        }
-    }
+    mats.check_shapes()?;
     let diagonal = m
         .as_slice()
         .chunks_exact(n.max(1))
@@ -267,14 +252,7 @@ pub(crate) fn state_matrix_of(
         ("G", &mats.gyroscopic),
         ("K", &mats.stiffness),
     ] {
-        if let Some(i) = x.as_slice().iter().position(|v| !v.is_finite()) {
-            return Err(ModelError::NonFiniteMatrix {
-                name: name.to_string(),
-                row: i % n,
-                col: i / n,
-            }
-            .into());
-        }
+        check_finite(name, x)?;
     }
     let scale = (0..n).map(|i| m[(i, i)].abs()).fold(0.0, f64::max);
     if n > 0 && (0..n).any(|i| !above(m[(i, i)].abs(), scale * 1e-14)) {
@@ -351,24 +329,9 @@ fn state_matrix_faer(mats: &SystemMatrices, spin: f64) -> Result<DMatrix<f64>, A
     use faer::linalg::solvers::Solve;
     let n = mats.ndof();
     let c = mats.damping_at(spin);
+    // Shapes were checked by the caller.
     for (name, x) in [("M", &mats.mass), ("C", &c), ("K", &mats.stiffness)] {
-        if x.nrows() != n || x.ncols() != n {
-            return Err(ModelError::Shape {
-                name: name.to_string(),
-                rows: x.nrows(),
-                cols: x.ncols(),
-                expected: n,
-            }
-            .into());
-        }
-        if let Some((i, _)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-            return Err(ModelError::NonFiniteMatrix {
-                name: name.to_string(),
-                row: i % n,
-                col: i / n,
-            }
-            .into());
-        }
+        check_finite(name, x)?;
     }
     let m = faer::Mat::<f64>::from_fn(n, n, |i, j| mats.mass[(i, j)]);
     let lu = m.partial_piv_lu();
