@@ -29,7 +29,7 @@
 //!   n×n matrix, **row-major**, either as an array of n rows or as a flat array of n² numbers.
 //!   The equations are `M q̈ + (C_b + Ω G) q̇ + K q = F`, Ω in rad/s.
 //! - `unbalance` (optional): the rotating loads of the model's unbalance, as a
-//!   [`Forcing`](super::Forcing) (`{"loads": [{"dof_a", "dof_b", "magnitude", "phase_deg",
+//!   [`Forcing`] (`{"loads": [{"dof_a", "dof_b", "magnitude", "phase_deg",
 //!   "scaling"}]}`); the analyses do not use it themselves, but a caller can take it from
 //!   [`MatrixModel::unbalance`] (the command line does).
 //! - `speed_table` (optional): bearing coefficients that depend on speed. `speeds_rad_s` is

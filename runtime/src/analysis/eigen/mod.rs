@@ -9,8 +9,10 @@
 //!   eigenvalues get independent vectors by Gram–Schmidt. If a vector does not converge, the
 //!   model falls back to faer. (faer's general solver carries a fixed overhead that dominates
 //!   at 16×16.)
-//! - larger models: faer's `evd_real` (blocked Hessenberg, multishift QR with aggressive early
-//!   deflation, eigenvectors from the real Schur form), sequential (see [`PARALLELISM`]).
+//! - larger models: [`balance`](balance::balance)d first (without it, the low modes of a stiff
+//!   beam model lose digits or turn into spurious real roots), then faer's `evd_real` (blocked
+//!   Hessenberg, multishift QR with aggressive early deflation, eigenvectors from the real
+//!   Schur form), sequential (see [`PARALLELISM`]).
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{self, ComputeEigenvectors};
@@ -31,6 +33,7 @@ pub(crate) use hqr::SMALL_LIMIT;
 use hqr::hessenberg_eigenvalues;
 pub(crate) use pencil::PencilRef;
 use pencil::{PencilWork, pencil_vector_loaded};
+
 /// faer runs sequentially: sweeps already run one speed per core, and on the 2-core test
 /// machine faer's parallel decomposition of a 672×672 matrix was slower (263 ms) than its
 /// sequential one (180 ms).
