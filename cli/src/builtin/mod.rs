@@ -1,7 +1,7 @@
 //! The built-in models: `eight-dof` (approach (i)), `eight-dof-euler` (approach (ii)),
 //! `eight-dof-newton` (F = m a), `jeffcott`, `double-pendulum` and `chain` (N stations).
 //!
-//! Each is backed by one [`Backend`](crate::model::Backend) constructor in [`load_builtin`]:
+//! Each is backed by one [`Backend`] constructor in [`load_builtin`]:
 //! the fixed-size models are compiled with the macro (`rotorgen_tests::models`), with defaults, units,
 //! unbalance and stations from their model files in `examples/models/` (embedded here);
 //! `chain` (any N) is derived at run time from `rotorgen_lagrange::chain::chain_spec`.
