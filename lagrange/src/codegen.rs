@@ -107,17 +107,23 @@ pub fn generate(d: &Derivation, opts: &Options) -> Result<String, CodegenError> 
         "impl {krate}::LinearModel<{n}> for {} {{",
         opts.type_name
     );
+    let mut fills = String::new();
     for (fname, label, matrix) in [
         ("mass", "M", &d.mass),
         ("damping", "C_b", &d.damping),
         ("gyroscopic", "G", &d.gyroscopic),
         ("stiffness", "K", &d.stiffness),
     ] {
-        out.push_str(&matrix_fn(fname, label, matrix, n, names, &locals, opts)?);
+        out.push_str(&matrix_fn(fname, n, opts));
+        fills.push_str(&fill_fn(fname, label, matrix, names, &locals, opts)?);
     }
     out.push_str("}\n");
+    // The entries are written by one generic method per matrix, so that `system_matrices`
+    // fills heap matrices directly: a statically sized matrix of a large model (200 kB at
+    // 160 DOF) would otherwise sit on the stack, several times over in a debug build.
+    let _ = writeln!(out, "impl {} {{\n{fills}}}", opts.type_name);
     let spin = d.has_spin.then_some(names.spin.as_str());
-    out.push_str(&model_info(names, spin, Some(&d.constraints), opts));
+    out.push_str(&model_info(names, spin, Some(&d.constraints), true, opts));
     out.push_str(&inherent(names, &PrintedEquations::new(d), opts));
     Ok(out)
 }
@@ -143,7 +149,7 @@ pub fn stub(names: &Names, opts: &Options) -> String {
     }
     out.push_str("}\n");
     let spin = (!names.spin.is_empty()).then_some(names.spin.as_str());
-    out.push_str(&model_info(names, spin, None, opts));
+    out.push_str(&model_info(names, spin, None, false, opts));
     let missing = "(not derived: the model declaration has errors)".to_string();
     let printed = crate::print::Printed {
         text: missing.clone(),
@@ -399,30 +405,44 @@ impl<'a> Cse<'a> {
     }
 }
 
-fn matrix_fn(
+/// The name of the generated method that writes matrix `fname`'s entries.
+fn fill_name(fname: &str) -> String {
+    format!("__rotorgen_fill_{fname}")
+}
+
+/// `LinearModel::{fname}`: a zero statically sized matrix, filled.
+fn matrix_fn(fname: &str, n: usize, opts: &Options) -> String {
+    let krate = &opts.crate_path;
+    format!(
+        "fn {fname}(&self) -> {krate}::nalgebra::SMatrix<f64, {n}, {n}> {{\n\
+         let mut mat = {krate}::nalgebra::SMatrix::<f64, {n}, {n}>::zeros();\n\
+         self.{}(&mut mat);\nmat\n}}\n",
+        fill_name(fname)
+    )
+}
+
+/// The method that writes the nonzero entries of a matrix into any zero-initialized matrix
+/// indexed by `(row, column)` (statically or dynamically sized).
+fn fill_fn(
     fname: &str,
     label: &'static str,
     matrix: &SparseMatrix,
-    n: usize,
     names: &Names,
     locals: &[String],
     opts: &Options,
 ) -> Result<String, CodegenError> {
-    let krate = &opts.crate_path;
-    let ty = format!("{krate}::nalgebra::SMatrix<f64, {n}, {n}>");
-    let zeros = format!("{krate}::nalgebra::SMatrix::<f64, {n}, {n}>::zeros()");
-    let mut s = format!("fn {fname}(&self) -> {ty} {{\n");
-    if matrix.entries.is_empty() {
-        let _ = writeln!(s, "{zeros}\n}}");
-        return Ok(s);
+    let mut s = format!(
+        "#[doc(hidden)]\n#[allow(unused_variables)]\nfn {}<Mat: ::core::ops::IndexMut<(usize, usize), Output = f64>>(&self, mat: &mut Mat) {{\n",
+        fill_name(fname)
+    );
+    if !matrix.entries.is_empty() {
+        let cse = Cse::new(matrix, label, names, locals)?;
+        s.push_str(&cse.lets(names, opts));
+        for (i, j, e) in &matrix.entries {
+            let _ = writeln!(s, "mat[({i}, {j})] = {};", cse.entry(e));
+        }
     }
-    let cse = Cse::new(matrix, label, names, locals)?;
-    s.push_str(&cse.lets(names, opts));
-    let _ = writeln!(s, "let mut mat = {zeros};");
-    for (i, j, e) in &matrix.entries {
-        let _ = writeln!(s, "mat[({i}, {j})] = {};", cse.entry(e));
-    }
-    s.push_str("mat\n}\n");
+    s.push_str("}\n");
     Ok(s)
 }
 
@@ -430,10 +450,12 @@ fn str_lit(s: &str) -> String {
     format!("{s:?}")
 }
 
+/// The `ModelInfo` impl; `filled` when the fill methods of [`generate`] exist (not in stubs).
 fn model_info(
     names: &Names,
     spin: Option<&str>,
     constraints: Option<&[ParamConstraint]>,
+    filled: bool,
     opts: &Options,
 ) -> String {
     let krate = &opts.crate_path;
@@ -518,10 +540,26 @@ fn model_info(
         );
     }
     let _ = writeln!(s, "{unknown}\n}}\n}}");
-    let _ = writeln!(
-        s,
-        "fn system_matrices(&self) -> {krate}::SystemMatrices {{ {krate}::SystemMatrices::from_model(self) }}"
-    );
+    if filled {
+        let n = names.coordinates.len();
+        let _ = writeln!(s, "fn system_matrices(&self) -> {krate}::SystemMatrices {{");
+        for f in ["mass", "damping", "gyroscopic", "stiffness"] {
+            let _ = writeln!(
+                s,
+                "let mut {f} = {krate}::nalgebra::DMatrix::<f64>::zeros({n}, {n});\nself.{}(&mut {f});",
+                fill_name(f)
+            );
+        }
+        let _ = writeln!(
+            s,
+            "{krate}::SystemMatrices {{ mass, damping, gyroscopic, stiffness }}\n}}"
+        );
+    } else {
+        let _ = writeln!(
+            s,
+            "fn system_matrices(&self) -> {krate}::SystemMatrices {{ {krate}::SystemMatrices::from_model(self) }}"
+        );
+    }
     s.push_str("}\n");
     s
 }
@@ -650,7 +688,10 @@ mod tests {
     }
 
     fn function<'a>(code: &'a str, name: &str) -> &'a str {
-        let start = code.find(&format!("fn {name}(")).unwrap();
+        let start = code
+            .find(&format!("fn {name}("))
+            .or_else(|| code.find(&format!("fn {name}<")))
+            .unwrap();
         let end = code[start..].find("\n}\n").unwrap();
         &code[start..start + end]
     }
@@ -672,8 +713,8 @@ mod tests {
     #[test]
     fn stiffness_shares_subexpressions() {
         let code = generated();
-        let k = function(&code, "stiffness");
-        let expect = "fn stiffness(&self) -> ::rotorgen::nalgebra::SMatrix<f64, 2, 2> {
+        let k = function(&code, "__rotorgen_fill_stiffness");
+        let expect = "fn __rotorgen_fill_stiffness<Mat: ::core::ops::IndexMut<(usize, usize), Output = f64>>(&self, mat: &mut Mat) {
 let ei = self.ei;
 let l = self.l;
 let b_kxx = self.b.kxx;
@@ -681,31 +722,37 @@ let l_pow2 = l.powi(2);
 let l_pow3 = l.powi(3);
 let t0 = ei / l_pow3;
 let t1 = ei / l_pow2;
-let mut mat = ::rotorgen::nalgebra::SMatrix::<f64, 2, 2>::zeros();
 mat[(0, 0)] = 3.0 * t0 + b_kxx;
 mat[(0, 1)] = -3.0 * t0;
 mat[(1, 0)] = (1.0 / 3.0) * t1;
-mat[(1, 1)] = 1.5 * t1;
-mat";
+mat[(1, 1)] = 1.5 * t1;";
         assert_eq!(k, expect);
+        assert_eq!(
+            function(&code, "stiffness"),
+            "fn stiffness(&self) -> ::rotorgen::nalgebra::SMatrix<f64, 2, 2> {
+let mut mat = ::rotorgen::nalgebra::SMatrix::<f64, 2, 2>::zeros();
+self.__rotorgen_fill_stiffness(&mut mat);
+mat"
+        );
+        // The heap matrices of `system_matrices` are filled by the same methods.
+        assert!(code.contains(
+            "let mut stiffness = ::rotorgen::nalgebra::DMatrix::<f64>::zeros(2, 2);\nself.__rotorgen_fill_stiffness(&mut stiffness);"
+        ));
     }
 
     #[test]
     fn single_use_monomials_stay_inline_and_empty_matrices_are_zeros() {
         let code = generated();
-        let m = function(&code, "mass");
+        let m = function(&code, "__rotorgen_fill_mass");
         assert!(
             m.contains("mat[(1, 1)] = (1.0 / 12.0) * m * l_pow2;"),
             "{m}"
         );
         assert!(!m.contains("let t0"), "{m}");
         assert!(!m.contains("let ei"), "{m}");
-        let c = function(&code, "damping");
-        assert_eq!(
-            c,
-            "fn damping(&self) -> ::rotorgen::nalgebra::SMatrix<f64, 2, 2> {\n::rotorgen::nalgebra::SMatrix::<f64, 2, 2>::zeros()"
-        );
-        let g = function(&code, "gyroscopic");
+        let c = function(&code, "__rotorgen_fill_damping");
+        assert!(!c.contains("mat["), "{c}");
+        let g = function(&code, "__rotorgen_fill_gyroscopic");
         assert!(g.contains("mat[(1, 0)] = -m;"), "{g}");
     }
 
@@ -796,10 +843,10 @@ mat";
         use crate::chain::{GyroForm, chain_spec};
         let d = crate::derive_model(&chain_spec(10, GyroForm::Force)).unwrap();
         let code = generate(&d, &Options::new("Chain10", &d.names)).unwrap();
-        let k = function(&code, "stiffness");
+        let k = function(&code, "__rotorgen_fill_stiffness");
         let statements = k.lines().filter(|l| l.starts_with("mat[")).count();
         assert_eq!(statements, d.stiffness.entries.len());
-        assert!(k.lines().all(|l| l.len() < 120), "{k}");
+        assert!(k.lines().skip(1).all(|l| l.len() < 120), "{k}");
         // 3EI/L³-type monomials are computed once
         assert_eq!(k.matches("/ le_pow3").count(), 1, "{k}");
     }

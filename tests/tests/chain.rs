@@ -51,3 +51,28 @@ fn generated_chain_matches_the_engine() {
     });
     run.unwrap().join().unwrap();
 }
+
+/// The 160-DOF macro model through a modal analysis on an ordinary test thread (2 MB stack):
+/// its matrices reach the analysis through `system_matrices`, one 200 kB matrix at a time.
+#[test]
+fn generated_chain_runs_a_modal_analysis_on_a_default_stack() {
+    let mut model = Chain40::default();
+    let keys: Vec<&str> = model.params().iter().map(|p| p.key).collect();
+    for (i, k) in keys.iter().enumerate() {
+        model.set_param(k, 1.0 + 0.37 * i as f64).unwrap();
+    }
+    let modal = rotorgen::analysis::modal_analysis(&model, 500.0).unwrap();
+    assert_eq!(modal.modes.len() + modal.real_eigenvalues.len() / 2, 160);
+    let mats = rotorgen::DynMatrices::matrices_at(&model, 500.0).unwrap();
+    let a = mats.state_matrix(500.0).unwrap();
+    let ac = a.map(|v| num_complex::Complex64::new(v, 0.0));
+    for mode in &modal.modes {
+        let v = mode.state_vector();
+        let r = &ac * &v - &v * mode.eigenvalue;
+        assert!(
+            r.norm() <= 1e-10 * a.norm() * v.norm(),
+            "{}",
+            mode.eigenvalue
+        );
+    }
+}

@@ -98,3 +98,41 @@ fn usable_as_dyn_model_info() {
     assert_eq!(r.dof_names().len(), 8);
     assert_eq!(r.system_matrices().stiffness[(1, 0)], -2.0e6);
 }
+
+/// `system_matrices` fills heap matrices with the same generated code as the statically sized
+/// `mass()` … `stiffness()`: the two must agree entry for entry, for every seed model.
+#[test]
+fn system_matrices_equal_the_static_matrices() {
+    use rotorgen::SystemMatrices;
+    use rotorgen_tests::models::{
+        DoublePendulum, EightDofEuler, EightDofIntegral, EightDofNewton, EightDofSmallAngle,
+        Jeffcott,
+    };
+    fn same<const N: usize, T: LinearModel<N>>(model: &T) {
+        assert_eq!(
+            model.system_matrices(),
+            SystemMatrices::from_model(model),
+            "{}",
+            model.name()
+        );
+    }
+    let mut eight = defaults();
+    eight.set_param("bearing1.kxy", 1.25e6).unwrap();
+    same(&eight);
+    same(&EightDofEuler::default());
+    same(&EightDofSmallAngle::default());
+    same(&EightDofNewton::default());
+    same(&EightDofIntegral::default());
+    same(&Jeffcott {
+        m: 2.0,
+        k: 800.0,
+        c: 4.0,
+    });
+    same(&DoublePendulum {
+        m1: 1.0,
+        m2: 0.5,
+        l1: 1.2,
+        l2: 0.7,
+        g: 9.81,
+    });
+}
