@@ -17,7 +17,7 @@ use crate::commands::campbell::{
 use crate::commands::modal::{ModalJson, whirl_name};
 use crate::commands::time::{Initial, TimeJson, TimeSpec};
 use crate::commands::unbalance::{
-    PeakJson, UnbalanceJson, amplitude_text, default_plot_dofs, peak_table,
+    PEAK_HEADERS, PeakJson, UnbalanceJson, amplitude_text, default_plot_dofs, peak_rows, peak_table,
 };
 use crate::commands::{equations, matrices, modal, params, time, unbalance};
 use crate::error::{CliError, Result};
@@ -671,39 +671,8 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
             output::num(operating.1)
         );
         let mut s = String::new();
-        let rows: Vec<Vec<String>> = u
-            .json
-            .peaks
-            .iter()
-            .map(|p| {
-                let sm = p.separation_margin.as_ref();
-                vec![
-                    p.dof.clone(),
-                    output::num(p.rpm),
-                    amplitude_text(&p.dof, p.amplitude),
-                    format!("{:.1}", p.phase_deg),
-                    p.amplification_factor
-                        .map_or("-".into(), |a| format!("{a:.2}")),
-                    sm.map_or("-".into(), |s| format!("{:.1}", s.actual_percent)),
-                    sm.map_or("-".into(), |s| format!("{:.1}", s.required_percent)),
-                    sm.map_or("-".into(), |s| if s.meets { "yes" } else { "no" }.into()),
-                ]
-            })
-            .collect();
-        s.push_str(&table_html(
-            "peaks",
-            &[
-                "dof",
-                "rpm",
-                "amplitude",
-                "phase (°)",
-                "AF",
-                "SM (%)",
-                "required SM (%)",
-                "meets",
-            ],
-            &rows,
-        ));
+        let rows = peak_rows(&u.json.peaks, "no");
+        s.push_str(&table_html("peaks", &PEAK_HEADERS, &rows));
         html.push_str(&s);
         for f in ["bode.svg", "polar.svg", "orbit.svg"] {
             if let Some(p) = find(f) {

@@ -181,9 +181,21 @@ pub fn amplitude_text(dof: &str, a: f64) -> String {
     }
 }
 
-/// The peaks as a table.
-pub fn peak_table(peaks: &[PeakJson]) -> String {
-    let rows: Vec<Vec<String>> = peaks
+/// Column headers of the peak table (terminal and report).
+pub const PEAK_HEADERS: [&str; 8] = [
+    "dof",
+    "rpm",
+    "amplitude",
+    "phase (°)",
+    "AF",
+    "SM (%)",
+    "required SM (%)",
+    "meets",
+];
+
+/// One row per peak, in [`PEAK_HEADERS`] order; `fails` is the text of an unmet margin.
+pub fn peak_rows(peaks: &[PeakJson], fails: &str) -> Vec<Vec<String>> {
+    peaks
         .iter()
         .map(|p| {
             let sm = p.separation_margin.as_ref();
@@ -196,23 +208,15 @@ pub fn peak_table(peaks: &[PeakJson]) -> String {
                     .map_or("-".into(), |a| format!("{a:.2}")),
                 sm.map_or("-".into(), |s| format!("{:.1}", s.actual_percent)),
                 sm.map_or("-".into(), |s| format!("{:.1}", s.required_percent)),
-                sm.map_or("-".into(), |s| if s.meets { "yes" } else { "NO" }.into()),
+                sm.map_or("-".into(), |s| if s.meets { "yes" } else { fails }.into()),
             ]
         })
-        .collect();
-    output::table(
-        &[
-            "dof",
-            "rpm",
-            "amplitude",
-            "phase (°)",
-            "AF",
-            "SM (%)",
-            "req. (%)",
-            "meets",
-        ],
-        &rows,
-    )
+        .collect()
+}
+
+/// The peaks as a terminal table (an unmet margin in capitals).
+pub fn peak_table(peaks: &[PeakJson]) -> String {
+    output::table(&PEAK_HEADERS, &peak_rows(peaks, "NO"))
 }
 
 /// Runs the command.
