@@ -68,26 +68,8 @@ pub fn campbell_svg(
                 )])
                 .map_err(plot_err)?;
         }
-        // Tracks, in runs of equal whirl.
-        for t in &diagram.tracks {
-            let pts: Vec<(f64, f64, _)> = t
-                .points
-                .iter()
-                .map(|p| (p.speed_rpm, p.frequency_hz, p.whirl))
-                .collect();
-            for (whirl, run) in whirl_runs(&pts) {
-                let (color, dashed) = whirl_style(whirl);
-                if dashed {
-                    chart
-                        .draw_series(DashedLineSeries::new(run, 8, 5, color.stroke_width(2)))
-                        .map_err(plot_err)?;
-                } else {
-                    chart
-                        .draw_series(LineSeries::new(run, color.stroke_width(2)))
-                        .map_err(plot_err)?;
-                }
-            }
-        }
+        // Tracks, in runs of equal whirl, with their legend entries.
+        draw_whirl_tracks(&mut chart, &diagram.tracks, |p| p.frequency_hz)?;
         // Critical speeds.
         chart
             .draw_series(critical.iter().map(|c| {
@@ -95,20 +77,6 @@ pub fn campbell_svg(
                 Circle::new((c.speed_rpm, c.frequency_hz), 6, color.stroke_width(2))
             }))
             .map_err(plot_err)?;
-        // Legend entries.
-        let entries: [(&str, RGBColor, bool); 3] = [
-            ("forward whirl", FORWARD, false),
-            ("backward whirl", BACKWARD, true),
-            ("planar / mixed whirl", OTHER, false),
-        ];
-        for (label, color, dashed) in entries {
-            let style = color.stroke_width(2);
-            chart
-                .draw_series(LineSeries::new(std::iter::empty::<(f64, f64)>(), style))
-                .map_err(plot_err)?
-                .label(label)
-                .legend(move |(x, y)| legend_line!((x, y), style, dashed));
-        }
         chart
             .draw_series(LineSeries::new(
                 std::iter::empty::<(f64, f64)>(),

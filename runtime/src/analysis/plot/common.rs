@@ -3,8 +3,28 @@
 use plotters::coord::CoordTranslate;
 use plotters::prelude::*;
 
+use plotters::coord::types::RangedCoordf64;
+
+use crate::analysis::campbell::{ModeTrack, TrackPoint};
 use crate::analysis::error::AnalysisError;
 use crate::analysis::whirl::WhirlDirection;
+
+/// A legend sample line, solid or dashed, 20 px long.
+macro_rules! legend_line {
+    ($at:expr, $style:expr, $dashed:expr) => {{
+        let (x, y) = $at;
+        let (dashed, style) = ($dashed, $style);
+        EmptyElement::at((x, y))
+            + PathElement::new(vec![(0, 0), (if dashed { 7 } else { 20 }, 0)], style)
+            + PathElement::new(
+                vec![
+                    (if dashed { 12 } else { 0 }, 0),
+                    (if dashed { 20 } else { 0 }, 0),
+                ],
+                style,
+            )
+    }};
+}
 
 /// Canvas size (px).
 pub(crate) const SIZE: (u32, u32) = (960, 640);
@@ -98,6 +118,51 @@ pub(crate) fn whirl_runs(
     runs
 }
 
+/// The chart of every speed plot: f64 axes.
+pub(crate) type SpeedChart<'a, 'b> =
+    ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// Draws each track against speed (rpm), `y` of each point, in runs of equal whirl (solid
+/// forward, dashed backward, solid planar/mixed), and the three legend entries.
+pub(crate) fn draw_whirl_tracks<'a, 'b: 'a>(
+    chart: &mut SpeedChart<'a, 'b>,
+    tracks: &[ModeTrack],
+    y: impl Fn(&TrackPoint) -> f64,
+) -> Result<(), AnalysisError> {
+    for t in tracks {
+        let pts: Vec<(f64, f64, _)> = t
+            .points
+            .iter()
+            .map(|p| (p.speed_rpm, y(p), p.whirl))
+            .collect();
+        for (whirl, run) in whirl_runs(&pts) {
+            let (color, dashed) = whirl_style(whirl);
+            if dashed {
+                chart
+                    .draw_series(DashedLineSeries::new(run, 8, 5, color.stroke_width(2)))
+                    .map_err(plot_err)?;
+            } else {
+                chart
+                    .draw_series(LineSeries::new(run, color.stroke_width(2)))
+                    .map_err(plot_err)?;
+            }
+        }
+    }
+    for (label, color, dashed) in [
+        ("forward whirl", FORWARD, false),
+        ("backward whirl", BACKWARD, true),
+        ("planar / mixed whirl", OTHER, false),
+    ] {
+        let style = color.stroke_width(2);
+        chart
+            .draw_series(LineSeries::new(std::iter::empty::<(f64, f64)>(), style))
+            .map_err(plot_err)?
+            .label(label)
+            .legend(move |(x, y)| legend_line!((x, y), style, dashed));
+    }
+    Ok(())
+}
+
 /// Tick labels without trailing decimals when the range allows.
 pub(crate) fn tick(v: &f64) -> String {
     if v.abs() < 1e-12 {
@@ -131,21 +196,3 @@ where
         .draw()
         .map_err(plot_err)
 }
-
-/// A legend sample line, solid or dashed, 20 px long.
-macro_rules! legend_line {
-    ($at:expr, $style:expr, $dashed:expr) => {{
-        let (x, y) = $at;
-        let (dashed, style) = ($dashed, $style);
-        EmptyElement::at((x, y))
-            + PathElement::new(vec![(0, 0), (if dashed { 7 } else { 20 }, 0)], style)
-            + PathElement::new(
-                vec![
-                    (if dashed { 12 } else { 0 }, 0),
-                    (if dashed { 20 } else { 0 }, 0),
-                ],
-                style,
-            )
-    }};
-}
-pub(crate) use legend_line;

@@ -49,40 +49,8 @@ pub fn log_dec_svg(diagram: &CampbellDiagram) -> Result<String, AnalysisError> {
                 BLACK.stroke_width(2),
             ))
             .map_err(plot_err)?;
-        // Tracks, in runs of equal whirl.
-        for t in &diagram.tracks {
-            let pts: Vec<(f64, f64, _)> = t
-                .points
-                .iter()
-                .map(|p| (p.speed_rpm, p.log_dec, p.whirl))
-                .collect();
-            for (whirl, run) in whirl_runs(&pts) {
-                let (color, dashed) = whirl_style(whirl);
-                if dashed {
-                    chart
-                        .draw_series(DashedLineSeries::new(run, 8, 5, color.stroke_width(2)))
-                        .map_err(plot_err)?;
-                } else {
-                    chart
-                        .draw_series(LineSeries::new(run, color.stroke_width(2)))
-                        .map_err(plot_err)?;
-                }
-            }
-        }
-        for (label, color, dashed) in [
-            ("forward whirl", FORWARD, false),
-            ("backward whirl", BACKWARD, true),
-            ("planar / mixed whirl", OTHER, false),
-        ] {
-            chart
-                .draw_series(LineSeries::new(
-                    std::iter::empty::<(f64, f64)>(),
-                    color.stroke_width(2),
-                ))
-                .map_err(plot_err)?
-                .label(label)
-                .legend(move |(x, y)| legend_line!((x, y), color.stroke_width(2), dashed));
-        }
+        // Tracks, in runs of equal whirl, with their legend entries.
+        draw_whirl_tracks(&mut chart, &diagram.tracks, |p| p.log_dec)?;
         chart
             .draw_series(LineSeries::new(
                 std::iter::empty::<(f64, f64)>(),
