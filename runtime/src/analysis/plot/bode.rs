@@ -72,17 +72,11 @@ pub fn bode_svg(response: &UnbalanceResponse, dofs: &[&str]) -> Result<String, A
             .build_cartesian_2d(x0..x1, 0.0..y1)
             .map_err(plot_err)?;
         let unit = unit_label(dofs);
-        chart
-            .configure_mesh()
-            .x_label_formatter(&tick)
-            .y_label_formatter(&tick)
-            .x_desc("Rotor speed (rpm)")
-            .y_desc(format!("Amplitude ({unit}, 0-peak)"))
-            .label_style((FONT, 16))
-            .axis_desc_style((FONT, 18))
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()
-            .map_err(plot_err)?;
+        draw_mesh(
+            &mut chart,
+            "Rotor speed (rpm)",
+            format!("Amplitude ({unit}, 0-peak)"),
+        )?;
         for (k, &i) in idx.iter().enumerate() {
             let color = palette(k);
             let d = &response.dofs[i];
@@ -170,17 +164,11 @@ pub fn polar_svg(response: &UnbalanceResponse, dof: &str) -> Result<String, Anal
             .y_label_area_size(80)
             .build_cartesian_2d(-r..r, -r..r)
             .map_err(plot_err)?;
-        chart
-            .configure_mesh()
-            .x_label_formatter(&tick)
-            .y_label_formatter(&tick)
-            .x_desc(format!("Re Q ({unit})"))
-            .y_desc(format!("Im Q ({unit})"))
-            .label_style((FONT, 16))
-            .axis_desc_style((FONT, 18))
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()
-            .map_err(plot_err)?;
+        draw_mesh(
+            &mut chart,
+            format!("Re Q ({unit})"),
+            format!("Im Q ({unit})"),
+        )?;
         chart
             .draw_series(LineSeries::new(pts.clone(), palette(0).stroke_width(2)))
             .map_err(plot_err)?;

@@ -34,17 +34,11 @@ pub fn campbell_svg(
             .y_label_area_size(72)
             .build_cartesian_2d(x0..x1, 0.0..y1)
             .map_err(plot_err)?;
-        chart
-            .configure_mesh()
-            .x_label_formatter(&tick)
-            .y_label_formatter(&tick)
-            .x_desc("Rotor speed (rpm)")
-            .y_desc("Damped natural frequency (Hz)")
-            .label_style((FONT, 16))
-            .axis_desc_style((FONT, 18))
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()
-            .map_err(plot_err)?;
+        draw_mesh(
+            &mut chart,
+            "Rotor speed (rpm)",
+            "Damped natural frequency (Hz)",
+        )?;
         // Excitation lines.
         for &h in harmonics {
             let end = (x1).min(y1 * 60.0 / h);

@@ -122,6 +122,25 @@ pub(crate) fn whirl_runs(
 pub(crate) type SpeedChart<'a, 'b> =
     ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
+/// Draws the grid, tick labels and axis descriptions of `chart` in the common style.
+pub(crate) fn draw_mesh<'a, 'b: 'a>(
+    chart: &mut SpeedChart<'a, 'b>,
+    x_desc: impl Into<String>,
+    y_desc: impl Into<String>,
+) -> Result<(), AnalysisError> {
+    chart
+        .configure_mesh()
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .label_style((FONT, 16))
+        .axis_desc_style((FONT, 18))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(plot_err)
+}
+
 /// Draws each track against speed (rpm), `y` of each point, in runs of equal whirl (solid
 /// forward, dashed backward, solid planar/mixed), and the three legend entries.
 pub(crate) fn draw_whirl_tracks<'a, 'b: 'a>(

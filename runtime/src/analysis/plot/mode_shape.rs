@@ -50,17 +50,11 @@ pub fn mode_shapes_svg(
             .y_label_area_size(72)
             .build_cartesian_2d((z0 - pad)..(z1 + pad), -1.15..1.6)
             .map_err(plot_err)?;
-        chart
-            .configure_mesh()
-            .x_label_formatter(&tick)
-            .y_label_formatter(&tick)
-            .x_desc("Axial position z (m)")
-            .y_desc("Normalized displacement (–)")
-            .label_style((FONT, 16))
-            .axis_desc_style((FONT, 18))
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()
-            .map_err(plot_err)?;
+        draw_mesh(
+            &mut chart,
+            "Axial position z (m)",
+            "Normalized displacement (–)",
+        )?;
         chart
             .draw_series(LineSeries::new(
                 [(z0 - pad, 0.0), (z1 + pad, 0.0)],

@@ -70,17 +70,11 @@ pub fn orbit_svg(
             .y_label_area_size(80)
             .build_cartesian_2d(-r..r, -r..r)
             .map_err(plot_err)?;
-        chart
-            .configure_mesh()
-            .x_label_formatter(&tick)
-            .y_label_formatter(&tick)
-            .x_desc(format!("x{station} (µm)"))
-            .y_desc(format!("y{station} (µm)"))
-            .label_style((FONT, 16))
-            .axis_desc_style((FONT, 18))
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()
-            .map_err(plot_err)?;
+        draw_mesh(
+            &mut chart,
+            format!("x{station} (µm)"),
+            format!("y{station} (µm)"),
+        )?;
         let color = whirl_style(e.direction).0;
         chart
             .draw_series(LineSeries::new(pts, color.stroke_width(2)))

@@ -32,17 +32,7 @@ pub fn log_dec_svg(diagram: &CampbellDiagram) -> Result<String, AnalysisError> {
             .y_label_area_size(72)
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(plot_err)?;
-        chart
-            .configure_mesh()
-            .x_label_formatter(&tick)
-            .y_label_formatter(&tick)
-            .x_desc("Rotor speed (rpm)")
-            .y_desc("Logarithmic decrement (–)")
-            .label_style((FONT, 16))
-            .axis_desc_style((FONT, 18))
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()
-            .map_err(plot_err)?;
+        draw_mesh(&mut chart, "Rotor speed (rpm)", "Logarithmic decrement (–)")?;
         chart
             .draw_series(LineSeries::new(
                 [(x0, 0.0), (x1, 0.0)],
