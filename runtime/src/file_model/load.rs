@@ -488,6 +488,30 @@ impl<'s> Reader<'s> {
     }
 
     /// Each element of an array of tables at `key`.
+    /// Calls `f` with each `key = value` of the table `section` of `root` (absent: nothing),
+    /// the key's offset and the value with its dotted path.
+    fn each_entry(
+        &mut self,
+        root: &Table<'_, 's>,
+        section: &str,
+        mut f: impl FnMut(&mut Self, &str, usize, Value<'_, 's>) -> Result<(), FileError>,
+    ) -> Result<(), FileError> {
+        root.with(section, |v| {
+            let t = v.as_table()?;
+            for (key, key_offset, value) in t.entries() {
+                let path = t.key_path(key);
+                let v = Value {
+                    src: self.src,
+                    path: &path,
+                    v: value,
+                };
+                f(self, key, key_offset, v)?;
+            }
+            Ok(())
+        })
+        .map(|_| ())
+    }
+
     fn each_table(
         &mut self,
         root: &Table<'_, 's>,
@@ -570,49 +594,29 @@ impl<'s> Reader<'s> {
                 self.file.spec.potential = terms;
             }
         }
-        root.with("definitions", |v| {
-            let t = v.as_table()?;
-            for (key, key_offset, value) in t.entries() {
-                let path = t.key_path(key);
-                let v = Value {
-                    src: self.src,
-                    path: &path,
-                    v: value,
-                };
-                let ast = self.expr(v)?;
-                self.region(key_offset, key.len(), &path);
-                self.file.spec.definitions.push(Definition {
-                    name: Decl::new(key, loc(key_offset)),
+        self.each_entry(root, "definitions", |r, key, key_offset, v| {
+            let ast = r.expr(v)?;
+            r.region(key_offset, key.len(), v.path);
+            r.file.spec.definitions.push(Definition {
+                name: Decl::new(key, loc(key_offset)),
+                value: ast,
+            });
+            Ok(())
+        })
+    }
+
+    fn forces(&mut self, root: &Table<'_, 's>) -> Result<(), FileError> {
+        self.each_entry(root, "forces", |r, key, key_offset, v| {
+            r.region(key_offset, key.len(), v.path);
+            for (text, offset) in v.as_strings()? {
+                let ast = r.expr_str(text, offset, v.path)?;
+                r.file.spec.forces.push(ForceDecl {
+                    coordinate: Decl::new(key, loc(key_offset)),
                     value: ast,
                 });
             }
             Ok(())
-        })?;
-        Ok(())
-    }
-
-    fn forces(&mut self, root: &Table<'_, 's>) -> Result<(), FileError> {
-        root.with("forces", |v| {
-            let t = v.as_table()?;
-            for (key, key_offset, value) in t.entries() {
-                let path = t.key_path(key);
-                let v = Value {
-                    src: self.src,
-                    path: &path,
-                    v: value,
-                };
-                self.region(key_offset, key.len(), &path);
-                for (text, offset) in v.as_strings()? {
-                    let ast = self.expr_str(text, offset, &path)?;
-                    self.file.spec.forces.push(ForceDecl {
-                        coordinate: Decl::new(key, loc(key_offset)),
-                        value: ast,
-                    });
-                }
-            }
-            Ok(())
         })
-        .map(|_| ())
     }
 
     fn gyroscopic(&mut self, root: &Table<'_, 's>) -> Result<(), FileError> {
@@ -634,34 +638,24 @@ impl<'s> Reader<'s> {
     }
 
     fn equations(&mut self, root: &Table<'_, 's>) -> Result<(), FileError> {
-        root.with("equations", |v| {
-            let t = v.as_table()?;
-            for (key, key_offset, value) in t.entries() {
-                let path = t.key_path(key);
-                let v = Value {
-                    src: self.src,
-                    path: &path,
-                    v: value,
-                };
-                let (text, offset) = v.as_str()?;
-                let Some(eq) = text.find('=') else {
-                    return Err(v.error(FileErrorKind::Expression(
-                        "a direct equation is written `inertia = forces`, e.g. `m * ddot(x) = -k * x`"
-                            .into(),
-                    )));
-                };
-                let lhs = self.expr_str(&text[..eq], offset, &path)?;
-                let rhs = self.expr_str(&text[eq + 1..], offset + eq + 1, &path)?;
-                self.region(key_offset, key.len(), &path);
-                self.file.spec.newton.push(NewtonDecl {
-                    coordinate: Decl::new(key, loc(key_offset)),
-                    lhs,
-                    rhs,
-                });
-            }
+        self.each_entry(root, "equations", |r, key, key_offset, v| {
+            let (text, offset) = v.as_str()?;
+            let Some(eq) = text.find('=') else {
+                return Err(v.error(FileErrorKind::Expression(
+                    "a direct equation is written `inertia = forces`, e.g. `m * ddot(x) = -k * x`"
+                        .into(),
+                )));
+            };
+            let lhs = r.expr_str(&text[..eq], offset, v.path)?;
+            let rhs = r.expr_str(&text[eq + 1..], offset + eq + 1, v.path)?;
+            r.region(key_offset, key.len(), v.path);
+            r.file.spec.newton.push(NewtonDecl {
+                coordinate: Decl::new(key, loc(key_offset)),
+                lhs,
+                rhs,
+            });
             Ok(())
         })
-        .map(|_| ())
     }
 
     fn unbalance(&mut self, root: &Table<'_, 's>) -> Result<(), FileError> {
