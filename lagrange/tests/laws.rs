@@ -153,14 +153,64 @@ proptest! {
 
     #[test]
     fn taylor_expansion_is_accurate_near_zero(f in small_expr()) {
-        // The degree-3 expansion differs from f by O(ε⁴) at q = ε·(1, 1).
+        // The degree-3 expansion differs from f by O(ε⁴) at q = ε·(1, 1): halving ε divides
+        // the error by 16. A wrong cubic term leaves an O(ε³) error (ratio 8), which the
+        // check rejects; the check is run on such a perturbed expansion too.
         let e3 = expand(&f, 3).unwrap();
-        let at = |eps: f64| move |a: &Atom| match a { Atom::Coord(_) => eps, _ => value(a) };
-        {
-            let eps = 1e-2f64;
-            let err = (f.eval(&at(eps)) - e3.eval(&at(eps))).abs();
-            let scale = 1.0 + f.eval(&at(eps)).abs();
-            prop_assert!(err <= 1e3 * eps.powi(4) * scale, "err {}", err);
+        prop_assert!(error_order_ok(&f, &e3), "{}", error_order_report(&f, &e3));
+        let cubic = &e3 - &expand(&f, 2).unwrap();
+        let wrong = &e3 + &(&Expr::constant(Rational::new(1.into(), 10.into())) * &cubic);
+        if truncation_error(&wrong, &e3, EPS) > 100.0 * noise_floor(&f, EPS) {
+            prop_assert!(!error_order_ok(&f, &wrong), "a wrong cubic term passed: {}", error_order_report(&f, &wrong));
         }
     }
+}
+
+/// The larger of the two ε of the Taylor order check (the other is ε/2).
+const EPS: f64 = 2e-3;
+
+/// `approx` evaluated at q = ε·(1, 1), other atoms at [`value`].
+fn at_eps(e: &Expr, eps: f64) -> f64 {
+    e.eval(&|a: &Atom| match a {
+        Atom::Coord(_) => eps,
+        _ => value(a),
+    })
+}
+
+fn truncation_error(f: &Expr, approx: &Expr, eps: f64) -> f64 {
+    (at_eps(f, eps) - at_eps(approx, eps)).abs()
+}
+
+/// Rounding noise of evaluating `f` near zero: errors below it carry no order information.
+fn noise_floor(f: &Expr, eps: f64) -> f64 {
+    1e-13 * (1.0 + at_eps(f, eps).abs())
+}
+
+/// True when `approx` matches `f` to fourth order at ε → 0: the error at ε is within
+/// 1e3·ε⁴ (relative), and halving ε divides it by at least 2^3.5 (16 expected for an ε⁴
+/// error, 8 for an ε³ one), unless the error is already at rounding level.
+fn error_order_ok(f: &Expr, approx: &Expr) -> bool {
+    let (e1, e2) = (
+        truncation_error(f, approx, EPS),
+        truncation_error(f, approx, EPS / 2.0),
+    );
+    let floor = noise_floor(f, EPS);
+    let small = e1 <= 1e3 * EPS.powi(4) * (1.0 + at_eps(f, EPS).abs());
+    let order = if e1 <= floor {
+        e2 <= floor
+    } else {
+        e2 <= e1 * 2f64.powf(-3.5)
+    };
+    small && order
+}
+
+fn error_order_report(f: &Expr, approx: &Expr) -> String {
+    let (e1, e2) = (
+        truncation_error(f, approx, EPS),
+        truncation_error(f, approx, EPS / 2.0),
+    );
+    format!(
+        "error {e1:e} at ε = {EPS}, {e2:e} at ε/2 (ratio {})",
+        e1 / e2
+    )
 }
