@@ -84,6 +84,10 @@ impl DynMatrices for Compiled {
     fn stations(&self) -> Vec<Station> {
         self.meta.stations()
     }
+    /// The angles of the model file (its `angles` and `[[gyroscopic]]` pairs).
+    fn angular_dofs(&self) -> Vec<usize> {
+        self.meta.angular_dofs()
+    }
 }
 
 fn owned(m: &MatrixEquations) -> Printed {

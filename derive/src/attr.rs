@@ -13,9 +13,9 @@ use crate::symbol::{self, Symbol};
 
 /// One item of a struct-level `#[rotorgen(...)]`.
 pub enum Item {
-    /// `coordinates = [q1, q2, ...]` or `variables = [z, ...]`.
+    /// `coordinates = [q1, q2, ...]`, `variables = [z, ...]` or `angles = [q, ...]`.
     List {
-        /// `coordinates` or `variables`.
+        /// `coordinates`, `variables` or `angles`.
         key: Ident,
         /// The names, in order.
         names: Vec<Ident>,
@@ -181,7 +181,7 @@ fn unknown_key(key: &Ident, place: &str, keys: &[(Symbol, &str)]) -> syn::Error 
 fn struct_item(input: ParseStream) -> syn::Result<Item> {
     let key = input.call(Ident::parse_any)?;
     let k = &key;
-    if k == symbol::COORDINATES || k == symbol::VARIABLES {
+    if k == symbol::COORDINATES || k == symbol::VARIABLES || k == symbol::ANGLES {
         input.parse::<Token![=]>()?;
         let content;
         bracketed!(content in input);

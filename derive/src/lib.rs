@@ -35,8 +35,10 @@ use proc_macro::TokenStream;
 /// ```
 ///
 /// Keys of `#[rotorgen(...)]` on the struct (any number of attributes, comma-separated
-/// items): `coordinates = [q1, q2, ...]`, `variables = [z, ...]` (integration variables of
-/// `integrate(f, z, lo, hi)`), `spin = ident`, `time = ident` (default `t`),
+/// items): `coordinates = [q1, q2, ...]`, `angles = [q, ...]` (the coordinates that are
+/// angles, in rad: results print their units by it, never by name; the coordinates of every
+/// `gyroscopic` pair are angles without being listed), `variables = [z, ...]` (integration
+/// variables of `integrate(f, z, lo, hi)`), `spin = ident`, `time = ident` (default `t`),
 /// `kinetic = expr`, `potential = expr` (each may repeat: the terms are summed),
 /// `force(q) = expr`, `bearing(x, y, field)`, `gyroscopic(theta_x, theta_y, polar_inertia)`,
 /// `define(name = expr)`, `equation(q) = lhs => rhs` (the direct form) and

@@ -54,6 +54,9 @@ pub fn build(input: &Input, spans: &mut Spans, errors: &mut Errors) -> Model {
             Item::List { key, names } if key == symbol::VARIABLES => {
                 spec.variables.extend(names.iter().map(|n| decl(spans, n)));
             }
+            Item::List { key, names } if key == symbol::ANGLES => {
+                spec.angles.extend(names.iter().map(|n| decl(spans, n)));
+            }
             Item::List { key, names } => {
                 if coordinates_key.is_some() {
                     errors.declarations.push(syn::Error::new(

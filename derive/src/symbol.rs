@@ -15,6 +15,8 @@ pub const ROTORGEN: Symbol = Symbol("rotorgen");
 pub const COORDINATES: Symbol = Symbol("coordinates");
 /// `variables = [z]`
 pub const VARIABLES: Symbol = Symbol("variables");
+/// `angles = [theta_x, theta_y]`: the coordinates that are angles (rad).
+pub const ANGLES: Symbol = Symbol("angles");
 /// `spin = omega`
 pub const SPIN: Symbol = Symbol("spin");
 /// `time = t`
@@ -40,8 +42,9 @@ pub const PARAMS: Symbol = Symbol("params");
 
 /// The keys accepted on the struct, with their syntax, in the order they are listed in
 /// error messages.
-pub const STRUCT_KEYS: [(Symbol, &str); 12] = [
+pub const STRUCT_KEYS: [(Symbol, &str); 13] = [
     (COORDINATES, "coordinates = [q1, q2, ...]"),
+    (ANGLES, "angles = [q1, ...]"),
     (VARIABLES, "variables = [z, ...]"),
     (SPIN, "spin = omega"),
     (TIME, "time = t"),

@@ -123,7 +123,8 @@ pub fn generate(d: &Derivation, opts: &Options) -> Result<String, CodegenError> 
     // 160 DOF) would otherwise sit on the stack, several times over in a debug build.
     let _ = writeln!(out, "impl {} {{\n{fills}}}", opts.type_name);
     let spin = d.has_spin.then_some(names.spin.as_str());
-    out.push_str(&model_info(names, spin, Some(&d.constraints), true, opts));
+    let info = model_info(names, spin, Some(&d.constraints), &d.angles, true, opts);
+    out.push_str(&info);
     out.push_str(&inherent(names, &PrintedEquations::new(d), opts));
     Ok(out)
 }
@@ -149,7 +150,7 @@ pub fn stub(names: &Names, opts: &Options) -> String {
     }
     out.push_str("}\n");
     let spin = (!names.spin.is_empty()).then_some(names.spin.as_str());
-    out.push_str(&model_info(names, spin, None, false, opts));
+    out.push_str(&model_info(names, spin, None, &[], false, opts));
     let missing = "(not derived: the model declaration has errors)".to_string();
     let printed = crate::print::Printed {
         text: missing.clone(),
@@ -455,6 +456,7 @@ fn model_info(
     names: &Names,
     spin: Option<&str>,
     constraints: Option<&[ParamConstraint]>,
+    angles: &[usize],
     filled: bool,
     opts: &Options,
 ) -> String {
@@ -470,6 +472,12 @@ fn model_info(
     let _ = writeln!(
         s,
         "fn dof_names(&self) -> &'static [&'static str] {{ &Self::DOF_NAMES }}"
+    );
+    let angles: Vec<String> = angles.iter().map(usize::to_string).collect();
+    let _ = writeln!(
+        s,
+        "fn angular_dofs(&self) -> &'static [usize] {{ &[{}] }}",
+        angles.join(", ")
     );
     let _ = writeln!(s, "fn params(&self) -> &'static [{krate}::ParamInfo] {{");
     let _ = writeln!(s, "static PARAMS: [{krate}::ParamInfo; {np}] = [");
@@ -679,6 +687,7 @@ mod tests {
                 },
                 ParamConstraint::default(),
             ],
+            angles: vec![1],
         }
     }
 
@@ -772,6 +781,7 @@ mat"
         assert!(code.contains(r#"known: ::std::string::ToString::to_string("m, ei, l, b.kxx")"#));
         assert!(code.contains(r#"::core::option::Option::Some("omega")"#));
         assert!(code.contains(r#"pub const DOF_NAMES: [&'static str; 2] = ["x", "theta"];"#));
+        assert!(code.contains("fn angular_dofs(&self) -> &'static [usize] { &[1] }"));
         assert!(code.contains("pub fn generated_source() -> &'static str { GENERATED_SOURCE }"));
     }
 

@@ -124,6 +124,10 @@ pub struct ModelSpec {
     pub bearings: Vec<BearingDecl>,
     /// Gyroscopic disks.
     pub gyroscopic: Vec<GyroscopicDecl>,
+    /// Coordinates declared as angles (rad; the others are lengths, m). The coordinates of
+    /// every [`GyroscopicDecl`] are angles without being listed here. The analyses read the
+    /// result from [`Derivation::angles`](crate::Derivation::angles), never from names.
+    pub angles: Vec<Decl>,
     /// Direct Newton–Euler equations (instead of T, V and Q).
     pub newton: Vec<NewtonDecl>,
 }

@@ -53,6 +53,13 @@ pub trait ModelInfo {
     fn name(&self) -> &'static str;
     /// The generalized coordinates, in order.
     fn dof_names(&self) -> &'static [&'static str];
+    /// The indices (into [`dof_names`](ModelInfo::dof_names)) of the coordinates that are
+    /// angles (rad), ascending; every other coordinate is a length (m). Generated from the
+    /// declaration: `#[rotorgen(angles = [...])]` and the pairs of every `gyroscopic(...)`,
+    /// never from the names. Default: none.
+    fn angular_dofs(&self) -> &'static [usize] {
+        &[]
+    }
     /// Every parameter, in declaration order.
     fn params(&self) -> &'static [ParamInfo];
     /// The spin-speed symbol, if the model declares one.

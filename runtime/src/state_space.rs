@@ -108,15 +108,37 @@ pub trait DynMatrices: Send + Sync {
 
     /// The x–y coordinate pairs at which whirl and orbits are evaluated. Default: detected from
     /// the coordinate names (`x<s>` with `y<s>`), see
-    /// [`detect_stations`](crate::analysis::detect_stations); no axial positions.
+    /// [`detect_stations`](crate::analysis::detect_stations), leaving out pairs with an
+    /// [angle](DynMatrices::angular_dofs); no axial positions.
     fn stations(&self) -> Vec<crate::analysis::Station> {
-        crate::analysis::detect_stations(&self.dof_names())
+        let mut st = crate::analysis::detect_stations(&self.dof_names());
+        crate::analysis::stations::drop_angles(&mut st, &self.angular_dofs());
+        st
     }
 
     /// The closed range of speeds (rad/s) at which the model is defined, if limited (a
     /// coefficient table). Default: unlimited.
     fn speed_limits(&self) -> Option<(f64, f64)> {
         None
+    }
+
+    /// The indices (into [`dof_names`](DynMatrices::dof_names)) of the coordinates that are
+    /// angles, in rad; every other coordinate is a translation, in m. Results print angles
+    /// in rad/µrad and translations in m/µm, and only translations count as displacements
+    /// (peak amplitudes, station orbits).
+    ///
+    /// This must come from the model's declaration, never from coordinate names: macro
+    /// models generate it from `#[rotorgen(angles = [...])]` and their `gyroscopic` pairs,
+    /// model files from `angles = [...]` and `[[gyroscopic]]`, matrix files from their
+    /// `angles` field; a shaft-line model returns the tilt DOFs `theta_x`, `theta_y` of
+    /// every node. Ascending, no duplicates. Default: none (all translations).
+    fn angular_dofs(&self) -> Vec<usize> {
+        Vec::new()
+    }
+
+    /// Whether coordinate `dof` is an angle (see [`angular_dofs`](DynMatrices::angular_dofs)).
+    fn is_angle(&self, dof: usize) -> bool {
+        self.angular_dofs().contains(&dof)
     }
 }
 
@@ -135,7 +157,13 @@ impl<T: crate::ModelInfo + Send + Sync> DynMatrices for T {
         false
     }
     fn stations(&self) -> Vec<crate::analysis::Station> {
-        crate::analysis::stations::stations_of_names(crate::ModelInfo::dof_names(self))
+        let mut st =
+            crate::analysis::stations::stations_of_names(crate::ModelInfo::dof_names(self));
+        crate::analysis::stations::drop_angles(&mut st, crate::ModelInfo::angular_dofs(self));
+        st
+    }
+    fn angular_dofs(&self) -> Vec<usize> {
+        crate::ModelInfo::angular_dofs(self).to_vec()
     }
 }
 

@@ -128,6 +128,7 @@ eight_dof_params!(
     /// full trigonometric form of Eq. 2.28 (φ = Ωt), and no gyroscopic generalized force.
     #[derive(Debug, Clone, Copy, PartialEq, Model)]
     #[rotorgen(coordinates = [x1, y1, x2, y2, theta_x, theta_y, x3, y3], spin = omega)]
+    #[rotorgen(angles = [theta_x, theta_y])]
     #[rotorgen(define(phi = omega * t))]
     #[rotorgen(define(wx = dot(theta_y) * phi.sin() * theta_x.cos() + dot(theta_x) * phi.cos()))]
     #[rotorgen(define(wy = dot(theta_y) * phi.cos() * theta_x.cos() - dot(theta_x) * phi.sin()))]
@@ -148,6 +149,7 @@ eight_dof_params!(
     /// The 8-DOF rotor, approach (ii) in the small-angle form of Eq. 2.29.
     #[derive(Debug, Clone, Copy, PartialEq, Model)]
     #[rotorgen(coordinates = [x1, y1, x2, y2, theta_x, theta_y, x3, y3], spin = omega)]
+    #[rotorgen(angles = [theta_x, theta_y])]
     #[rotorgen(kinetic = 0.5 * (m1 * (dot(x1).powi(2) + dot(y1).powi(2))
         + m2 * (dot(x2).powi(2) + dot(y2).powi(2)) + m3 * (dot(x3).powi(2) + dot(y3).powi(2))))]
     #[rotorgen(kinetic = 0.5 * (it * (dot(theta_x).powi(2) + dot(theta_y).powi(2))
@@ -217,7 +219,7 @@ pub struct Jeffcott {
 
 /// A planar double pendulum: absolute angles from the downward vertical, point masses.
 #[derive(Debug, Clone, Copy, PartialEq, Model)]
-#[rotorgen(coordinates = [theta1, theta2])]
+#[rotorgen(coordinates = [theta1, theta2], angles = [theta1, theta2])]
 #[rotorgen(kinetic = 0.5 * (m1 + m2) * l1.powi(2) * dot(theta1).powi(2)
     + 0.5 * m2 * l2.powi(2) * dot(theta2).powi(2)
     + m2 * l1 * l2 * dot(theta1) * dot(theta2) * (theta1 - theta2).cos())]

@@ -77,6 +77,11 @@ pub fn matrix_model(model: &Loaded, speed_rpm: f64) -> Result<rotorgen::analysis
         m.stiffness,
     )
     .map_err(err)?;
+    let dofs = model.dofs();
+    let angles: Vec<&str> = (model.as_dyn().angular_dofs().into_iter())
+        .filter_map(|i| dofs.get(i).map(String::as_str))
+        .collect();
+    mm = mm.with_angles(&angles).map_err(err)?;
     let declared = model.stations();
     let positions: Option<Vec<f64>> = rotorgen::DynMatrices::stations(&mm)
         .iter()

@@ -262,7 +262,7 @@ fn peak_line(p: &PeakJson) -> String {
     format!(
         "{} {} at {} rpm, AF {}{sm}",
         p.dof,
-        amplitude_text(&p.dof, p.amplitude),
+        amplitude_text(p.unit, p.amplitude),
         output::num(p.rpm),
         p.amplification_factor
             .map_or("undefined".to_string(), |a| format!("{a:.2}"))
@@ -274,7 +274,7 @@ fn largest_peak(u: &UnbalanceJson) -> Option<&PeakJson> {
     let cmp = |a: &&PeakJson, b: &&PeakJson| a.amplitude.total_cmp(&b.amplitude);
     u.peaks
         .iter()
-        .filter(|p| !p.dof.starts_with("theta"))
+        .filter(|p| p.unit != "rad")
         .max_by(cmp)
         .or_else(|| u.peaks.iter().max_by(cmp))
 }
@@ -455,10 +455,11 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
                 .collect()
         };
         let colors = ["#1f5ac8", "#cd2828", "#2e8b57", "#9650be"];
+        let angles = model.as_dyn().angular_dofs();
         let scaled: Vec<Vec<f64>> = idx
             .iter()
             .map(|&i| {
-                let f = if dofs[i].starts_with("theta") || !forced {
+                let f = if angles.contains(&i) || !forced {
                     1.0
                 } else {
                     1e6
@@ -476,7 +477,7 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
                 y,
             })
             .collect();
-        let unit = if forced && idx.iter().all(|&i| !dofs[i].starts_with("theta")) {
+        let unit = if forced && idx.iter().all(|&i| !angles.contains(&i)) {
             "Displacement (µm)"
         } else {
             "Displacement (model units)"

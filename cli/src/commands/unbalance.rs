@@ -27,6 +27,8 @@ pub const DEFAULT_COUNT: usize = 301;
 pub struct DofJson {
     /// Coordinate name.
     pub dof: String,
+    /// The coordinate's unit: `rad` for a declared angle, else `m`.
+    pub unit: &'static str,
     /// |Q| per speed (m, or rad for an angle).
     pub amplitude: Vec<f64>,
     /// arg Q per speed (degrees), `q = |Q| cos(Ωt + arg Q)`.
@@ -38,6 +40,8 @@ pub struct DofJson {
 pub struct PeakJson {
     /// Coordinate.
     pub dof: String,
+    /// The coordinate's unit: `rad` for a declared angle, else `m`.
+    pub unit: &'static str,
     /// Peak speed (rpm).
     pub rpm: f64,
     /// Peak speed (rad/s).
@@ -115,6 +119,7 @@ pub fn compute(
             .filter(|d| dofs.is_empty() || dofs.contains(&d.dof))
             .map(|d| DofJson {
                 dof: d.dof.clone(),
+                unit: unit_of(model, &d.dof),
                 amplitude: d.amplitude.clone(),
                 phase_deg: d.phase_deg.clone(),
             })
@@ -123,6 +128,7 @@ pub fn compute(
             .iter()
             .map(|p| PeakJson {
                 dof: p.dof.clone(),
+                unit: unit_of(model, &p.dof),
                 rpm: p.speed_rpm,
                 rad_s: p.speed_rad_s,
                 amplitude: p.amplitude,
@@ -172,13 +178,19 @@ pub fn default_plot_dofs(model: &Loaded, r: &UnbalanceResponse) -> Vec<String> {
     }
 }
 
-/// A peak's amplitude for a person: µm for a displacement, µrad for an angle (by name).
-pub fn amplitude_text(dof: &str, a: f64) -> String {
-    if dof.starts_with("theta") || dof.contains("angle") {
-        format!("{} µrad", output::num(a * 1e6))
-    } else {
-        format!("{} µm", output::num(a * 1e6))
+/// The unit of coordinate `dof`: `rad` when the model declares it an angle
+/// ([`DynMatrices::angular_dofs`](rotorgen::DynMatrices::angular_dofs)), else `m`.
+pub fn unit_of(model: &Loaded, dof: &str) -> &'static str {
+    let angles = model.as_dyn().angular_dofs();
+    match model.dofs().iter().position(|d| d == dof) {
+        Some(i) if angles.contains(&i) => "rad",
+        _ => "m",
     }
+}
+
+/// An amplitude in `unit` (`m` or `rad`, see [`unit_of`]) for a person: µm or µrad.
+pub fn amplitude_text(unit: &str, a: f64) -> String {
+    format!("{} µ{unit}", output::num(a * 1e6))
 }
 
 /// Column headers of the peak table (terminal and report).
@@ -202,7 +214,7 @@ pub fn peak_rows(peaks: &[PeakJson], fails: &str) -> Vec<Vec<String>> {
             vec![
                 p.dof.clone(),
                 output::num(p.rpm),
-                amplitude_text(&p.dof, p.amplitude),
+                amplitude_text(p.unit, p.amplitude),
                 format!("{:.1}", p.phase_deg),
                 p.amplification_factor
                     .map_or("-".into(), |a| format!("{a:.2}")),
@@ -282,7 +294,7 @@ pub fn run(
                 .fold((0, 0.0), |acc, (k, a)| if a > acc.1 { (k, a) } else { acc });
             vec![
                 d.dof.clone(),
-                amplitude_text(&d.dof, a),
+                amplitude_text(d.unit, a),
                 output::num(j.speeds_rpm.get(k).copied().unwrap_or(0.0)),
             ]
         })

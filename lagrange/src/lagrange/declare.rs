@@ -115,6 +115,9 @@ impl Context<'_> {
                 loc: g.loc,
             });
         }
+        for a in &spec.angles {
+            self.coordinate(&symbols, a);
+        }
         for f in &forces {
             if let Some((m, _)) = f.value.terms().iter().find(|(m, _)| has_acceleration(m)) {
                 let coordinate = symbols.names().coordinates[f.coordinate as usize].clone();
@@ -126,5 +129,20 @@ impl Context<'_> {
             }
         }
         (symbols, forces)
+    }
+
+    /// The angular coordinates: the declared angles and the gyroscopic pairs, ascending
+    /// (unknown names were reported by [`declare`](Self::declare)).
+    pub(super) fn angles(&self, symbols: &Symbols) -> Vec<usize> {
+        let spec = self.spec;
+        let pairs = spec.gyroscopic.iter().flat_map(|g| [&g.theta_x, &g.theta_y]);
+        let set: std::collections::BTreeSet<usize> = spec
+            .angles
+            .iter()
+            .chain(pairs)
+            .filter_map(|d| symbols.coordinate(&d.name))
+            .map(|i| i as usize)
+            .collect();
+        set.into_iter().collect()
     }
 }

@@ -106,6 +106,7 @@ impl Context<'_> {
             stiffness,
             forcing,
             constraints,
+            angles: self.angles(symbols),
         }
     }
 

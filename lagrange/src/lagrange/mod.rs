@@ -94,6 +94,9 @@ pub struct Derivation {
     pub forcing: Vec<Expr>,
     /// One constraint per parameter.
     pub constraints: Vec<ParamConstraint>,
+    /// The indices of the angular coordinates (rad), ascending: those declared in
+    /// [`ModelSpec::angles`] and those of every gyroscopic pair. The others are lengths (m).
+    pub angles: Vec<usize>,
 }
 
 /// Derives the linear equations of motion of a model declaration.

@@ -32,24 +32,27 @@ pub fn jeffcott_example(m: f64, k: f64, c: f64) -> MatrixModel {
 }
 
 /// A rigid disk (IT = 0.16875 kg m², IP = 0.3375 kg m²) on an angular spring of 2·10⁴ N m/rad,
-/// undamped, coordinates `theta_x`, `theta_y`: its two tilt modes split with speed.
+/// undamped, coordinates `theta_x`, `theta_y` (declared angles): its two tilt modes split
+/// with speed.
 pub fn rigid_disk_example() -> MatrixModel {
     let (it, ip, k) = (0.16875, 0.3375, 2.0e4);
     let eye = DMatrix::<f64>::identity(2, 2);
     let mut g = DMatrix::zeros(2, 2);
     g[(0, 1)] = ip;
     g[(1, 0)] = -ip;
-    valid(MatrixModel::new(
+    let model = MatrixModel::new(
         names(&["theta_x", "theta_y"]),
         &eye * it,
         DMatrix::zeros(2, 2),
         g,
         &eye * k,
-    ))
+    );
+    valid(model.and_then(|m| m.with_angles(&["theta_x", "theta_y"])))
 }
 
 /// The 8-DOF rotor of the model doc (Eq. 2.18) at its default parameters, as a matrix model
-/// with station positions 0, 0.4, 0.8 m. Coordinates `x1, y1, x2, y2, theta_x, theta_y, x3, y3`.
+/// with station positions 0, 0.4, 0.8 m. Coordinates `x1, y1, x2, y2, theta_x, theta_y, x3, y3`,
+/// `theta_x`, `theta_y` declared angles.
 pub fn eight_dof_example() -> MatrixModel {
     let (m1, m2, m3, it, ip, ei, l) = (5.0, 30.0, 5.0, 0.16875, 0.3375, 61359.23151542566, 0.4);
     let b1 = [1.0e7, 2.0e6, -2.0e6, 1.5e7, 2000.0, 100.0, 100.0, 2500.0];
@@ -91,5 +94,8 @@ pub fn eight_dof_example() -> MatrixModel {
         gyroscopic,
         stiffness,
     );
-    valid(model.and_then(|m| m.with_station_positions(&[0.0, l, 2.0 * l])))
+    valid(model.and_then(|m| {
+        m.with_angles(&["theta_x", "theta_y"])?
+            .with_station_positions(&[0.0, l, 2.0 * l])
+    }))
 }

@@ -6,6 +6,7 @@
 //! ```json
 //! {
 //!   "dof_names": ["x1", "y1", "x2", "y2"],
+//!   "angles": [],
 //!   "station_positions": [0.0, 0.4],
 //!   "mass":       [[5, 0, 0, 0], [0, 5, 0, 0], [0, 0, 30, 0], [0, 0, 0, 30]],
 //!   "damping":    [[...], ...],
@@ -22,6 +23,9 @@
 //! - `dof_names` (required): the n coordinate names. Stations (x–y pairs for whirl and orbits)
 //!   are detected from them: `x<s>` with `y<s>` (see
 //!   [`detect_stations`]).
+//! - `angles` (optional, default none): the names of the coordinates that are angles (rad);
+//!   the others are translations (m). Results label units by it (see
+//!   [`DynMatrices::angular_dofs`]); names are never used to guess it.
 //! - `station_positions` (optional): axial position (m) of each detected station, in station
 //!   order (the order of the x coordinates), used by mode-shape plots.
 //! - `mass` (required), `damping` (C_b, optional, default zero), `gyroscopic` (G, optional,
@@ -61,6 +65,7 @@ pub struct SpeedTable {
 #[derive(Debug, Clone, PartialEq)]
 pub struct MatrixModel {
     dof_names: Vec<String>,
+    angles: Vec<usize>,
     stations: Vec<Station>,
     mats: SystemMatrices,
     table: Option<SpeedTable>,
@@ -95,6 +100,7 @@ impl MatrixModel {
         let stations = detect_stations(&dof_names);
         Ok(MatrixModel {
             dof_names,
+            angles: Vec::new(),
             stations,
             mats: SystemMatrices {
                 mass,
@@ -105,6 +111,28 @@ impl MatrixModel {
             table: None,
             unbalance: None,
         })
+    }
+
+    /// Declares the coordinates named `angles` as angles (rad; see
+    /// [`DynMatrices::angular_dofs`]). Every name must be a coordinate; stations made of an
+    /// angle are dropped.
+    pub fn with_angles<S: AsRef<str>>(mut self, angles: &[S]) -> Result<Self, AnalysisError> {
+        let mut idx = Vec::with_capacity(angles.len());
+        for a in angles {
+            let a = a.as_ref();
+            let i = self.dof_names.iter().position(|n| n == a).ok_or_else(|| {
+                AnalysisError::MatrixFile(format!(
+                    "`angles` names `{a}`, which is not one of the coordinates `{}`",
+                    self.dof_names.join(", ")
+                ))
+            })?;
+            idx.push(i);
+        }
+        idx.sort_unstable();
+        idx.dedup();
+        super::stations::drop_angles(&mut self.stations, &idx);
+        self.angles = idx;
+        Ok(self)
     }
 
     /// Sets the axial positions (m) of the detected stations, in station order.
@@ -179,6 +207,11 @@ impl MatrixModel {
         let positions: Option<Vec<f64>> = self.stations.iter().map(|s| s.position).collect();
         let file = MatrixFile {
             dof_names: self.dof_names.clone(),
+            angles: self
+                .angles
+                .iter()
+                .map(|&i| self.dof_names[i].clone())
+                .collect(),
             station_positions: positions.filter(|p| !p.is_empty()),
             mass: rows(&self.mats.mass),
             damping: Some(rows(&self.mats.damping)),
@@ -258,6 +291,10 @@ impl DynMatrices for MatrixModel {
 
     fn stations(&self) -> Vec<Station> {
         self.stations.clone()
+    }
+
+    fn angular_dofs(&self) -> Vec<usize> {
+        self.angles.clone()
     }
 
     fn speed_limits(&self) -> Option<(f64, f64)> {
@@ -375,6 +412,8 @@ struct SpeedTableJson {
 #[serde(deny_unknown_fields)]
 struct MatrixFile {
     dof_names: Vec<String>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    angles: Vec<String>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     station_positions: Option<Vec<f64>>,
     mass: MatrixJson,
@@ -437,7 +476,8 @@ impl MatrixFile {
                 .and_then(|l| l.first().cloned())
                 .unwrap_or_else(|| DMatrix::zeros(n, n)),
         };
-        let mut model = MatrixModel::new(self.dof_names, mass, damping, gyroscopic, stiffness)?;
+        let mut model = MatrixModel::new(self.dof_names, mass, damping, gyroscopic, stiffness)?
+            .with_angles(&self.angles)?;
         if let Some(p) = self.station_positions {
             model = model.with_station_positions(&p)?;
         }

@@ -61,6 +61,11 @@ pub(crate) fn stations_of_names<S: AsRef<str>>(dof_names: &[S]) -> Vec<Station> 
     out
 }
 
+/// Removes the stations with an angular coordinate (x–y pairs are translations).
+pub(crate) fn drop_angles(stations: &mut Vec<Station>, angles: &[usize]) {
+    stations.retain(|s| !angles.contains(&s.x) && !angles.contains(&s.y));
+}
+
 /// A model with station axial positions added (for mode-shape plots), delegating everything
 /// else to the wrapped model.
 ///
@@ -128,5 +133,8 @@ impl<M: DynMatrices + ?Sized> DynMatrices for WithStations<'_, M> {
     }
     fn speed_limits(&self) -> Option<(f64, f64)> {
         self.model.speed_limits()
+    }
+    fn angular_dofs(&self) -> Vec<usize> {
+        self.model.angular_dofs()
     }
 }

@@ -227,11 +227,13 @@ impl OrbitEllipse {
 }
 
 /// Amplitude and phase of one coordinate over the sweep.
-/// JSON fields: `dof`, `amplitude`, `phase_deg` (one entry per speed).
+/// JSON fields: `dof`, `unit`, `amplitude`, `phase_deg` (one entry per speed).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DofResponse {
     /// Coordinate name.
     pub dof: String,
+    /// `rad` for an angle ([`DynMatrices::angular_dofs`]), `m` for a translation.
+    pub unit: &'static str,
     /// |Q| per speed (m or rad).
     pub amplitude: Vec<f64>,
     /// arg Q per speed (degrees, in (−180°, 180°]); `q = |Q| cos(Ωt + arg Q)`.
@@ -378,6 +380,7 @@ pub fn unbalance_response<M: DynMatrices + ?Sized>(
         .collect::<Result<_, _>>()?;
     Ok(assemble(
         model.dof_names(),
+        &model.angular_dofs(),
         &model.stations(),
         speeds,
         complex,
@@ -386,6 +389,7 @@ pub fn unbalance_response<M: DynMatrices + ?Sized>(
 
 fn assemble(
     names: Vec<String>,
+    angles: &[usize],
     stations: &[Station],
     speeds: &[f64],
     complex: Vec<Vec<Complex64>>,
@@ -395,6 +399,7 @@ fn assemble(
         .enumerate()
         .map(|(i, dof)| DofResponse {
             dof,
+            unit: if angles.contains(&i) { "rad" } else { "m" },
             amplitude: complex.iter().map(|q| q[i].norm()).collect(),
             phase_deg: complex.iter().map(|q| q[i].arg().to_degrees()).collect(),
         })

@@ -433,7 +433,9 @@ impl DynMatrices for DerivedModel {
     /// detected from the coordinate names.
     fn stations(&self) -> Vec<crate::analysis::Station> {
         if self.stations.is_empty() {
-            return crate::analysis::detect_stations(self.coordinates());
+            let mut st = crate::analysis::detect_stations(self.coordinates());
+            crate::analysis::stations::drop_angles(&mut st, &self.derivation().angles);
+            return st;
         }
         self.stations
             .iter()
@@ -445,5 +447,9 @@ impl DynMatrices for DerivedModel {
                 position: z.filter(|z| z.is_finite()),
             })
             .collect()
+    }
+    /// The file's `angles = [...]` and the coordinates of its `[[gyroscopic]]` pairs.
+    fn angular_dofs(&self) -> Vec<usize> {
+        self.derivation().angles.clone()
     }
 }

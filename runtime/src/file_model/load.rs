@@ -12,10 +12,11 @@ use super::error::{FileError, FileErrorKind, FileErrors};
 use super::walk::{Source, Table, Value};
 
 /// The top-level keys of a model file.
-pub const MODEL_KEYS: [&str; 16] = [
+pub const MODEL_KEYS: [&str; 17] = [
     "name",
     "description",
     "coordinates",
+    "angles",
     "spin",
     "time",
     "variables",
@@ -420,6 +421,9 @@ impl<'s> Reader<'s> {
         self.file.spec.time = root.with("time", |v| self.name(v))?;
         self.file.spec.variables = root
             .with("variables", |v| self.names(v))?
+            .unwrap_or_default();
+        self.file.spec.angles = root
+            .with("angles", |v| self.names(v))?
             .unwrap_or_default();
         Ok(())
     }

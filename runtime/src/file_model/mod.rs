@@ -15,6 +15,7 @@
 //! | `name` | string | type name (default: the file stem in CamelCase) |
 //! | `description` | string | one line |
 //! | `coordinates` | array of names | the generalized coordinates, in order (**required**) |
+//! | `angles` | array of names | the coordinates that are angles (rad); the others are lengths (m). The `[[gyroscopic]]` pairs are angles without being listed. Results print units by it, never by a coordinate's name |
 //! | `spin` | name | the spin-speed symbol Ω (rad/s), if any |
 //! | `time` | name | the time symbol (default `t`) |
 //! | `variables` | array of names | integration variables for `integrate(f, z, lo, hi)` |

@@ -22,14 +22,13 @@ fn find(response: &UnbalanceResponse, dof: &str) -> Result<usize, AnalysisError>
         })
 }
 
-fn is_angle(name: &str) -> bool {
-    !(name.starts_with('x') || name.starts_with('y'))
-}
-
-fn unit_label(dofs: &[&str]) -> &'static str {
+/// The amplitude axis unit of the coordinates `idx`, from their declared units
+/// ([`DofResponse::unit`](crate::analysis::DofResponse::unit)).
+fn unit_label(response: &UnbalanceResponse, idx: &[usize]) -> &'static str {
+    let is_angle = |i: &usize| response.dofs[*i].unit == "rad";
     match (
-        dofs.iter().any(|d| !is_angle(d)),
-        dofs.iter().any(|d| is_angle(d)),
+        idx.iter().any(|i| !is_angle(i)),
+        idx.iter().any(is_angle),
     ) {
         (true, true) => "µm, µrad",
         (false, true) => "µrad",
@@ -71,7 +70,7 @@ pub fn bode_svg(response: &UnbalanceResponse, dofs: &[&str]) -> Result<String, A
             .y_label_area_size(80)
             .build_cartesian_2d(x0..x1, 0.0..y1)
             .map_err(plot_err)?;
-        let unit = unit_label(dofs);
+        let unit = unit_label(response, &idx);
         draw_mesh(
             &mut chart,
             "Rotor speed (rpm)",
@@ -140,7 +139,7 @@ pub fn bode_svg(response: &UnbalanceResponse, dofs: &[&str]) -> Result<String, A
 /// marked at a few points.
 pub fn polar_svg(response: &UnbalanceResponse, dof: &str) -> Result<String, AnalysisError> {
     let i = find(response, dof)?;
-    let unit = unit_label(&[dof]);
+    let unit = unit_label(response, &[i]);
     let pts: Vec<(f64, f64)> = response
         .complex
         .iter()
