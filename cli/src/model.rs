@@ -377,6 +377,7 @@ fn locate_matrix_error(file: &str, text: &str, e: &AnalysisError) -> String {
         if let (Some(l), Some(c)) = (it.next(), it.next())
             && let (Ok(l), Ok(c)) = (l.trim().parse::<usize>(), c.trim().parse::<usize>())
         {
+            let (l, c) = past_newline(text, l, c);
             return format!("{file}:{l}:{c}: {}", &message[..i]);
         }
     }
@@ -408,5 +409,16 @@ fn locate_matrix_error(file: &str, text: &str, e: &AnalysisError) -> String {
             return format!("{file}:{line}:{col}: {k}: {message}");
         }
     }
-    format!("{file}: {message}")
+    // Nothing more precise: the file as a whole.
+    format!("{file}:1:1: {message}")
+}
+
+/// serde_json's column 0 means "just after the newline that ends line `l − 1`" (a newline
+/// inside a string): that is one past the end of the previous line.
+fn past_newline(text: &str, l: usize, c: usize) -> (usize, usize) {
+    if c > 0 || l < 2 {
+        return (l, c.max(1));
+    }
+    let prev = text.split('\n').nth(l - 2).unwrap_or("");
+    (l - 1, prev.chars().count() + 1)
 }

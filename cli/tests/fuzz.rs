@@ -1,6 +1,7 @@
 //! Fuzzing the model-file, matrix-file and parameter-file paths with proptest: random text
 //! and random mutations of the shipped model and matrix files must give `Ok` or a located
-//! one-line error, never a panic.
+//! one-line error, never a panic, and every error names a line and column that exist in the
+//! text it was given (`file:line:col:`, a column at most one past the line's end).
 
 use proptest::prelude::*;
 
@@ -117,8 +118,9 @@ fn check(text: &str) {
         Err(errors) => {
             for e in &errors.0 {
                 let line = e.to_string();
-                assert!(line.starts_with("fuzz.toml"), "{line}");
                 assert!(!line.contains('\n'), "{line}");
+                assert_located(text, "fuzz.toml", &line);
+                assert_eq!((e.line, e.column), position(&line, "fuzz.toml"), "{line}");
             }
         }
     }
@@ -137,10 +139,39 @@ fn check_matrix(text: &str) {
         }
         Err(e) => {
             let line = e.to_string();
-            assert!(line.starts_with("fuzz.json"), "{line}");
             assert!(!line.contains('\n'), "{line}");
+            assert_located(text, "fuzz.json", &line);
         }
     }
+}
+
+/// The `line:col` of an error message `file:line:col: ...` ((0, 0) when it has none).
+fn position(message: &str, file: &str) -> (usize, usize) {
+    let rest = message.strip_prefix(file).and_then(|r| r.strip_prefix(':'));
+    let mut parts = rest.unwrap_or("").splitn(3, ':');
+    match (parts.next().map(str::parse), parts.next().map(str::parse)) {
+        (Some(Ok(l)), Some(Ok(c))) => (l, c),
+        _ => (0, 0),
+    }
+}
+
+/// Asserts that `message` starts `file:line:col:` with a line of `text` and a column within
+/// it (1-based, in characters; one past the end of the line for an error at its end).
+fn assert_located(text: &str, file: &str, message: &str) {
+    let (line, col) = position(message, file);
+    assert!(line >= 1 && col >= 1, "no line:col in `{message}`");
+    let lines: Vec<&str> = text.split('\n').collect();
+    assert!(
+        line <= lines.len(),
+        "line {line} of a {}-line file: `{message}`",
+        lines.len()
+    );
+    let width = lines[line - 1].trim_end_matches('\r').chars().count();
+    assert!(
+        col <= width + 1,
+        "column {col} of line {line} ({width} characters, `{}`): `{message}`",
+        lines[line - 1]
+    );
 }
 
 proptest! {

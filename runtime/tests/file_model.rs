@@ -118,7 +118,7 @@ fn errors_are_located() {
     assert!(e.starts_with("m.toml:4:"), "{e}");
     assert!(e.contains("malformed TOML"), "{e}");
     let e = err("kinetic = \"1\"");
-    assert_eq!(e, "m.toml: missing required key `coordinates`");
+    assert_eq!(e, "m.toml:1:1: missing required key `coordinates`");
     let e = err(&format!(
         "{base}[[bearings]]\nname = \"b\"\nx = \"x\"\ny = \"yy\"\n"
     ));

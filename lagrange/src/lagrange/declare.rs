@@ -135,7 +135,10 @@ impl Context<'_> {
     /// (unknown names were reported by [`declare`](Self::declare)).
     pub(super) fn angles(&self, symbols: &Symbols) -> Vec<usize> {
         let spec = self.spec;
-        let pairs = spec.gyroscopic.iter().flat_map(|g| [&g.theta_x, &g.theta_y]);
+        let pairs = spec
+            .gyroscopic
+            .iter()
+            .flat_map(|g| [&g.theta_x, &g.theta_y]);
         let set: std::collections::BTreeSet<usize> = spec
             .angles
             .iter()

@@ -422,9 +422,7 @@ impl<'s> Reader<'s> {
         self.file.spec.variables = root
             .with("variables", |v| self.names(v))?
             .unwrap_or_default();
-        self.file.spec.angles = root
-            .with("angles", |v| self.names(v))?
-            .unwrap_or_default();
+        self.file.spec.angles = root.with("angles", |v| self.names(v))?.unwrap_or_default();
         Ok(())
     }
 

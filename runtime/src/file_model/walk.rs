@@ -296,14 +296,9 @@ impl<'a, 's> Table<'a, 's> {
             } else {
                 Some(self.path.as_str())
             };
-            let mut e = self
-                .src
-                .error(self.span.start, at, FileErrorKind::Missing(key_path));
-            if self.path.is_empty() {
-                e.line = 0;
-                e.column = 0;
-            }
-            e
+            // At the start of the table that lacks it (1:1 for the document itself).
+            self.src
+                .error(self.span.start, at, FileErrorKind::Missing(key_path))
         })
     }
 

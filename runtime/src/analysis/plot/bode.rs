@@ -26,10 +26,7 @@ fn find(response: &UnbalanceResponse, dof: &str) -> Result<usize, AnalysisError>
 /// ([`DofResponse::unit`](crate::analysis::DofResponse::unit)).
 fn unit_label(response: &UnbalanceResponse, idx: &[usize]) -> &'static str {
     let is_angle = |i: &usize| response.dofs[*i].unit == "rad";
-    match (
-        idx.iter().any(|i| !is_angle(i)),
-        idx.iter().any(is_angle),
-    ) {
+    match (idx.iter().any(|i| !is_angle(i)), idx.iter().any(is_angle)) {
         (true, true) => "µm, µrad",
         (false, true) => "µrad",
         _ => "µm",
