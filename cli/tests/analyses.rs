@@ -535,3 +535,80 @@ fn report_runs_every_analysis() {
     assert!(j["unbalance"].is_null() && !j["time"].is_null());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The 8-DOF model file with its tilts renamed `tx3`, `ty3` (keys kept), plus `extra` lines
+/// after `coordinates`.
+fn renamed_tilts(extra: &str, keep_gyroscopic: bool) -> String {
+    let text = include_str!("../../examples/models/eight_dof.toml");
+    let mut out = String::new();
+    let mut skip = false;
+    for line in text.lines() {
+        if line.starts_with("[[") {
+            skip = !keep_gyroscopic && line == "[[gyroscopic]]";
+        }
+        if skip {
+            continue;
+        }
+        let (key, rest) = line.split_at(line.find(" = ").unwrap_or(0));
+        out.push_str(key);
+        out.push_str(&rest.replace("theta_x", "tx3").replace("theta_y", "ty3"));
+        out.push('\n');
+        if line.starts_with("coordinates = ") {
+            out.push_str(extra);
+        }
+    }
+    out
+}
+
+#[test]
+fn angle_units_come_from_the_declaration_not_the_names() {
+    let dir = tmp_dir("angles");
+    let cases = [
+        ("gyroscopic", renamed_tilts("", true), "rad"),
+        (
+            "declared",
+            renamed_tilts("angles = [\"tx3\", \"ty3\"]\n", false),
+            "rad",
+        ),
+        ("undeclared", renamed_tilts("", false), "m"),
+    ];
+    for (name, text, tilt_unit) in cases {
+        assert!(text.contains("\"tx3\", \"ty3\"") && !text.contains("dot(theta_x)"));
+        let path = dir.join(format!("{name}.toml"));
+        std::fs::write(&path, &text).unwrap();
+        let path = path.to_str().unwrap();
+        let v = json(&ok(&["unbalance", path, "--json"]));
+        for d in v["dofs"].as_array().unwrap() {
+            let dof = d["dof"].as_str().unwrap();
+            let want = if dof.starts_with('t') { tilt_unit } else { "m" };
+            assert_eq!(d["unit"], want, "{name}: {dof}");
+        }
+        let peaks = v["peaks"].as_array().unwrap();
+        assert!(
+            peaks
+                .iter()
+                .any(|p| p["dof"] == "tx3" && p["unit"] == tilt_unit)
+        );
+        let text = ok(&["unbalance", path]);
+        let micro = format!("µ{tilt_unit}");
+        let tilt_rows: Vec<&str> = text.lines().filter(|l| l.starts_with("tx3 ")).collect();
+        assert!(!tilt_rows.is_empty(), "{text}");
+        for row in tilt_rows {
+            assert!(row.contains(&format!("{micro} ")), "{name}: {row}");
+        }
+    }
+    let e = fails(&[
+        "unbalance",
+        dir.join("bad.toml")
+            .to_str()
+            .map(|p| {
+                std::fs::write(p, renamed_tilts("angles = [\"tx3\", \"tz3\"]\n", true)).unwrap();
+                p
+            })
+            .unwrap(),
+    ]);
+    assert!(
+        e.contains("bad.toml:9:") && e.contains("`tz3` is not a declared coordinate"),
+        "{e}"
+    );
+}

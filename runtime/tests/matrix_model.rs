@@ -541,3 +541,40 @@ fn a_336_dof_model_has_small_residuals() {
         assert!(r.norm() <= 1e-10 * a.norm() * v.norm());
     }
 }
+
+#[test]
+fn matrix_file_angles_are_declared_by_name_and_round_trip() {
+    let model = eight_dof_example();
+    assert_eq!(model.angular_dofs(), vec![4, 5]);
+    let json = model.to_json_string().unwrap();
+    assert!(json.contains("\"angles\""), "{json:.200}");
+    let back = MatrixModel::from_json_str(&json).unwrap();
+    assert_eq!(back.angular_dofs(), vec![4, 5]);
+    // Names do not make angles: `tx`, `ty` are translations until declared.
+    let two = |extra: &str| {
+        format!(
+            r#"{{"dof_names": ["tx", "ty"], {extra} "mass": [1, 0, 0, 1], "stiffness": [1, 0, 0, 1]}}"#
+        )
+    };
+    let plain = MatrixModel::from_json_str(&two("")).unwrap();
+    assert!(plain.angular_dofs().is_empty());
+    let declared = MatrixModel::from_json_str(&two(r#""angles": ["ty", "tx"],"#)).unwrap();
+    assert_eq!(declared.angular_dofs(), vec![0, 1]);
+    let r = unbalance_response(
+        &declared,
+        &Forcing::new(vec![RotatingLoad::unbalance("tx", "ty", 1e-3, 0.0)]),
+        &[0.5, 2.0],
+    )
+    .unwrap();
+    assert!(r.dofs.iter().all(|d| d.unit == "rad"));
+    let e = MatrixModel::from_json_str(&two(r#""angles": ["tz"],"#)).unwrap_err();
+    assert!(e.to_string().contains("`tz`"), "{e}");
+    // An x–y pair declared angular is no station.
+    let xy = r#"{"dof_names": ["x", "y"], "angles": ["x", "y"], "mass": [1, 0, 0, 1], "stiffness": [1, 0, 0, 1]}"#;
+    assert!(
+        MatrixModel::from_json_str(xy)
+            .unwrap()
+            .stations()
+            .is_empty()
+    );
+}
