@@ -1,7 +1,10 @@
 //! End to end: `rotorgen report eight-dof` renders a page that headless Chromium loads from
 //! disk with its inline SVG plots (the rotor sketch, Campbell diagram, log dec, mode shapes,
-//! Bode, polar, orbit and time response all in the DOM), and whose screenshot is not blank
-//! and shows the sketch and the plots' whirl colours.
+//! Bode, polar, orbit and time response all in the DOM), and whose whole-page screenshot
+//! shows, inside each plot's own box (from the DOM), the colours it draws: the sketch's
+//! bearings and disks, the Campbell diagram's forward and backward whirl curves, every
+//! plot's coloured curves. The same check is run on the page with its plots emptied, where
+//! it must fail.
 //!
 //! Without Chromium the test fails in CI (`CI=true`, where `.ci/run` installs it) and is
 //! skipped with a message elsewhere.
@@ -101,75 +104,41 @@ fn report_renders_in_headless_chromium() {
     assert!(dom.contains("Equations of motion") && dom.contains("3*ei/l^3"));
     assert!(!dom.contains("http://") || dom.contains("http://www.w3.org/2000/svg"));
 
-    let shot = dir.join("shot.png");
-    let arg = format!("--screenshot={}", shot.display());
-    let r = chromium(&dir.join("profile-shot"), &[&arg], &url);
-    assert!(
-        shot.exists(),
-        "no screenshot: {}",
-        String::from_utf8_lossy(&r.stderr)
-    );
-    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&shot).unwrap()));
-    let mut reader = decoder.read_info().unwrap();
-    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
-    let info = reader.next_frame(&mut buf).unwrap();
-    assert_eq!((info.width, info.height), (1280, 2000));
-    let channels = info.color_type.samples();
-    let pixels = &buf[..info.buffer_size()];
-    let total = pixels.len() / channels;
-    let dark = pixels
-        .chunks(channels)
-        .filter(|p| p.iter().take(3).any(|&c| c < 200))
-        .count();
-    // The blue station disks of the sketch (#2a6fb0).
-    let blue = pixels
-        .chunks(channels)
-        .filter(|p| p[2] > 150 && p[0] < 80 && p[1] > 90 && p[1] < 130)
-        .count();
-    // The red bearings (#c0392b) of the sketch.
-    let red = pixels
-        .chunks(channels)
-        .filter(|p| p[0] > 170 && p[1] < 80 && p[2] < 70)
-        .count();
-    assert!(red > 100, "the bearings are not visible ({red} red pixels)");
-    assert!(
-        dark * 100 > total,
-        "screenshot nearly blank: {dark} of {total} pixels not white"
-    );
-    assert!(
-        blue > 100,
-        "the SVG sketch is not visible ({blue} blue pixels)"
-    );
+    // Colours inside each plot's own box: the page is shot whole (a window as tall as the
+    // page) and every figure's inline SVG is cropped by its bounding box, read from the DOM.
+    let figures = [
+        "rotor",
+        "mode_shapes",
+        "campbell",
+        "log_dec",
+        "bode",
+        "polar",
+        "orbit",
+        "time",
+    ];
+    let (boxes, shot) = render(&dir, &index, "report");
+    let (counts, missing) = plot_colours(&boxes, &shot, &figures);
+    assert!(missing.is_empty(), "{missing:#?}");
+    eprintln!("colour pixels per plot [forward, backward, sketch blue, coloured]: {counts:?}");
 
-    // The plots further down: a wrapper page frames the report scrolled to its Campbell
-    // section (a bare `#fragment` URL is not scrolled before headless Chromium's screenshot);
-    // the forward (blue) and backward (red) whirl curves must be on screen.
-    let wrapper = out.join("view-campbell.html");
-    std::fs::write(
-        &wrapper,
-        "<html><body style=\"margin:0;overflow:hidden\"><iframe src=\"index.html#campbell-diagram\" style=\"position:absolute;left:0;top:0;width:1280px;height:2000px;border:0\"></iframe></body></html>",
-    )
-    .unwrap();
-    let shot2 = dir.join("shot-plots.png");
-    let arg = format!("--screenshot={}", shot2.display());
-    let url2 = format!("file://{}", wrapper.display());
-    let r = chromium(&dir.join("profile-shot2"), &[&arg], &url2);
-    assert!(
-        shot2.exists(),
-        "no screenshot: {}",
-        String::from_utf8_lossy(&r.stderr)
+    // The same check must fail on the page with every plot emptied (each SVG kept at its
+    // size, its drawing removed): headings, captions and text alone do not pass it.
+    let html = std::fs::read_to_string(&index).unwrap();
+    let emptied = out.join("emptied.html");
+    std::fs::write(&emptied, empty_svgs(&html)).unwrap();
+    let (boxes, shot) = render(&dir, &emptied, "emptied");
+    assert_eq!(
+        boxes.len(),
+        boxes_len(&html),
+        "the emptied page lost plot boxes"
     );
-    let (w, h, px, ch) = read_png(&shot2);
-    assert_eq!((w, h), (1280, 2000));
-    let count = |f: &dyn Fn(&[u8]) -> bool| px.chunks(ch).filter(|p| f(p)).count();
-    // plotters' FORWARD (31, 90, 200) and BACKWARD (205, 40, 40).
-    let fwd = count(&|p| p[2] > 160 && p[0] < 90 && p[1] > 60 && p[1] < 130);
-    let bwd = count(&|p| p[0] > 170 && p[1] < 80 && p[2] < 80);
-    assert!(fwd > 300, "no forward-whirl curves in the plots ({fwd} px)");
-    assert!(
-        bwd > 300,
-        "no backward-whirl curves in the plots ({bwd} px)"
+    let (counts, missing) = plot_colours(&boxes, &shot, &figures);
+    assert_eq!(
+        missing.len(),
+        figures.len(),
+        "the colour check passes for some emptied plots: {counts:?}"
     );
+    eprintln!("without plots the colour check fails for every plot, as it must: {missing:#?}");
     if std::env::var_os("ROTORGEN_KEEP_SCREENSHOTS").is_some() {
         eprintln!("screenshots kept in {}", dir.display());
     } else {
@@ -177,7 +146,161 @@ fn report_renders_in_headless_chromium() {
     }
 }
 
-fn read_png(path: &Path) -> (u32, u32, Vec<u8>, usize) {
+/// A script appended to a copy of the page: it writes each figure's SVG box (page pixels,
+/// `id:x,y,w,h;...`) and the page height into attributes of `<html>`, which `--dump-dom`
+/// returns.
+const PROBE: &str = "<script>(function(){var o=[];document.querySelectorAll('figure[id]').forEach(function(f){var s=f.querySelector('svg');if(s){var r=s.getBoundingClientRect();o.push(f.id+':'+[r.left+scrollX,r.top+scrollY,r.width,r.height].map(Math.floor).join(','));}});var h=document.documentElement;h.setAttribute('data-boxes',o.join(';'));h.setAttribute('data-height',h.scrollHeight);})();</script>";
+
+/// One figure's SVG box on the page, in pixels.
+#[derive(Debug)]
+struct PlotBox {
+    id: String,
+    x: usize,
+    y: usize,
+    w: usize,
+    h: usize,
+}
+
+/// A screenshot: width, height, pixels, channels.
+type Shot = (u32, u32, Vec<u8>, usize);
+
+/// The figures' SVG boxes of `page` and a screenshot of the whole page (a window as tall as
+/// the page, so that the boxes are in the picture).
+fn render(dir: &Path, page: &Path, name: &str) -> (Vec<PlotBox>, Shot) {
+    let html = std::fs::read_to_string(page).unwrap();
+    let probe = page.with_file_name(format!("{name}-probe.html"));
+    std::fs::write(&probe, html.replace("</body>", &format!("{PROBE}</body>"))).unwrap();
+    let url = format!("file://{}", probe.display());
+    let dom = chromium(
+        &dir.join(format!("profile-{name}-dom")),
+        &["--dump-dom"],
+        &url,
+    );
+    let dom = String::from_utf8_lossy(&dom.stdout);
+    let attr = |key: &str| -> String {
+        let at = dom
+            .find(&format!("{key}=\""))
+            .unwrap_or_else(|| panic!("no {key}: {dom:.300}"));
+        let rest = &dom[at + key.len() + 2..];
+        rest[..rest.find('"').unwrap()].to_string()
+    };
+    let boxes: Vec<PlotBox> = attr("data-boxes")
+        .split(';')
+        .filter(|b| !b.is_empty())
+        .map(|b| {
+            let (id, nums) = b.split_once(':').unwrap();
+            let n: Vec<usize> = nums
+                .split(',')
+                .map(|v| v.parse::<f64>().unwrap().max(0.0) as usize)
+                .collect();
+            PlotBox {
+                id: id.to_string(),
+                x: n[0],
+                y: n[1],
+                w: n[2],
+                h: n[3],
+            }
+        })
+        .collect();
+    let height: usize = attr("data-height").parse().unwrap();
+    let shot = dir.join(format!("{name}.png"));
+    let size = format!("--window-size=1280,{}", height.max(2000));
+    let arg = format!("--screenshot={}", shot.display());
+    let r = chromium(
+        &dir.join(format!("profile-{name}-shot")),
+        &[&arg, &size],
+        &url,
+    );
+    assert!(
+        shot.exists(),
+        "no screenshot: {}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let png = read_png(&shot);
+    assert_eq!(
+        png.1 as usize,
+        height.max(2000),
+        "the screenshot is not the whole page"
+    );
+    (boxes, png)
+}
+
+/// How many pixels of each colour class lie inside each figure's box, and what is missing:
+/// the sketch must show its red bearings and blue station disks; the Campbell, log-dec,
+/// mode-shape, Bode and time plots their blue and red curves (forward and backward whirl, or
+/// the first two series); the polar and orbit plots their blue curve.
+fn plot_colours(
+    boxes: &[PlotBox],
+    shot: &Shot,
+    figures: &[&str],
+) -> (Vec<(String, [usize; 4])>, Vec<String>) {
+    let (w, h, px, ch) = shot;
+    let (w, h) = (*w as usize, *h as usize);
+    // plotters' FORWARD (31, 90, 200) and BACKWARD (205, 40, 40), also the sketch's
+    // bearings (#c0392b); the sketch's station disks (#2a6fb0); any saturated colour.
+    let classes: [&dyn Fn(&[u8]) -> bool; 4] = [
+        &|p| p[2] > 160 && p[0] < 90 && p[1] > 60 && p[1] < 130,
+        &|p| p[0] > 170 && p[1] < 80 && p[2] < 80,
+        &|p| p[2] > 150 && p[0] < 80 && p[1] > 90 && p[1] < 130,
+        &|p| {
+            let (hi, lo) = (p[..3].iter().max().unwrap(), p[..3].iter().min().unwrap());
+            hi - lo > 80
+        },
+    ];
+    let (mut counts, mut missing) = (Vec::new(), Vec::new());
+    for id in figures {
+        let Some(b) = boxes.iter().find(|b| b.id == *id) else {
+            missing.push(format!("no box for `{id}`"));
+            continue;
+        };
+        let mut n = [0usize; 4];
+        for y in b.y..(b.y + b.h).min(h) {
+            for x in b.x..(b.x + b.w).min(w) {
+                let i = (y * w + x) * ch;
+                for (k, f) in classes.iter().enumerate() {
+                    n[k] += usize::from(f(&px[i..i + ch]));
+                }
+            }
+        }
+        let [fwd, bwd, disk, coloured] = n;
+        let ok = match *id {
+            "rotor" => bwd > 100 && disk > 100,
+            "polar" | "orbit" => fwd > 300,
+            _ => fwd > 300 && bwd > 300,
+        } && coloured > 300;
+        if !ok {
+            missing.push(format!(
+                "`{id}` (box {}x{} at {},{}) lacks its colours: blue {fwd}, red {bwd}, sketch blue {disk}, coloured {coloured} px",
+                b.w, b.h, b.x, b.y
+            ));
+        }
+        counts.push((id.to_string(), n));
+    }
+    (counts, missing)
+}
+
+/// The page with every inline SVG emptied: its opening tag (so its size) kept, its drawing
+/// removed.
+fn empty_svgs(html: &str) -> String {
+    let mut out = String::new();
+    let mut rest = html;
+    while let Some(i) = rest.find("<svg") {
+        let open_end = i + rest[i..].find('>').unwrap() + 1;
+        let close = open_end + rest[open_end..].find("</svg>").unwrap();
+        out.push_str(&rest[..open_end]);
+        out.push_str("</svg>");
+        rest = &rest[close + "</svg>".len()..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// The number of figures with an inline SVG.
+fn boxes_len(html: &str) -> usize {
+    html.matches("<figure id=").count()
+}
+
+fn read_png(path: &Path) -> Shot {
     let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
     let mut reader = decoder.read_info().unwrap();
     let mut buf = vec![0; reader.output_buffer_size().unwrap()];
