@@ -456,16 +456,11 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
         };
         let colors = ["#1f5ac8", "#cd2828", "#2e8b57", "#9650be"];
         let angles = model.as_dyn().angular_dofs();
+        // Forced responses in µm and µrad (declared angles), free vibration in m and rad.
+        let f = if forced { 1e6 } else { 1.0 };
         let scaled: Vec<Vec<f64>> = idx
             .iter()
-            .map(|&i| {
-                let f = if angles.contains(&i) || !forced {
-                    1.0
-                } else {
-                    1e6
-                };
-                tj.displacements[i].iter().map(|v| v * f).collect()
-            })
+            .map(|&i| tj.displacements[i].iter().map(|v| v * f).collect())
             .collect();
         let series: Vec<Series<'_>> = idx
             .iter()
@@ -477,10 +472,17 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
                 y,
             })
             .collect();
-        let unit = if forced && idx.iter().all(|&i| !angles.contains(&i)) {
-            "Displacement (µm)"
-        } else {
-            "Displacement (model units)"
+        let (any_angle, any_length) = (
+            idx.iter().any(|i| angles.contains(i)),
+            idx.iter().any(|i| !angles.contains(i)),
+        );
+        let unit = match (forced, any_length, any_angle) {
+            (true, true, true) => "Displacement (µm, µrad)",
+            (true, false, true) => "Rotation (µrad)",
+            (true, _, false) => "Displacement (µm)",
+            (false, true, true) => "Displacement (m, rad)",
+            (false, false, true) => "Rotation (rad)",
+            (false, _, false) => "Displacement (m)",
         };
         let title = format!(
             "Time response at {} rpm{}",
