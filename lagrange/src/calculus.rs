@@ -25,7 +25,7 @@ pub fn diff(e: &Expr, x: &Atom) -> Expr {
             Some(Expr::one())
         } else {
             match a {
-                Atom::Sin(_) | Atom::Cos(_) => None,
+                Atom::Sin(_) | Atom::Cos(_) | Atom::Recip(_) => None,
                 _ => Some(Expr::zero()),
             }
         }
@@ -44,7 +44,7 @@ pub fn time_derivative(e: &Expr) -> Option<Expr> {
         Atom::Acc(_) => Some(None),
         Atom::Time => Some(Some(Expr::one())),
         Atom::Param(_) | Atom::Spin | Atom::Var(_) => Some(Some(Expr::zero())),
-        Atom::Sin(_) | Atom::Cos(_) => None,
+        Atom::Sin(_) | Atom::Cos(_) | Atom::Recip(_) => None,
     })
 }
 
@@ -64,10 +64,11 @@ fn derivative_checked(e: &Expr, base: &impl Fn(&Atom) -> Option<Option<Expr>>) -
             let d_atom = match base(atom) {
                 Some(d) => d?,
                 None => {
-                    // Chain rule through sin / cos.
+                    // Chain rule through sin / cos / the reciprocal (d(1/u) = −du/u²).
                     let (u, outer) = match atom {
                         Atom::Sin(u) => (u, Expr::cos(u)),
                         Atom::Cos(u) => (u, -&Expr::sin(u)),
+                        Atom::Recip(u) => (u, Expr::term(Monomial::power(atom.clone(), 2), -Rational::one())),
                         _ => continue,
                     };
                     let du = derivative_checked(u, base)?;
@@ -194,6 +195,21 @@ mod tests {
         // d/dL L^-2 = -2 L^-3
         let expect = &Expr::int(-2) * &p(0).pow_u(3).recip_monomial().unwrap();
         assert_eq!(diff(&inv, &x), expect);
+    }
+
+    #[test]
+    fn reciprocal_of_a_sum_is_a_constant_with_the_quotient_rule() {
+        // r = 1/(1 + p0): constant in t and in the coordinates; d r/d p0 = −r².
+        let r = (&Expr::one() + &p(0)).recip().unwrap();
+        let e = &r * &q(0);
+        assert_eq!(time_derivative(&e).unwrap(), &r * &v(0));
+        assert_eq!(diff(&e, &Atom::Coord(0)), r.clone());
+        assert!(diff(&r, &Atom::Param(1)).is_zero());
+        assert_eq!(diff(&r, &Atom::Param(0)), -&(&r * &r));
+        // d/dp0 (p0/(1 + p0)) = r − p0 r²: checked numerically at p0 = 0.3 (1/1.69).
+        let f = &p(0) * &r;
+        let at = |a: &Atom| if *a == Atom::Param(0) { 0.3 } else { 0.0 };
+        assert!((diff(&f, &Atom::Param(0)).eval(&at) - 1.0 / 1.69).abs() < 1e-15);
     }
 
     #[test]

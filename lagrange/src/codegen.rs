@@ -123,7 +123,9 @@ pub fn generate(d: &Derivation, opts: &Options) -> Result<String, CodegenError> 
     // 160 DOF) would otherwise sit on the stack, several times over in a debug build.
     let _ = writeln!(out, "impl {} {{\n{fills}}}", opts.type_name);
     let spin = d.has_spin.then_some(names.spin.as_str());
-    out.push_str(&model_info(names, spin, Some(&d.constraints), true, opts));
+    let validate = validate_fn(d, opts);
+    let info = model_info(names, spin, Some(&d.constraints), true, opts);
+    out.push_str(&info.replacen(VALIDATE_SLOT, &validate, 1));
     out.push_str(&inherent(names, &PrintedEquations::new(d), opts));
     Ok(out)
 }
@@ -149,7 +151,7 @@ pub fn stub(names: &Names, opts: &Options) -> String {
     }
     out.push_str("}\n");
     let spin = (!names.spin.is_empty()).then_some(names.spin.as_str());
-    out.push_str(&model_info(names, spin, None, false, opts));
+    out.push_str(&model_info(names, spin, None, false, opts).replacen(VALIDATE_SLOT, "", 1));
     let missing = "(not derived: the model declaration has errors)".to_string();
     let printed = crate::print::Printed {
         text: missing.clone(),
@@ -250,8 +252,10 @@ struct Cse<'a> {
     locals: &'a [String],
     /// Parameters read, by index.
     params: BTreeSet<u32>,
-    /// Parameter powers `(param, |exponent| ≥ 2)` and their local names.
-    powers: Vec<((u32, u32), String)>,
+    /// Reciprocal atoms `1/p`, each computed once, and their local names (`r0`).
+    recips: Vec<(Atom, String)>,
+    /// Powers `(parameter or reciprocal, |exponent| ≥ 2)` and their local names.
+    powers: Vec<((Atom, u32), String)>,
     /// Compound monomials used more than once, in order of first use, with their names.
     hoisted: Vec<(Monomial, String)>,
     names_of: HashMap<Monomial, String>,
@@ -265,23 +269,34 @@ impl<'a> Cse<'a> {
         locals: &'a [String],
     ) -> Result<Self, CodegenError> {
         let mut params = BTreeSet::new();
+        let mut recip_atoms: Vec<&Atom> = Vec::new();
         let mut pows = BTreeSet::new();
         let mut uses: HashMap<&Monomial, usize> = HashMap::new();
         let mut order: Vec<&Monomial> = Vec::new();
         for (i, j, e) in &matrix.entries {
             for (m, _) in e.terms() {
                 for (a, x) in m.factors() {
-                    let Atom::Param(p) = a else {
-                        return Err(CodegenError::UnsupportedAtom {
-                            matrix: label,
-                            row: *i,
-                            col: *j,
-                            atom: names.atom_text(a),
-                        });
-                    };
-                    params.insert(*p);
+                    match a {
+                        Atom::Param(p) => {
+                            params.insert(*p);
+                        }
+                        Atom::Recip(u) if u.terms().iter().all(|(m, _)| params_only(m)) => {
+                            params.extend(u.terms().iter().flat_map(|(m, _)| param_indices(m)));
+                            if !recip_atoms.contains(&a) {
+                                recip_atoms.push(a);
+                            }
+                        }
+                        _ => {
+                            return Err(CodegenError::UnsupportedAtom {
+                                matrix: label,
+                                row: *i,
+                                col: *j,
+                                atom: names.atom_text(a),
+                            });
+                        }
+                    }
                     if x.unsigned_abs() >= 2 {
-                        pows.insert((*p, x.unsigned_abs()));
+                        pows.insert((a.clone(), x.unsigned_abs()));
                     }
                 }
                 let compound = m.factors().len() >= 2 || m.factors().iter().any(|(_, x)| *x < 0);
@@ -295,18 +310,29 @@ impl<'a> Cse<'a> {
             }
         }
         let mut used: HashSet<String> = locals.iter().cloned().collect();
+        let recips: Vec<(Atom, String)> = recip_atoms
+            .into_iter()
+            .enumerate()
+            .map(|(k, a)| (a.clone(), fresh(&mut used, &format!("r{k}"))))
+            .collect();
+        let base_name = |a: &Atom| match a {
+            Atom::Param(p) => locals[*p as usize].clone(),
+            _ => recips
+                .iter()
+                .find(|(b, _)| b == a)
+                .map_or_else(String::new, |(_, n)| n.clone()),
+        };
         let powers = pows
             .into_iter()
-            .map(|(p, x)| {
-                (
-                    (p, x),
-                    fresh(&mut used, &format!("{}_pow{x}", locals[p as usize])),
-                )
+            .map(|(a, x)| {
+                let name = fresh(&mut used, &format!("{}_pow{x}", base_name(&a)));
+                ((a, x), name)
             })
             .collect();
         let mut cse = Cse {
             locals,
             params,
+            recips,
             powers,
             hoisted: Vec::new(),
             names_of: HashMap::new(),
@@ -323,14 +349,29 @@ impl<'a> Cse<'a> {
         Ok(cse)
     }
 
-    fn factor(&self, p: u32, x: u32) -> String {
-        if x == 1 {
-            return self.locals[p as usize].clone();
+    /// The local holding a parameter or a reciprocal.
+    fn base(&self, a: &Atom) -> String {
+        match a {
+            Atom::Param(p) => self.locals[*p as usize].clone(),
+            _ => self
+                .recips
+                .iter()
+                .find(|(b, _)| b == a)
+                .map_or_else(String::new, |(_, n)| n.clone()),
         }
-        self.powers.iter().find(|(k, _)| *k == (p, x)).map_or_else(
-            || format!("{}.powi({x})", self.locals[p as usize]),
-            |(_, name)| name.clone(),
-        )
+    }
+
+    fn factor(&self, a: &Atom, x: u32) -> String {
+        if x == 1 {
+            return self.base(a);
+        }
+        self.powers
+            .iter()
+            .find(|((b, y), _)| b == a && *y == x)
+            .map_or_else(
+                || format!("{}.powi({x})", self.base(a)),
+                |(_, name)| name.clone(),
+            )
     }
 
     /// The monomial computed from the locals, not using the hoisted names.
@@ -338,8 +379,8 @@ impl<'a> Cse<'a> {
         let mut num = Vec::new();
         let mut den = Vec::new();
         for (a, x) in m.factors() {
-            if let Atom::Param(p) = a {
-                let f = self.factor(*p, x.unsigned_abs());
+            if matches!(a, Atom::Param(_) | Atom::Recip(_)) {
+                let f = self.factor(a, x.unsigned_abs());
                 if *x > 0 { num.push(f) } else { den.push(f) }
             }
         }
@@ -373,8 +414,14 @@ impl<'a> Cse<'a> {
                 opts.access(*p as usize, names)
             );
         }
-        for ((p, x), name) in &self.powers {
-            let _ = writeln!(s, "let {name} = {}.powi({x});", self.locals[*p as usize]);
+        for (a, name) in &self.recips {
+            if let Atom::Recip(u) = a {
+                let sum = sum_code(u, |m| self.compute(m));
+                let _ = writeln!(s, "let {name} = 1.0 / ({sum});");
+            }
+        }
+        for ((a, x), name) in &self.powers {
+            let _ = writeln!(s, "let {name} = {}.powi({x});", self.base(a));
         }
         for (m, name) in &self.hoisted {
             let _ = writeln!(s, "let {name} = {};", self.compute(m));
@@ -384,25 +431,96 @@ impl<'a> Cse<'a> {
 
     /// One entry as a sum of terms.
     fn entry(&self, e: &Expr) -> String {
-        let mut s = String::new();
-        for (k, (m, c)) in e.terms().iter().enumerate() {
-            match (k, c.is_negative()) {
-                (0, true) => s.push('-'),
-                (0, false) => {}
-                (_, true) => s.push_str(" - "),
-                (_, false) => s.push_str(" + "),
-            }
-            let c = c.abs();
-            if m.is_one() {
-                s.push_str(&float_literal(&c));
-            } else if c.is_one() {
-                s.push_str(&self.monomial(m));
-            } else {
-                let _ = write!(s, "{} * {}", float_literal(&c), self.monomial(m));
+        sum_code(e, |m| self.monomial(m))
+    }
+}
+
+/// An expression as a sum of terms, each monomial written by `monomial`.
+fn sum_code(e: &Expr, monomial: impl Fn(&Monomial) -> String) -> String {
+    let mut s = String::new();
+    for (k, (m, c)) in e.terms().iter().enumerate() {
+        match (k, c.is_negative()) {
+            (0, true) => s.push('-'),
+            (0, false) => {}
+            (_, true) => s.push_str(" - "),
+            (_, false) => s.push_str(" + "),
+        }
+        let c = c.abs();
+        if m.is_one() {
+            s.push_str(&float_literal(&c));
+        } else if c.is_one() {
+            s.push_str(&monomial(m));
+        } else {
+            let _ = write!(s, "{} * {}", float_literal(&c), monomial(m));
+        }
+    }
+    s
+}
+
+fn params_only(m: &Monomial) -> bool {
+    m.factors().iter().all(|(a, _)| matches!(a, Atom::Param(_)))
+}
+
+fn param_indices(m: &Monomial) -> impl Iterator<Item = u32> + '_ {
+    m.factors().iter().filter_map(|(a, _)| match a {
+        Atom::Param(p) => Some(*p),
+        _ => None,
+    })
+}
+
+/// The polynomials `p` of the reciprocal atoms `1/p` in a derivation's matrices, sorted.
+pub fn denominators(d: &Derivation) -> Vec<Expr> {
+    let mut out = BTreeSet::new();
+    for matrix in [&d.mass, &d.damping, &d.gyroscopic, &d.stiffness] {
+        for (_, _, e) in &matrix.entries {
+            for (m, _) in e.terms() {
+                for (a, _) in m.factors() {
+                    if let Atom::Recip(u) = a {
+                        out.insert((**u).clone());
+                    }
+                }
             }
         }
-        s
     }
+    out.into_iter().collect()
+}
+
+/// `fn validate`, when the matrices have denominators other than parameters: the
+/// parameter constraints, then every denominator nonzero (a typed error, not a NaN).
+fn validate_fn(d: &Derivation, opts: &Options) -> String {
+    let dens = denominators(d);
+    if dens.is_empty() {
+        return String::new();
+    }
+    let krate = &opts.crate_path;
+    let mut s = format!(
+        "fn validate(&self) -> ::core::result::Result<(), {krate}::ModelError> {{
+         {krate}::__private::check_params({krate}::ModelInfo::params(self), |key| {krate}::ModelInfo::param(self, key))?;
+"
+    );
+    for u in &dens {
+        let code = sum_code(u, |m| {
+            let factors: Vec<String> = m
+                .factors()
+                .iter()
+                .filter_map(|(a, x)| match a {
+                    Atom::Param(p) if *x == 1 => Some(opts.access(*p as usize, &d.names)),
+                    Atom::Param(p) => Some(format!("{}.powi({x})", opts.access(*p as usize, &d.names))),
+                    _ => None,
+                })
+                .collect();
+            factors.join(" * ")
+        });
+        let _ = writeln!(
+            s,
+            "if ({code}) == 0.0 {{ return ::core::result::Result::Err({krate}::ModelError::ZeroDenominator {{ denominator: ::std::string::ToString::to_string({}) }}); }}",
+            str_lit(&d.names.display(u))
+        );
+    }
+    s.push_str("::core::result::Result::Ok(())
+}
+");
+    s
 }
 
 /// The name of the generated method that writes matrix `fname`'s entries.
@@ -560,9 +678,13 @@ fn model_info(
             "fn system_matrices(&self) -> {krate}::SystemMatrices {{ {krate}::SystemMatrices::from_model(self) }}"
         );
     }
+    s.push_str(VALIDATE_SLOT);
     s.push_str("}\n");
     s
 }
+
+/// Where [`model_info`]'s caller puts an overriding `fn validate` (or nothing).
+const VALIDATE_SLOT: &str = "/*validate*/";
 
 fn inherent(names: &Names, eq: &PrintedEquations, opts: &Options) -> String {
     let krate = &opts.crate_path;

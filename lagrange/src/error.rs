@@ -92,9 +92,9 @@ pub enum ErrorKind {
     /// A `powi` exponent that is not an integer constant.
     #[error("the exponent of `powi` must be an integer constant")]
     NonIntegerPower,
-    /// Division by something that is not a product of parameters and numbers.
+    /// Division by something that is not built of parameters and numbers.
     #[error(
-        "division by `{what}`: only products of parameters and numbers can be divided by (introduce a parameter for a sum)"
+        "division by `{what}`: only products and sums of parameters and numbers can be divided by (not coordinates, velocities, time or integration variables)"
     )]
     BadDivision {
         /// The divisor, printed.
@@ -221,7 +221,7 @@ pub enum ErrorKind {
     },
     /// `integrate` over something that is not a declared variable.
     #[error(
-        "the second argument of `integrate` must be a declared integration variable, and `{arg}` is not one"
+        "the second argument of `integrate` or `diff` must be a declared integration variable, and `{arg}` is not one"
     )]
     NotAVariable {
         /// What was given.

@@ -49,6 +49,11 @@ pub enum Atom {
     Sin(Arc<Expr>),
     /// `cos u` of a canonical expression.
     Cos(Arc<Expr>),
+    /// `1/p` for a canonical polynomial `p` of parameters with at least two terms,
+    /// normalised (see [`Expr::recip`]): nonnegative exponents, no common monomial factor,
+    /// coprime integer coefficients, a positive leading term. A nonzero constant: calculus,
+    /// series and extraction treat it like a parameter. `Recip(p)^k` is `p^-k`.
+    Recip(Arc<Expr>),
 }
 
 impl Atom {
@@ -76,7 +81,7 @@ impl Atom {
             return true;
         }
         match self {
-            Atom::Sin(u) | Atom::Cos(u) => u.contains(a),
+            Atom::Sin(u) | Atom::Cos(u) | Atom::Recip(u) => u.contains(a),
             _ => false,
         }
     }
@@ -87,7 +92,7 @@ impl Atom {
             return true;
         }
         match self {
-            Atom::Sin(u) | Atom::Cos(u) => u.contains_any(pred),
+            Atom::Sin(u) | Atom::Cos(u) | Atom::Recip(u) => u.contains_any(pred),
             _ => false,
         }
     }
@@ -439,7 +444,8 @@ impl Expr {
     }
 
     /// The reciprocal of a single term whose atoms may take negative powers, or `None`
-    /// (zero, a sum, or a term with a function or small atom).
+    /// (zero, a sum, or a term with a function or small atom). A factor `Recip(p)^k`
+    /// becomes the polynomial `p^k`.
     pub fn recip_monomial(&self) -> Option<Expr> {
         let (m, c) = self.as_term()?;
         if m.factors()
@@ -448,8 +454,76 @@ impl Expr {
         {
             return None;
         }
-        let inv = Monomial(m.factors().iter().map(|(a, e)| (a.clone(), -e)).collect());
-        Some(Expr::term(inv, c.recip()?))
+        let mut polys = Vec::new();
+        let mut inv = Vec::with_capacity(m.factors().len());
+        for (a, e) in m.factors() {
+            match a {
+                Atom::Recip(p) if *e > 0 => polys.push(p.pow_u(e.unsigned_abs())),
+                _ => inv.push((a.clone(), -e)),
+            }
+        }
+        let mut out = Expr::term(Monomial(inv.into_iter().collect()), c.recip()?);
+        for p in &polys {
+            out = out.mul(p);
+        }
+        Some(out)
+    }
+
+    /// The reciprocal of a nonzero expression free of coordinates, velocities,
+    /// accelerations, time, integration variables and functions: a term (see
+    /// [`recip_monomial`](Self::recip_monomial)), or a sum of terms of parameters, which
+    /// becomes `c · m · Recip(p)` with `p` normalised: the common monomial factor `m⁻¹`
+    /// (including negative powers) and the rational content `1/c` (making the
+    /// coefficients coprime integers with a positive leading one) are pulled out, so
+    /// `1/(2 + 2φ) = ½·Recip(1 + φ)` and equal denominators are one atom. `None` for zero
+    /// and for anything else (a sum with a non-parameter atom or a `Recip` inside).
+    ///
+    /// ```
+    /// use rotorgen_lagrange::{Atom, Expr, Rational};
+    /// let phi = Expr::atom(Atom::Param(0));
+    /// let r = (&Expr::one() + &phi).recip().unwrap();
+    /// let r2 = (&Expr::int(2) + &(&Expr::int(2) * &phi)).recip().unwrap();
+    /// assert_eq!(r2, r.scale(&Rational::new(1, 2)));
+    /// assert_eq!(r.recip().unwrap(), &Expr::one() + &phi);
+    /// ```
+    pub fn recip(&self) -> Option<Expr> {
+        if self.len() <= 1 {
+            return self.recip_monomial();
+        }
+        let plain = self
+            .terms
+            .iter()
+            .all(|(m, _)| m.factors().iter().all(|(a, _)| matches!(a, Atom::Param(_))));
+        if !plain {
+            return None;
+        }
+        // The common monomial factor: each parameter's lowest exponent over the terms.
+        let mut common: Vec<(Atom, i32)> = Vec::new();
+        for (a, _) in self.terms.iter().flat_map(|(m, _)| m.factors()) {
+            if common.iter().any(|(b, _)| b == a) {
+                continue;
+            }
+            let low = self.terms.iter().map(|(m, _)| m.exponent(a)).min();
+            if let Some(e) = low.filter(|e| *e != 0) {
+                common.push((a.clone(), e));
+            }
+        }
+        let common = Monomial::from_factors(common);
+        let inv_common = Monomial(common.0.iter().map(|(a, e)| (a.clone(), -e)).collect());
+        let content = self
+            .terms
+            .iter()
+            .fold(Rational::zero(), |g, (_, c)| g.gcd(c));
+        let lead_negative = self.terms.first().is_some_and(|(_, c)| c.is_negative());
+        let content = if lead_negative { -content } else { content };
+        let inv_content = content.recip()?;
+        let p = self
+            .mul_monomial(&inv_common, &Rational::one())
+            .scale(&inv_content);
+        Some(Expr::term(
+            inv_common.with_exponent_delta(&Atom::Recip(Arc::new(p)), 1),
+            inv_content,
+        ))
     }
 
     /// `sin u`, canonical.
@@ -498,6 +572,7 @@ impl Expr {
                         let base = match a {
                             Atom::Sin(u) => u.eval(value).sin(),
                             Atom::Cos(u) => u.eval(value).cos(),
+                            Atom::Recip(u) => 1.0 / u.eval(value),
                             _ => value(a),
                         };
                         base.powi(*e)
@@ -521,6 +596,16 @@ impl Expr {
                     None => match a {
                         Atom::Sin(u) => Expr::sin(&u.map_atoms(f)),
                         Atom::Cos(u) => Expr::cos(&u.map_atoms(f)),
+                        Atom::Recip(u) => {
+                            let mapped = u.map_atoms(f);
+                            match mapped.recip() {
+                                Some(r) if mapped != **u => r,
+                                _ => {
+                                    kept.push((a.clone(), *e));
+                                    continue;
+                                }
+                            }
+                        }
                         _ => {
                             kept.push((a.clone(), *e));
                             continue;
@@ -696,6 +781,71 @@ mod tests {
         assert_eq!(&inv * &l.pow_u(3), Expr::one());
         assert!((&q(0) + &p(0)).recip_monomial().is_none());
         assert!(q(0).recip_monomial().is_none());
+    }
+
+    fn recip_atom(poly: &Expr) -> Expr {
+        Expr::atom(Atom::Recip(Arc::new(poly.clone())))
+    }
+
+    #[test]
+    fn reciprocal_of_a_sum_pulls_out_the_rational_content() {
+        // 1/(2 + 2φ) = ½ · 1/(1 + φ); 1/(−3/2 − 3/2 φ) = −⅔ · 1/(1 + φ)
+        let one_phi = &Expr::one() + &p(0);
+        let atom = recip_atom(&one_phi);
+        assert_eq!(one_phi.scale(&Rational::int(2)).recip().unwrap(), atom.scale(&Rational::new(1, 2)));
+        let neg = one_phi.scale(&Rational::new(-3, 2));
+        assert_eq!(neg.recip().unwrap(), atom.scale(&Rational::new(-2, 3)));
+        // 1/(4a + 6b) = ½ · 1/(2a + 3b): coprime integer coefficients.
+        let s = &(&Expr::int(4) * &p(1)) + &(&Expr::int(6) * &p(2));
+        let inner = &(&Expr::int(2) * &p(1)) + &(&Expr::int(3) * &p(2));
+        assert_eq!(s.recip().unwrap(), recip_atom(&inner).scale(&Rational::new(1, 2)));
+    }
+
+    #[test]
+    fn reciprocal_of_a_sum_pulls_out_the_common_monomial() {
+        // 1/(a² + a b) = a⁻¹ · 1/(a + b)
+        let s = &(&p(0) * &p(0)) + &(&p(0) * &p(1));
+        let inv_a = p(0).recip_monomial().unwrap();
+        assert_eq!(s.recip().unwrap(), &inv_a * &recip_atom(&(&p(0) + &p(1))));
+        // 1/(1 + b/a) = a · 1/(a + b): negative powers are cleared.
+        let s = &Expr::one() + &(&p(1) * &inv_a);
+        assert_eq!(s.recip().unwrap(), &p(0) * &recip_atom(&(&p(0) + &p(1))));
+    }
+
+    #[test]
+    fn reciprocal_of_a_reciprocal_is_the_polynomial() {
+        let one_phi = &Expr::one() + &p(0);
+        let r = one_phi.recip().unwrap();
+        assert_eq!(r.recip().unwrap(), one_phi);
+        // (3 / (a (1 + φ)²))⁻¹ = a (1 + φ)² / 3, expanded.
+        let e = r.pow_u(2).mul_monomial(&Monomial::power(Atom::Param(1), -1), &Rational::int(3));
+        let expect = (&p(1) * &one_phi.pow_u(2)).scale(&Rational::new(1, 3));
+        assert_eq!(e.recip().unwrap(), expect);
+        // Equal denominators are one atom: r · r = r², one factor.
+        let r2 = &r * &r;
+        assert_eq!(r2.terms()[0].0.factors().len(), 1);
+    }
+
+    #[test]
+    fn only_sums_of_parameters_have_reciprocals() {
+        assert!((&Expr::one() + &q(0)).recip().is_none());
+        assert!((&Expr::one() + &Expr::atom(Atom::Time)).recip().is_none());
+        assert!((&Expr::one() + &Expr::atom(Atom::Var(0))).recip().is_none());
+        let r = (&Expr::one() + &p(0)).recip().unwrap();
+        assert!((&Expr::one() + &r).recip().is_none());
+        assert!(Expr::zero().recip().is_none());
+    }
+
+    #[test]
+    fn reciprocal_atom_evaluates_and_substitutes() {
+        let r = (&Expr::int(2) + &(&Expr::int(2) * &p(0))).recip().unwrap();
+        let at = |a: &Atom| if *a == Atom::Param(0) { 0.25 } else { 0.0 };
+        assert!((r.eval(&at) - 1.0 / 2.5).abs() < 1e-16);
+        // φ → 2a: 1/(2 + 2φ) → 1/(2 + 4a) = ½ · 1/(1 + 2a)
+        let sub = r.map_atoms(&|a| (*a == Atom::Param(0)).then(|| &Expr::int(2) * &p(1)));
+        let expect = (&Expr::one() + &(&Expr::int(2) * &p(1))).recip().unwrap();
+        assert_eq!(sub, expect.scale(&Rational::new(1, 2)));
+        assert!(r.contains(&Atom::Param(0)));
     }
 
     #[test]

@@ -192,7 +192,7 @@ impl Symbols {
         if e.is_zero() {
             return Err(Error::at(loc, ErrorKind::DivisionByZero));
         }
-        if let Some(r) = e.recip_monomial() {
+        if let Some(r) = e.recip() {
             return Ok(r);
         }
         let what = self.names.text(e);
@@ -273,22 +273,15 @@ impl Symbols {
                 }
                 Ok(base.pow_u(n.unsigned_abs()))
             }
+            "diff" => {
+                arity(2)?;
+                let var = self.variable_arg(&args[1])?;
+                let f = self.lower(&args[0])?;
+                Ok(crate::calculus::diff(&f, &var))
+            }
             "integrate" => {
                 arity(4)?;
-                let var = match &args[1].kind {
-                    AstKind::Symbol(s) => match self.table.get(strip_self(s)) {
-                        Some(Meaning::Variable(i)) => Some(Atom::Var(*i)),
-                        _ => None,
-                    },
-                    _ => None,
-                };
-                let Some(var) = var else {
-                    let arg = match &args[1].kind {
-                        AstKind::Symbol(s) => s.clone(),
-                        _ => "an expression".to_string(),
-                    };
-                    return Err(Error::at(args[1].loc, ErrorKind::NotAVariable { arg }));
-                };
+                let var = self.variable_arg(&args[1])?;
                 let f = self.lower(&args[0])?;
                 let lo = self.lower(&args[2])?;
                 let hi = self.lower(&args[3])?;
@@ -302,6 +295,22 @@ impl Symbols {
                 },
             )),
         }
+    }
+}
+
+impl Symbols {
+    /// The integration variable an argument names (`z` in `integrate(f, z, a, b)`).
+    fn variable_arg(&self, arg: &Ast) -> Result<Atom, Error> {
+        if let AstKind::Symbol(s) = &arg.kind
+            && let Some(Meaning::Variable(i)) = self.table.get(strip_self(s))
+        {
+            return Ok(Atom::Var(*i));
+        }
+        let name = match &arg.kind {
+            AstKind::Symbol(s) => s.clone(),
+            _ => "an expression".to_string(),
+        };
+        Err(Error::at(arg.loc, ErrorKind::NotAVariable { arg: name }))
     }
 }
 
@@ -379,14 +388,25 @@ mod tests {
             s.lower(&bad).unwrap_err().kind,
             ErrorKind::NonIntegerPower
         ));
+        // A sum of parameters is a divisor (the reciprocal atom); a sum with a coordinate
+        // is not.
         let by_sum = Ast::binary(
             BinOp::Div,
             num("1"),
             Ast::binary(BinOp::Add, sym("m"), num("1"), Loc(0)),
             Loc(0),
         );
+        let r = s.lower(&by_sum).unwrap();
+        let one_plus_m = &Expr::one() + &Expr::atom(Atom::Param(0));
+        assert_eq!(r, one_plus_m.recip().unwrap());
+        let by_sum_x = Ast::binary(
+            BinOp::Div,
+            num("1"),
+            Ast::binary(BinOp::Add, sym("m"), sym("x"), Loc(0)),
+            Loc(0),
+        );
         assert!(matches!(
-            s.lower(&by_sum).unwrap_err().kind,
+            s.lower(&by_sum_x).unwrap_err().kind,
             ErrorKind::BadDivision { .. }
         ));
         let by_x = Ast::binary(BinOp::Div, num("1"), sym("x"), Loc(0));
@@ -405,6 +425,18 @@ mod tests {
         assert!(matches!(
             s.lower(&bad).unwrap_err().kind,
             ErrorKind::NotACoordinate { .. }
+        ));
+        // diff(f, z): the derivative along an integration variable.
+        let mut with_z = table();
+        with_z.add_variable("z", Loc(0)).unwrap();
+        let z2 = Ast::binary(BinOp::Mul, sym("m"), Ast::call("powi", vec![sym("z"), num("3")], Loc(0)), Loc(0));
+        let d = with_z.lower(&Ast::call("diff", vec![z2, sym("z")], Loc(0))).unwrap();
+        let z = Expr::atom(Atom::Var(0));
+        assert_eq!(d, &Expr::int(3) * &(&Expr::atom(Atom::Param(0)) * &(&z * &z)));
+        let bad = Ast::call("diff", vec![sym("x"), sym("m")], Loc(5));
+        assert!(matches!(
+            with_z.lower(&bad).unwrap_err().kind,
+            ErrorKind::NotAVariable { .. }
         ));
         let f = Ast::call("sqrt", vec![sym("m")], Loc(4));
         let err = s.lower(&f).unwrap_err();

@@ -170,6 +170,19 @@ impl Rational {
         Some(result)
     }
 
+    /// The greatest common divisor of two rationals: the largest positive `g` with
+    /// `self/g` and `other/g` both integers (`gcd(a/b, c/d) = gcd(a, c)/lcm(b, d)`); zero
+    /// when both are zero.
+    pub fn gcd(&self, other: &Self) -> Self {
+        let (a, b) = (self.to_big(), other.to_big());
+        let num = a.numer().gcd(b.numer());
+        let den = a.denom().lcm(b.denom());
+        if num.is_zero() {
+            return Self::zero();
+        }
+        Self::from_big(BigRational::new(num, den))
+    }
+
     /// The quotient, or `None` when dividing by zero.
     pub fn checked_div(&self, other: &Self) -> Option<Self> {
         Some(self.clone() * other.recip()?)
@@ -365,6 +378,17 @@ impl Zero for Rational {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn gcd_of_fractions() {
+        // gcd(4/3, 6/5) = gcd(4, 6)/lcm(3, 5) = 2/15, and both quotients are integers.
+        let g = Rational::new(4, 3).gcd(&Rational::new(6, 5));
+        assert_eq!(g, Rational::new(2, 15));
+        assert!((Rational::new(4, 3).checked_div(&g).unwrap()).is_integer());
+        assert_eq!(Rational::new(-6, 1).gcd(&Rational::int(4)), Rational::int(2));
+        assert_eq!(Rational::zero().gcd(&Rational::new(3, 7)), Rational::new(3, 7));
+        assert_eq!(Rational::zero().gcd(&Rational::zero()), Rational::zero());
+    }
 
     #[test]
     fn lowest_terms_and_sign() {

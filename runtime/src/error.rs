@@ -25,6 +25,12 @@ pub enum ModelError {
         /// Parameter key.
         name: String,
     },
+    /// A denominator of the equations (a sum of parameters, e.g. `1 + phi`) is zero.
+    #[error("the denominator `{denominator}` of the equations is zero at these parameters")]
+    ZeroDenominator {
+        /// The denominator, printed.
+        denominator: String,
+    },
     /// No parameter of that key exists on the model.
     #[error("unknown parameter `{name}`; known parameters: {known}")]
     UnknownParameter {

@@ -37,6 +37,7 @@ mod bearing;
 mod error;
 pub mod file_model;
 mod model;
+pub mod shaft;
 mod state_space;
 
 pub use bearing::Bearing;

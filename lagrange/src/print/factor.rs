@@ -59,7 +59,7 @@ fn term_cost(m: &Monomial, coef: &Rational) -> usize {
 /// (one point per factor, more for powers and quotients) by at least a third; the best such
 /// candidate wins. For the 8-DOF rotor's K this is `3*ei/l^3`, as in Eq. 2.18.
 pub fn common_factor<'a>(entries: impl IntoIterator<Item = &'a Expr> + Clone) -> Option<Factor> {
-    let constant_atom = |a: &Atom| matches!(a, Atom::Param(_) | Atom::Spin);
+    let constant_atom = |a: &Atom| matches!(a, Atom::Param(_) | Atom::Spin | Atom::Recip(_));
     let mut freq: HashMap<&Monomial, HashMap<Rational, usize>> = HashMap::new();
     let mut baseline = 0usize;
     let mut terms = 0usize;

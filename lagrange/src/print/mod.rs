@@ -81,6 +81,7 @@ impl Names {
             Atom::Acc(i) => format!("ddot({})", get(&self.coordinates, *i)),
             Atom::Sin(u) => format!("sin({})", self.text(u)),
             Atom::Cos(u) => format!("cos({})", self.text(u)),
+            Atom::Recip(u) => format!("1/({})", self.text(u)),
         }
     }
 
@@ -133,6 +134,8 @@ impl Names {
         match a {
             Atom::Sin(u) => format!("sin({})", self.display(u)),
             Atom::Cos(u) => format!("cos({})", self.display(u)),
+            // Printed below the fraction bar (see `split_fraction_with`).
+            Atom::Recip(u) => format!("({})", self.display(u)),
             _ => self.atom_text(a),
         }
     }
@@ -154,10 +157,16 @@ impl Names {
             Atom::Acc(i) => Symbol::parse(&name(&self.coordinates, *i)).render(Some("ddot")),
             Atom::Sin(u) => format!("\\sin\\left({}\\right)", self.latex(u)),
             Atom::Cos(u) => format!("\\cos\\left({}\\right)", self.latex(u)),
+            Atom::Recip(u) => format!("\\frac{{1}}{{{}}}", self.latex(u)),
         }
     }
 
     fn atom_power_latex(&self, a: &Atom, e: u32) -> String {
+        if let Atom::Recip(u) = a {
+            // Printed below the fraction bar (see `split_fraction_with`).
+            let base = format!("\\left({}\\right)", self.latex(u));
+            return if e == 1 { base } else { format!("{base}^{{{e}}}") };
+        }
         if e == 1 {
             return self.atom_latex(a);
         }
@@ -243,7 +252,9 @@ fn split_fraction_with(
     });
     for (a, e) in factors {
         let p = power(a, e.unsigned_abs());
-        if *e > 0 { num.push(p) } else { den.push(p) }
+        // `Recip(u)^e` is `u^-e`: its base goes below the bar.
+        let above = (*e > 0) != matches!(a, Atom::Recip(_));
+        if above { num.push(p) } else { den.push(p) }
     }
     (num, den)
 }
