@@ -32,6 +32,9 @@
 
 #![warn(missing_docs)]
 
+// The crate derives its own models (the shaft element); generated code names `::rotorgen`.
+extern crate self as rotorgen;
+
 pub mod analysis;
 mod bearing;
 mod error;
