@@ -58,6 +58,12 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
     },
+    /// The rotating Timoshenko shaft element's M, G and K in closed form.
+    Element {
+        /// LaTeX instead of plain text.
+        #[arg(long)]
+        latex: bool,
+    },
     /// The Rust source the macro generates for the model.
     Generated {
         /// The model.

@@ -34,6 +34,7 @@ pub fn run_cli(cli: Cli) -> Result<String> {
             let m = load(&model)?;
             commands::equations::run(&m, format, json)
         }
+        Command::Element { latex } => commands::element::run(latex, json),
         Command::Generated { model } => {
             let m = load(&model)?;
             commands::generated::run(&m, json)

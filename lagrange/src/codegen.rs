@@ -124,8 +124,7 @@ pub fn generate(d: &Derivation, opts: &Options) -> Result<String, CodegenError> 
     let _ = writeln!(out, "impl {} {{\n{fills}}}", opts.type_name);
     let spin = d.has_spin.then_some(names.spin.as_str());
     let validate = validate_fn(d, opts);
-    let info = model_info(names, spin, Some(&d.constraints), true, opts);
-    out.push_str(&info.replacen(VALIDATE_SLOT, &validate, 1));
+    out.push_str(&model_info(names, spin, Some(&d.constraints), true, &validate, opts));
     out.push_str(&inherent(names, &PrintedEquations::new(d), opts));
     Ok(out)
 }
@@ -151,7 +150,7 @@ pub fn stub(names: &Names, opts: &Options) -> String {
     }
     out.push_str("}\n");
     let spin = (!names.spin.is_empty()).then_some(names.spin.as_str());
-    out.push_str(&model_info(names, spin, None, false, opts).replacen(VALIDATE_SLOT, "", 1));
+    out.push_str(&model_info(names, spin, None, false, "", opts));
     let missing = "(not derived: the model declaration has errors)".to_string();
     let printed = crate::print::Printed {
         text: missing.clone(),
@@ -568,12 +567,14 @@ fn str_lit(s: &str) -> String {
     format!("{s:?}")
 }
 
-/// The `ModelInfo` impl; `filled` when the fill methods of [`generate`] exist (not in stubs).
+/// The `ModelInfo` impl; `filled` when the fill methods of [`generate`] exist (not in stubs);
+/// `extra_items` (an overriding `validate`, or nothing) go at its end.
 fn model_info(
     names: &Names,
     spin: Option<&str>,
     constraints: Option<&[ParamConstraint]>,
     filled: bool,
+    extra_items: &str,
     opts: &Options,
 ) -> String {
     let krate = &opts.crate_path;
@@ -678,13 +679,10 @@ fn model_info(
             "fn system_matrices(&self) -> {krate}::SystemMatrices {{ {krate}::SystemMatrices::from_model(self) }}"
         );
     }
-    s.push_str(VALIDATE_SLOT);
+    s.push_str(extra_items);
     s.push_str("}\n");
     s
 }
-
-/// Where [`model_info`]'s caller puts an overriding `fn validate` (or nothing).
-const VALIDATE_SLOT: &str = "/*validate*/";
 
 fn inherent(names: &Names, eq: &PrintedEquations, opts: &Options) -> String {
     let krate = &opts.crate_path;
@@ -933,6 +931,30 @@ mat"
         let code = generate(&d, &opts).unwrap();
         assert!(code.contains("impl ::my_rotorgen::LinearModel<2> for Two"));
         assert!(code.contains("let ei = self.values[1];"));
+    }
+
+    #[test]
+    fn reciprocals_are_computed_once_and_their_denominators_validated() {
+        // K = ei l/(ei + l) and K² = (ei l)²/(ei + l)²: one `r0`, its square hoisted.
+        let r = (&p(1) + &p(2)).recip().unwrap();
+        let series = &(&p(1) * &p(2)) * &r;
+        let mut d = derivation();
+        d.stiffness = SparseMatrix::from_entries(
+            2,
+            vec![(0, 0, series.clone()), (1, 1, &series * &series), (0, 1, &r * &r)],
+        );
+        let code = generate(&d, &Options::new("Beam", &d.names)).unwrap();
+        let k = function(&code, "__rotorgen_fill_stiffness");
+        assert!(k.contains("let r0 = 1.0 / (ei + l);"), "{k}");
+        assert!(k.contains("let r0_pow2 = r0.powi(2);"), "{k}");
+        assert_eq!(k.matches("1.0 / (").count(), 1, "{k}");
+        let v = function(&code, "validate");
+        assert!(v.contains("check_params("), "{v}");
+        assert!(v.contains("if (self.ei + self.l) == 0.0"), "{v}");
+        assert!(v.contains("ZeroDenominator"), "{v}");
+        assert_eq!(denominators(&d), vec![&p(1) + &p(2)]);
+        // Without reciprocals the trait's default `validate` stays.
+        assert!(!generated().contains("fn validate("));
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! One module per command; each returns the text for stdout.
 
 pub mod campbell;
+pub mod element;
 pub mod equations;
 pub mod generated;
 pub mod matrices;

@@ -304,6 +304,12 @@ impl DerivedModel {
                 .unwrap_or_default();
             check_value(&m.key, self.values[i], c)?;
         }
+        for u in rotorgen_lagrange::codegen::denominators(&self.derivation) {
+            if self.eval(&u) == 0.0 {
+                let denominator = self.derivation.names.display(&u);
+                return Err(ModelError::ZeroDenominator { denominator });
+            }
+        }
         Ok(())
     }
 
