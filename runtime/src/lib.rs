@@ -32,11 +32,15 @@
 
 #![warn(missing_docs)]
 
+// The crate derives its own models (the shaft element); generated code names `::rotorgen`.
+extern crate self as rotorgen;
+
 pub mod analysis;
 mod bearing;
 mod error;
 pub mod file_model;
 mod model;
+pub mod shaft;
 mod state_space;
 
 pub use bearing::Bearing;
