@@ -40,7 +40,7 @@ fn is_cascade(kind: &ErrorKind) -> bool {
     matches!(
         kind,
         ErrorKind::NoKinetic
-            | ErrorKind::NoInertia { .. }
+            | ErrorKind::EmptyEquation { .. }
             | ErrorKind::MissingEquation { .. }
             | ErrorKind::NoCoordinates
     )

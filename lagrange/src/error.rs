@@ -242,11 +242,13 @@ pub enum ErrorKind {
     /// A model without kinetic energy (or without Newton equations).
     #[error("the model has no kinetic energy (declare `kinetic = ...`) and no direct equations")]
     NoKinetic,
-    /// A coordinate whose equation of motion has no inertia term.
+    /// A coordinate whose linearized equation of motion has no inertia, damping or stiffness
+    /// term: nothing determines it. (A coordinate without inertia alone is allowed: a massless
+    /// coordinate.)
     #[error(
-        "the equation of `{coordinate}` has no inertia term: the mass matrix would be singular"
+        "the equation of `{coordinate}` has no inertia, damping or stiffness term: nothing determines the coordinate"
     )]
-    NoInertia {
+    EmptyEquation {
         /// The coordinate.
         coordinate: String,
     },

@@ -135,10 +135,18 @@ fn spin_squared_in_damping_and_spin_in_stiffness() {
 }
 
 #[test]
-fn coordinate_without_inertia() {
-    let (loc, kind) = only_error(&oscillator("0.5 * m * dot(x).powi(2)", V));
+fn coordinate_without_inertia_is_massless_and_one_without_any_term_is_an_error() {
+    // y has stiffness but no inertia: a massless coordinate, zero row of M.
+    let d = derive_model(&oscillator("0.5 * m * dot(x).powi(2)", V)).expect("massless is fine");
+    assert!(d.mass.entries.iter().all(|(i, j, _)| *i == 0 && *j == 0));
+    assert_eq!(d.mass.entries.len(), 1);
+    // y appears nowhere: nothing determines it.
+    let (loc, kind) = only_error(&oscillator(
+        "0.5 * m * dot(x).powi(2)",
+        "0.5 * k * x.powi(2)",
+    ));
     assert_eq!(loc, Some(Loc(2)));
-    assert!(matches!(kind, ErrorKind::NoInertia { .. }));
+    assert!(matches!(kind, ErrorKind::EmptyEquation { ref coordinate } if coordinate == "y"));
 }
 
 #[test]
@@ -185,11 +193,12 @@ fn direct_form_checks() {
     let (loc, kind) = only_error(&spec);
     assert_eq!(loc, Some(Loc(11)));
     assert!(matches!(kind, ErrorKind::DuplicateEquation { .. }));
-    // No inertia term.
+    // No term at all.
     let mut spec = base.clone();
     spec.newton[2].lhs = parse_expr("0").unwrap();
+    spec.newton[2].rhs = parse_expr("0").unwrap();
     let (_, kind) = only_error(&spec);
-    assert!(matches!(kind, ErrorKind::NoInertia { ref coordinate } if coordinate == "x2"));
+    assert!(matches!(kind, ErrorKind::EmptyEquation { ref coordinate } if coordinate == "x2"));
     // Nonlinear.
     let mut spec = base.clone();
     spec.newton[3].rhs = e("k * (y1 - 2 * y2 + y3) - k * y2.powi(3) / l.powi(2)", 400);

@@ -36,6 +36,28 @@ pub enum ModelError {
     /// The mass matrix cannot be inverted.
     #[error("the mass matrix is singular (a coordinate has no inertia)")]
     SingularMass,
+    /// A massless coordinate (zero row and column of M, no damping) that its static equations
+    /// do not determine: the stiffness block of the condensed coordinates is singular.
+    #[error(
+        "massless coordinate `{coordinate}` is not determined by the stiffness: it has no inertia and no damping, and the stiffness of the massless coordinates is singular"
+    )]
+    MasslessUndetermined {
+        /// The coordinate's name (`q[i]` when the matrices carry no names).
+        coordinate: String,
+        /// Its index.
+        index: usize,
+    },
+    /// Damped massless coordinates whose damping block `(C_b + ΩG)` is singular, so they are
+    /// neither condensable nor first-order states.
+    #[error(
+        "massless coordinate `{coordinate}` has no inertia and its damping (with the other damped massless coordinates) is singular"
+    )]
+    MasslessSingularDamping {
+        /// The coordinate's name (`q[i]` when the matrices carry no names).
+        coordinate: String,
+        /// Its index.
+        index: usize,
+    },
     /// Matrix dimensions do not agree.
     #[error("matrix `{name}` is {rows}×{cols}, expected {expected}×{expected}")]
     Shape {
@@ -68,4 +90,33 @@ pub enum ModelError {
         /// Column of the entry.
         col: usize,
     },
+}
+
+impl ModelError {
+    /// The same error with coordinates named from `names` (the massless-coordinate errors
+    /// carry an index; the matrices they come from carry no names).
+    ///
+    /// ```
+    /// use rotorgen::ModelError;
+    /// let e = ModelError::MasslessUndetermined { coordinate: "q[1]".into(), index: 1 };
+    /// let named = e.named(&["x".to_string(), "theta_x".to_string()]);
+    /// assert!(named.to_string().contains("`theta_x`"));
+    /// ```
+    pub fn named(self, names: &[String]) -> Self {
+        match self {
+            ModelError::MasslessUndetermined { index, coordinate } => {
+                ModelError::MasslessUndetermined {
+                    coordinate: names.get(index).cloned().unwrap_or(coordinate),
+                    index,
+                }
+            }
+            ModelError::MasslessSingularDamping { index, coordinate } => {
+                ModelError::MasslessSingularDamping {
+                    coordinate: names.get(index).cloned().unwrap_or(coordinate),
+                    index,
+                }
+            }
+            other => other,
+        }
+    }
 }

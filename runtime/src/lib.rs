@@ -36,6 +36,7 @@ pub mod analysis;
 mod bearing;
 mod error;
 pub mod file_model;
+pub mod massless;
 mod model;
 mod state_space;
 

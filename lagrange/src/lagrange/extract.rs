@@ -42,16 +42,21 @@ impl Context<'_> {
         let mass = SparseMatrix::from_entries(n, m);
         let full_damping = SparseMatrix::from_entries(n, c);
         let stiffness = SparseMatrix::from_entries(n, k);
-        let mut has_inertia = vec![false; n];
-        for (r, _, _) in &mass.entries {
-            has_inertia[*r] = true;
+        // A coordinate without inertia is fine (massless: condensed or a first-order state at
+        // run time, see `rotorgen::massless`); one whose equation has no term in it at all is
+        // not determined.
+        let mut has_term = vec![false; n];
+        for matrix in [&mass, &full_damping, &stiffness] {
+            for (r, _, _) in &matrix.entries {
+                has_term[*r] = true;
+            }
         }
-        for (i, has) in has_inertia.iter().enumerate() {
+        for (i, has) in has_term.iter().enumerate() {
             if !has {
                 let coordinate = names.coordinates[i].clone();
                 self.fail(
                     self.spec.coordinates[i].loc,
-                    ErrorKind::NoInertia { coordinate },
+                    ErrorKind::EmptyEquation { coordinate },
                 );
             }
         }

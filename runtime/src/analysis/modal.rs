@@ -4,12 +4,13 @@ use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use serde::Serialize;
 
-use super::eigen::{PencilRef, eigenpairs};
+use super::eigen::{PencilRef, eigenpairs, eigenpairs_lifted};
 use super::error::{AnalysisError, above, finite};
 use super::speeds::rad_s_to_rpm;
 use super::stations::Station;
 use super::whirl::{Whirl, classify};
 use crate::error::ModelError;
+use crate::massless::{StateForm, state_form};
 use crate::state_space::{DynMatrices, SystemMatrices, check_finite};
 
 /// One vibration mode (an eigenvalue with Im λ > 0 and its eigenvector).
@@ -113,7 +114,34 @@ pub fn modal_analysis<M: DynMatrices + ?Sized>(
 ) -> Result<ModalAnalysis, AnalysisError> {
     let spin = checked_speed(model, spin)?;
     let mats = model.matrices_at(spin)?;
-    modal_from_matrices(&mats, spin, &model.stations())
+    modal_from_matrices(&mats, spin, &model.stations()).map_err(|e| named(e, model))
+}
+
+/// `e` with massless coordinates named after `model`'s coordinates (see [`ModelError::named`]).
+pub(crate) fn named<M: DynMatrices + ?Sized>(e: AnalysisError, model: &M) -> AnalysisError {
+    match e {
+        AnalysisError::Model(m) => AnalysisError::Model(m.named(&model.dof_names())),
+        other => other,
+    }
+}
+
+/// The first-order form of a model at one speed.
+pub(crate) enum State {
+    /// `[[0, I], [−M⁻¹K, −M⁻¹C]]` on `[q; q̇]` (M regular).
+    Regular(DMatrix<f64>),
+    /// Massless coordinates condensed or kept as first-order states (see [`crate::massless`]).
+    Massless(StateForm),
+}
+
+/// The state matrix of `mats` at `spin`; only when M is singular, the massless coordinates are
+/// looked for (a regular M pays nothing for them).
+pub(crate) fn state_of(mats: &SystemMatrices, spin: f64) -> Result<State, AnalysisError> {
+    match state_matrix_of(mats, spin) {
+        Err(AnalysisError::Model(ModelError::SingularMass)) => {
+            Ok(State::Massless(state_form(mats, spin)?))
+        }
+        other => other.map(State::Regular),
+    }
 }
 
 /// Checks a speed: finite and inside the model's speed limits.
@@ -140,7 +168,6 @@ pub fn modal_from_matrices(
     spin: f64,
     stations: &[Station],
 ) -> Result<ModalAnalysis, AnalysisError> {
-    let a = state_matrix_of(mats, spin)?;
     let n = mats.ndof();
     let pencil = PencilRef {
         n,
@@ -150,7 +177,14 @@ pub fn modal_from_matrices(
         spin,
         k: &mats.stiffness,
     };
-    let pairs = eigenpairs(&a, &pencil, spin)?;
+    let pairs = match state_of(mats, spin)? {
+        State::Regular(a) => eigenpairs(&a, &pencil, spin)?,
+        State::Massless(form) => {
+            let cond = &form.condensation;
+            let lift = |q: &[Complex64]| cond.expand(q);
+            eigenpairs_lifted(&form.matrix, &pencil, spin, Some((form.retained(), &lift)))?
+        }
+    };
     let max_real_part = pairs
         .real
         .iter()
@@ -320,6 +354,7 @@ impl<'a, M: DynMatrices + ?Sized> ModalEvaluator<'a, M> {
             Some(m) => modal_from_matrices(m, spin, &self.stations),
             None => modal_from_matrices(&self.model.matrices_at(spin)?, spin, &self.stations),
         }
+        .map_err(|e| named(e, self.model))
     }
 }
 

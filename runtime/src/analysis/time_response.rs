@@ -4,16 +4,19 @@
 //! dynamics are linear too. The augmented system `ż = Ã z` is then advanced by
 //! `z_{k+1} = e^{Ã h} z_k` with one matrix exponential (nalgebra's scaling-and-squaring Padé
 //! approximation), which is exact for this linear time-invariant system up to rounding:
-//! no step-size error, for any step `h`.
+//! no step-size error, for any step `h`. A model with massless coordinates advances its reduced
+//! state (see [`crate::massless`]) and reports every coordinate.
 
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
 use super::error::{AnalysisError, finite};
 use super::linsolve::ComplexSolver;
-use super::modal::{checked_speed, state_matrix_of};
+use super::modal::{State, checked_speed, named, state_of};
 use super::unbalance::{Forcing, force_vector, solve_at};
-use crate::state_space::DynMatrices;
+use crate::ModelError;
+use crate::massless::StateForm;
+use crate::state_space::{DynMatrices, SystemMatrices};
 
 /// Options of [`time_response`].
 ///
@@ -71,6 +74,10 @@ pub fn steady_state_initial_conditions<M: DynMatrices + ?Sized>(
 /// Integrates the equations of motion at constant speed from the given initial conditions,
 /// forced by `forcing` (or free when `None`).
 ///
+/// With massless coordinates (see [`crate::massless`]) the state is `[q_r; q̇_a]`: a
+/// condensed coordinate follows from the others (its given q(0) and q̇(0) are not used), a
+/// damped massless one takes its q(0) but not its q̇(0), which its first-order equation fixes.
+///
 /// ```
 /// use rotorgen::analysis::{jeffcott_example, time_response, TimeResponseOptions};
 /// // Free vibration of an undamped Jeffcott rotor: x(t) = cos(10 t).
@@ -115,46 +122,39 @@ pub fn time_response<M: DynMatrices + ?Sized>(
     let q0 = initial(&options.initial_displacement, "initial displacement")?;
     let v0 = initial(&options.initial_velocity, "initial velocity")?;
     let mats = model.matrices_at(spin)?;
-    let a = state_matrix_of(&mats, spin)?;
-    // Augmented matrix on [q; q̇; cos Ωt; sin Ωt].
-    let size = 2 * n + 2;
-    let mut at = DMatrix::<f64>::zeros(size, size);
-    at.view_mut((0, 0), (2 * n, 2 * n)).copy_from(&a);
-    at[(2 * n, 2 * n + 1)] = -spin;
-    at[(2 * n + 1, 2 * n)] = spin;
-    if let Some(forcing) = forcing {
-        let f = force_vector(&forcing.resolve(&names)?, n, spin);
-        // R(t) = Re(F) cos Ωt − Im(F) sin Ωt; the state equation needs M⁻¹R.
-        let mut rhs = DMatrix::<f64>::zeros(n, 2);
-        for i in 0..n {
-            rhs[(i, 0)] = f[i].re;
-            rhs[(i, 1)] = -f[i].im;
+    let force = match forcing {
+        Some(forcing) => {
+            let f = force_vector(&forcing.resolve(&names)?, n, spin);
+            // R(t) = Re(F) cos Ωt − Im(F) sin Ωt.
+            Some(DMatrix::from_fn(n, 2, |i, j| {
+                if j == 0 { f[i].re } else { -f[i].im }
+            }))
         }
-        let lu = mats.mass.clone().lu();
-        let sol = lu.solve(&rhs).ok_or(crate::ModelError::SingularMass)?;
-        at.view_mut((n, 2 * n), (n, 2)).copy_from(&sol);
-    }
-    let phi = (at * h).exp();
+        None => None,
+    };
+    let system = match state_of(&mats, spin).map_err(|e| named(e, model))? {
+        State::Regular(a) => regular_system(&mats, a, force.as_ref(), spin)?,
+        State::Massless(form) => massless_system(&form, force.as_ref(), spin),
+    };
+    let phi = (&system.matrix * h).exp();
     if phi.iter().any(|v| !v.is_finite()) {
         return Err(AnalysisError::InvalidInput(
             "the matrix exponential overflowed: time step too large for this (unstable) system"
                 .into(),
         ));
     }
-    let mut z = DVector::<f64>::zeros(size);
-    for i in 0..n {
-        z[i] = q0[i];
-        z[n + i] = v0[i];
-    }
-    z[2 * n] = 1.0;
+    let mut z = (system.initial)(&q0, &v0);
     let samples = options.steps + 1;
     let mut displacements = vec![Vec::with_capacity(samples); n];
     let mut velocities = vec![Vec::with_capacity(samples); n];
-    let mut next = DVector::<f64>::zeros(size);
+    let mut next = DVector::<f64>::zeros(z.len());
+    let (mut q, mut v) = (DVector::<f64>::zeros(n), DVector::<f64>::zeros(n));
     for k in 0..samples {
+        system.displacement.mul_to(&z, &mut q);
+        system.velocity.mul_to(&z, &mut v);
         for i in 0..n {
-            displacements[i].push(z[i]);
-            velocities[i].push(z[n + i]);
+            displacements[i].push(q[i]);
+            velocities[i].push(v[i]);
         }
         if k + 1 < samples {
             phi.mul_to(&z, &mut next);
@@ -168,4 +168,111 @@ pub fn time_response<M: DynMatrices + ?Sized>(
         displacements,
         velocities,
     })
+}
+
+/// The augmented system `ż = Ã z` on `z = [state; cos Ωt; sin Ωt]`, and how q, q̇ and z(0)
+/// relate to it.
+struct Augmented {
+    /// Ã.
+    matrix: DMatrix<f64>,
+    /// q = D z (all n coordinates).
+    displacement: DMatrix<f64>,
+    /// q̇ = V z.
+    velocity: DMatrix<f64>,
+    /// z(0) from q(0), q̇(0).
+    initial: Box<dyn Fn(&[f64], &[f64]) -> DVector<f64>>,
+}
+
+/// Ã of the state matrix `a` (dimension `dim`) with the forcing's input `b` (`dim × 2`) and the
+/// oscillator `[cos Ωt; sin Ωt]` (spin taken from `omega`).
+fn augment(a: &DMatrix<f64>, b: Option<DMatrix<f64>>, omega: f64) -> DMatrix<f64> {
+    let dim = a.nrows();
+    let mut at = DMatrix::<f64>::zeros(dim + 2, dim + 2);
+    at.view_mut((0, 0), (dim, dim)).copy_from(a);
+    at[(dim, dim + 1)] = -omega;
+    at[(dim + 1, dim)] = omega;
+    if let Some(b) = b {
+        at.view_mut((0, dim), (dim, 2)).copy_from(&b);
+    }
+    at
+}
+
+/// The state `[q; q̇]` of a model with a regular M; the forcing enters as M⁻¹R.
+fn regular_system(
+    mats: &SystemMatrices,
+    a: DMatrix<f64>,
+    force: Option<&DMatrix<f64>>,
+    spin: f64,
+) -> Result<Augmented, AnalysisError> {
+    let n = mats.ndof();
+    let b = match force {
+        Some(f) => Some(
+            mats.mass
+                .clone()
+                .lu()
+                .solve(f)
+                .ok_or(ModelError::SingularMass)?,
+        ),
+        None => None,
+    };
+    let pick = |offset: usize| DMatrix::from_fn(n, 2 * n + 2, |i, j| f64::from(j == offset + i));
+    Ok(Augmented {
+        matrix: augment(&a, b, spin),
+        displacement: pick(0),
+        velocity: pick(n),
+        initial: Box::new(move |q0, v0| {
+            let mut z = DVector::zeros(2 * n + 2);
+            z.rows_mut(0, n).copy_from_slice(q0);
+            z.rows_mut(n, n).copy_from_slice(v0);
+            z[2 * n] = 1.0;
+            z
+        }),
+    })
+}
+
+/// The state `[q_r; q̇_a]` of a model with massless coordinates (see [`crate::massless`]):
+/// condensed coordinates follow from the retained ones and the forces on them, and the
+/// velocities from `q̇ = D ż = D Ã z`.
+fn massless_system(form: &StateForm, force: Option<&DMatrix<f64>>, spin: f64) -> Augmented {
+    let cond = &form.condensation;
+    let (n, dim, nr) = (cond.ndof(), form.dim(), form.retained());
+    let matrix = augment(&form.matrix, force.map(|f| form.input(f)), spin);
+    let mut displacement = DMatrix::zeros(n, dim + 2);
+    for (l, &i) in cond.retained.iter().enumerate() {
+        displacement[(i, l)] = 1.0;
+    }
+    let static_part = force.map(|f| {
+        let all: Vec<usize> = (0..f.ncols()).collect();
+        let f_u = DMatrix::from_fn(cond.partition.condensed.len(), all.len(), |k, c| {
+            f[(cond.partition.condensed[k], c)]
+        });
+        &cond.compliance * f_u
+    });
+    for (k, &i) in cond.partition.condensed.iter().enumerate() {
+        for l in 0..nr {
+            displacement[(i, l)] = cond.recovery[(k, l)];
+        }
+        if let Some(s) = &static_part {
+            displacement[(i, dim)] = s[(k, 0)];
+            displacement[(i, dim + 1)] = s[(k, 1)];
+        }
+    }
+    let velocity = &displacement * &matrix;
+    let (retained, massive) = (cond.retained.clone(), cond.partition.massive.clone());
+    Augmented {
+        matrix,
+        displacement,
+        velocity,
+        initial: Box::new(move |q0, v0| {
+            let mut z = DVector::zeros(dim + 2);
+            for (l, &i) in retained.iter().enumerate() {
+                z[l] = q0[i];
+            }
+            for (k, &i) in massive.iter().enumerate() {
+                z[nr + k] = v0[i];
+            }
+            z[dim] = 1.0;
+            z
+        }),
+    }
 }

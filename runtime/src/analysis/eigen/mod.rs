@@ -83,7 +83,28 @@ pub(crate) fn eigenpairs(
     pencil: &PencilRef<'_>,
     speed: f64,
 ) -> Result<Eigenpairs, AnalysisError> {
+    eigenpairs_lifted(a, pencil, speed, None)
+}
+
+/// How the displacement part of a reduced state vector becomes all n coordinates: its length,
+/// and the map (see [`crate::massless`]: massless coordinates condensed out of the state).
+pub(crate) type Lift<'a> = (usize, &'a dyn Fn(&[Complex64]) -> Vec<Complex64>);
+
+/// [`eigenpairs`] of a state matrix `a` that is not `[[0, I], [X, Y]]` on `[q; q̇]` but a
+/// reduced one whose displacement part `lift` maps to the pencil's n coordinates (`None`: the
+/// first n entries are the displacements). The small path needs no map: its vectors come from
+/// the full pencil, which stays valid with a singular M.
+pub(crate) fn eigenpairs_lifted(
+    a: &DMatrix<f64>,
+    pencil: &PencilRef<'_>,
+    speed: f64,
+    lift: Option<Lift<'_>>,
+) -> Result<Eigenpairs, AnalysisError> {
     let n = pencil.n;
+    let real_form = |eig: &RealEigen, n: usize| match lift {
+        None => from_real_form(eig, n, None),
+        Some(l) => from_real_form(eig, l.0, Some(l.1)),
+    };
     if a.as_slice().iter().any(|v| !v.is_finite()) {
         return Err(AnalysisError::EigenSolver {
             speed,
@@ -93,10 +114,10 @@ pub(crate) fn eigenpairs(
     let out = if a.nrows() <= SMALL_LIMIT {
         match small_eigenpairs(a, pencil, speed)? {
             Some(pairs) => pairs,
-            None => from_real_form(&faer_eigen(a, speed)?, n),
+            None => real_form(&faer_eigen(a, speed)?, n),
         }
     } else {
-        from_real_form(&faer_eigen(a, speed)?, n)
+        real_form(&faer_eigen(a, speed)?, n)
     };
     let finite = out.real.iter().all(|v| v.is_finite())
         && out
@@ -112,7 +133,11 @@ pub(crate) fn eigenpairs(
     Ok(out)
 }
 
-fn from_real_form(eig: &RealEigen, n: usize) -> Eigenpairs {
+fn from_real_form(
+    eig: &RealEigen,
+    n: usize,
+    lift: Option<&dyn Fn(&[Complex64]) -> Vec<Complex64>>,
+) -> Eigenpairs {
     let mut oscillatory = Vec::with_capacity(n);
     let mut real = Vec::new();
     let mut j = 0;
@@ -122,7 +147,12 @@ fn from_real_form(eig: &RealEigen, n: usize) -> Eigenpairs {
             j += 1;
         } else {
             let lambda = Complex64::new(eig.re[j], eig.im[j].abs());
-            oscillatory.push((lambda, (0..n).map(|i| eig.component(i, j)).collect()));
+            let shape: Vec<Complex64> = (0..n).map(|i| eig.component(i, j)).collect();
+            let shape = match lift {
+                Some(f) => f(&shape),
+                None => shape,
+            };
+            oscillatory.push((lambda, shape));
             j += 2;
         }
     }
