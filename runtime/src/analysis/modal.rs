@@ -125,6 +125,25 @@ pub(crate) fn named<M: DynMatrices + ?Sized>(e: AnalysisError, model: &M) -> Ana
     }
 }
 
+/// `D⁻¹ A D` with `D = diag(I, s I)` splitting the state after its first `split` entries
+/// (displacements, then velocities) and `s = √max|A_vq|`: the same eigenvalues and the same
+/// displacement part of the eigenvectors, with the two halves of even size (as the small
+/// solver does for `[[0, I], [X, Y]]` itself), which the QR iteration needs for full accuracy
+/// when K/M is large.
+fn evened(a: &DMatrix<f64>, split: usize) -> DMatrix<f64> {
+    let dim = a.nrows();
+    let xmax = a.view((split, 0), (dim - split, split)).amax();
+    if !(xmax > 0.0 && xmax.is_finite()) {
+        return a.clone();
+    }
+    let s = xmax.sqrt();
+    DMatrix::from_fn(dim, dim, |i, j| match (i < split, j < split) {
+        (true, false) => a[(i, j)] * s,
+        (false, true) => a[(i, j)] / s,
+        _ => a[(i, j)],
+    })
+}
+
 /// The first-order form of a model at one speed.
 pub(crate) enum State {
     /// `[[0, I], [−M⁻¹K, −M⁻¹C]]` on `[q; q̇]` (M regular).
@@ -182,7 +201,8 @@ pub fn modal_from_matrices(
         State::Massless(form) => {
             let cond = &form.condensation;
             let lift = |q: &[Complex64]| cond.expand(q);
-            eigenpairs_lifted(&form.matrix, &pencil, spin, Some((form.retained(), &lift)))?
+            let a = evened(&form.matrix, form.retained());
+            eigenpairs_lifted(&a, &pencil, spin, Some((form.retained(), &lift)))?
         }
     };
     let max_real_part = pairs
