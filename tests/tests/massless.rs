@@ -4,8 +4,11 @@
 
 use nalgebra::DMatrix;
 use num_complex::Complex64;
-use rotorgen::analysis::{ModalAnalysis, modal_analysis, modal_from_matrices};
-use rotorgen::{SystemMatrices, massless};
+use rotorgen::analysis::{
+    ModalAnalysis, SpeedRange, StabilityOnset, campbell, critical_speeds, modal_analysis,
+    modal_from_matrices, stability_onset,
+};
+use rotorgen::{DynMatrices, SystemMatrices, massless};
 use rotorgen_tests::models::EightDof;
 use rotorgen_tests::reference::params::{CXX, CXY, CYX, CYY, KXX, KXY, KYX, KYY};
 use rotorgen_tests::reference::{EightDofParams, eight_dof as eq218};
@@ -147,5 +150,63 @@ fn the_twelve_dof_seed_has_the_eight_dof_eigenvalues_and_full_shapes() {
                 assert!((a - b).norm() < 1e-8 * (1.0 + b.norm()), "{a} vs {b}");
             }
         }
+    }
+}
+
+/// The 12-DOF seed as a model the sweeps run on; stations (x0, y0), (x1, y1), (x2, y2).
+struct Twelve(SystemMatrices);
+
+impl DynMatrices for Twelve {
+    fn dof_names(&self) -> Vec<String> {
+        (0..3)
+            .flat_map(|i| ["x", "y", "theta_x", "theta_y"].map(|d| format!("{d}{i}")))
+            .collect()
+    }
+    fn matrices_at(&self, _spin: f64) -> Result<SystemMatrices, rotorgen::ModelError> {
+        Ok(self.0.clone())
+    }
+    fn speed_dependent(&self) -> bool {
+        false
+    }
+}
+
+#[test]
+fn campbell_critical_speeds_and_stability_of_the_twelve_dof_seed_match_the_eight_dof() {
+    let twelve = Twelve(twelve_dof(&EightDofParams::default()));
+    let eight = EightDof::default();
+    let speeds = SpeedRange::new(0.0, 3000.0, 13).speeds().unwrap();
+    let (c12, c8) = (
+        campbell(&twelve, &speeds).unwrap(),
+        campbell(&eight, &speeds).unwrap(),
+    );
+    assert_eq!(c12.tracks.len(), c8.tracks.len());
+    for (a, b) in c12.max_real_part.iter().zip(&c8.max_real_part) {
+        assert!((a - b).abs() <= 1e-9 * b.abs().max(1.0), "{a} vs {b}");
+    }
+    let (k12, k8) = (
+        critical_speeds(&twelve, &c12, &[1.0]).unwrap(),
+        critical_speeds(&eight, &c8, &[1.0]).unwrap(),
+    );
+    assert!(!k8.is_empty());
+    assert_eq!(k12.len(), k8.len());
+    for (a, b) in k12.iter().zip(&k8) {
+        assert!((a.speed_rad_s - b.speed_rad_s).abs() <= 1e-8 * b.speed_rad_s);
+        assert_eq!(a.whirl, b.whirl);
+    }
+    let (s12, s8) = (
+        stability_onset(&twelve, &c12).unwrap(),
+        stability_onset(&eight, &c8).unwrap(),
+    );
+    match (&s12, &s8) {
+        (
+            StabilityOnset::Onset { speed_rpm: a, .. },
+            StabilityOnset::Onset { speed_rpm: b, .. },
+        ) // Two brackets of the bisection (0.01 rpm each).
+        => assert!((a - b).abs() <= 0.02, "{a} vs {b}"),
+        (
+            StabilityOnset::Stable { max_real_part: a, .. },
+            StabilityOnset::Stable { max_real_part: b, .. },
+        ) => assert!((a - b).abs() <= 1e-9 * b.abs().max(1.0)),
+        other => panic!("{other:?}"),
     }
 }
