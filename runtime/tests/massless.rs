@@ -46,15 +46,15 @@ const CB: [f64; 2] = [30.0, 50.0];
 
 /// Roots of `m cb s³ + m (k + kb) s² + k cb s + k kb` for (m, k) = (2, 800) and the two
 /// supports: the real root, then the complex root with Im > 0. Made with mpmath
-/// (`mp.polyroots([m*cb, m*(k+kb), k*cb, k*kb])` at 40 digits), rounded to 17 digits.
+/// (`mp.polyroots([m*cb, m*(k+kb), k*cb, k*kb])` at 40 digits), rounded to the nearest f64.
 const ROOTS: [(f64, (f64, f64)); 2] = [
     (
-        -64.315349367456531,
-        (-1.1756586496050680, 15.728700937050223),
+        -64.31534936745653,
+        (-1.175658649605068, 15.728700937050224),
     ),
     (
-        -54.074648037775772,
-        (-0.96267598111211391, 17.174414844450269),
+        -54.07464803777577,
+        (-0.9626759811121139, 17.17441484445027),
     ),
 ];
 

@@ -149,7 +149,7 @@ pub(crate) enum State {
     /// `[[0, I], [−M⁻¹K, −M⁻¹C]]` on `[q; q̇]` (M regular).
     Regular(DMatrix<f64>),
     /// Massless coordinates condensed or kept as first-order states (see [`crate::massless`]).
-    Massless(StateForm),
+    Massless(Box<StateForm>),
 }
 
 /// The state matrix of `mats` at `spin`; only when M is singular, the massless coordinates are
@@ -157,7 +157,7 @@ pub(crate) enum State {
 pub(crate) fn state_of(mats: &SystemMatrices, spin: f64) -> Result<State, AnalysisError> {
     match state_matrix_of(mats, spin) {
         Err(AnalysisError::Model(ModelError::SingularMass)) => {
-            Ok(State::Massless(state_form(mats, spin)?))
+            Ok(State::Massless(Box::new(state_form(mats, spin)?)))
         }
         other => other.map(State::Regular),
     }

@@ -136,31 +136,8 @@ pub fn time_response<M: DynMatrices + ?Sized>(
         State::Regular(a) => regular_system(&mats, a, force.as_ref(), spin)?,
         State::Massless(form) => massless_system(&form, force.as_ref(), spin),
     };
-    let phi = (&system.matrix * h).exp();
-    if phi.iter().any(|v| !v.is_finite()) {
-        return Err(AnalysisError::InvalidInput(
-            "the matrix exponential overflowed: time step too large for this (unstable) system"
-                .into(),
-        ));
-    }
-    let mut z = (system.initial)(&q0, &v0);
     let samples = options.steps + 1;
-    let mut displacements = vec![Vec::with_capacity(samples); n];
-    let mut velocities = vec![Vec::with_capacity(samples); n];
-    let mut next = DVector::<f64>::zeros(z.len());
-    let (mut q, mut v) = (DVector::<f64>::zeros(n), DVector::<f64>::zeros(n));
-    for k in 0..samples {
-        system.displacement.mul_to(&z, &mut q);
-        system.velocity.mul_to(&z, &mut v);
-        for i in 0..n {
-            displacements[i].push(q[i]);
-            velocities[i].push(v[i]);
-        }
-        if k + 1 < samples {
-            phi.mul_to(&z, &mut next);
-            std::mem::swap(&mut z, &mut next);
-        }
-    }
+    let (displacements, velocities) = system.run(h, &q0, &v0, samples)?;
     Ok(TimeResponse {
         dof_names: names,
         speed_rad_s: spin,
@@ -179,8 +156,54 @@ struct Augmented {
     displacement: DMatrix<f64>,
     /// q̇ = V z.
     velocity: DMatrix<f64>,
-    /// z(0) from q(0), q̇(0).
-    initial: Box<dyn Fn(&[f64], &[f64]) -> DVector<f64>>,
+    /// z(0) from q(0), q̇(0): state entry k is entry `sources[k]` of `[q(0); q̇(0)]`; then
+    /// `[cos 0; sin 0] = [1; 0]`.
+    sources: Vec<usize>,
+}
+
+/// Values per coordinate, per sample.
+type Histories = Vec<Vec<f64>>;
+
+impl Augmented {
+    /// q and q̇ (`[dof][sample]`) at `samples` steps of `h` from q(0) = `q0`, q̇(0) = `v0`.
+    fn run(
+        &self,
+        h: f64,
+        q0: &[f64],
+        v0: &[f64],
+        samples: usize,
+    ) -> Result<(Histories, Histories), AnalysisError> {
+        let phi = (&self.matrix * h).exp();
+        if phi.iter().any(|v| !v.is_finite()) {
+            return Err(AnalysisError::InvalidInput(
+                "the matrix exponential overflowed: time step too large for this (unstable) system"
+                    .into(),
+            ));
+        }
+        let n = q0.len();
+        let mut z = DVector::<f64>::zeros(self.sources.len() + 2);
+        for (zk, &src) in z.iter_mut().zip(&self.sources) {
+            *zk = if src < n { q0[src] } else { v0[src - n] };
+        }
+        z[self.sources.len()] = 1.0;
+        let mut displacements = vec![Vec::with_capacity(samples); n];
+        let mut velocities = vec![Vec::with_capacity(samples); n];
+        let mut next = DVector::<f64>::zeros(z.len());
+        let (mut q, mut v) = (DVector::<f64>::zeros(n), DVector::<f64>::zeros(n));
+        for k in 0..samples {
+            self.displacement.mul_to(&z, &mut q);
+            self.velocity.mul_to(&z, &mut v);
+            for i in 0..n {
+                displacements[i].push(q[i]);
+                velocities[i].push(v[i]);
+            }
+            if k + 1 < samples {
+                phi.mul_to(&z, &mut next);
+                std::mem::swap(&mut z, &mut next);
+            }
+        }
+        Ok((displacements, velocities))
+    }
 }
 
 /// Ã of the state matrix `a` (dimension `dim`) with the forcing's input `b` (`dim × 2`) and the
@@ -220,13 +243,7 @@ fn regular_system(
         matrix: augment(&a, b, spin),
         displacement: pick(0),
         velocity: pick(n),
-        initial: Box::new(move |q0, v0| {
-            let mut z = DVector::zeros(2 * n + 2);
-            z.rows_mut(0, n).copy_from_slice(q0);
-            z.rows_mut(n, n).copy_from_slice(v0);
-            z[2 * n] = 1.0;
-            z
-        }),
+        sources: (0..2 * n).collect(),
     })
 }
 
@@ -258,21 +275,11 @@ fn massless_system(form: &StateForm, force: Option<&DMatrix<f64>>, spin: f64) ->
         }
     }
     let velocity = &displacement * &matrix;
-    let (retained, massive) = (cond.retained.clone(), cond.partition.massive.clone());
+    let velocities = cond.partition.massive.iter().map(|i| n + i);
     Augmented {
         matrix,
         displacement,
         velocity,
-        initial: Box::new(move |q0, v0| {
-            let mut z = DVector::zeros(dim + 2);
-            for (l, &i) in retained.iter().enumerate() {
-                z[l] = q0[i];
-            }
-            for (k, &i) in massive.iter().enumerate() {
-                z[nr + k] = v0[i];
-            }
-            z[dim] = 1.0;
-            z
-        }),
+        sources: cond.retained.iter().copied().chain(velocities).collect(),
     }
 }

@@ -88,7 +88,10 @@ pub(crate) fn eigenpairs(
 
 /// How the displacement part of a reduced state vector becomes all n coordinates: its length,
 /// and the map (see [`crate::massless`]: massless coordinates condensed out of the state).
-pub(crate) type Lift<'a> = (usize, &'a dyn Fn(&[Complex64]) -> Vec<Complex64>);
+pub(crate) type Lift<'a> = (usize, ShapeMap<'a>);
+
+/// A map from the displacement part of a reduced state vector to all n coordinates.
+pub(crate) type ShapeMap<'a> = &'a dyn Fn(&[Complex64]) -> Vec<Complex64>;
 
 /// [`eigenpairs`] of a state matrix `a` that is not `[[0, I], [X, Y]]` on `[q; q̇]` but a
 /// reduced one whose displacement part `lift` maps to the pencil's n coordinates (`None`: the
@@ -133,11 +136,7 @@ pub(crate) fn eigenpairs_lifted(
     Ok(out)
 }
 
-fn from_real_form(
-    eig: &RealEigen,
-    n: usize,
-    lift: Option<&dyn Fn(&[Complex64]) -> Vec<Complex64>>,
-) -> Eigenpairs {
+fn from_real_form(eig: &RealEigen, n: usize, lift: Option<ShapeMap<'_>>) -> Eigenpairs {
     let mut oscillatory = Vec::with_capacity(n);
     let mut real = Vec::new();
     let mut j = 0;
