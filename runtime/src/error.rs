@@ -58,6 +58,18 @@ pub enum ModelError {
         /// Highest tabulated speed (rad/s).
         max: f64,
     },
+    /// A speed lies outside one named coefficient table (a station rotor's bearing).
+    #[error("speed {speed} rad/s is outside the coefficient table of `{table}` [{min}, {max}] rad/s")]
+    SpeedOutsideNamedTable {
+        /// The table's owner (a bearing's name).
+        table: String,
+        /// The requested speed (rad/s).
+        speed: f64,
+        /// Lowest tabulated speed (rad/s).
+        min: f64,
+        /// Highest tabulated speed (rad/s).
+        max: f64,
+    },
     /// A matrix entry is NaN or infinite.
     #[error("matrix `{name}` has a non-finite entry at ({row}, {col})")]
     NonFiniteMatrix {

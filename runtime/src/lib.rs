@@ -37,6 +37,8 @@ mod bearing;
 mod error;
 pub mod file_model;
 mod model;
+pub mod rotor;
+pub mod shaft;
 mod state_space;
 
 pub use bearing::Bearing;

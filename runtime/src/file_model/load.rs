@@ -167,6 +167,21 @@ impl ModelFile {
             },
         };
         let root = Table::new(src, doc.get_ref(), String::new(), doc.span());
+        if let Some(v) = doc.get_ref().get("shaft") {
+            // `[[shaft]]` makes a station file (crate::rotor), whose tables differ.
+            let _ = root.with("shaft", |_| Ok(()));
+            return Err(src
+                .error(
+                    v.span().start,
+                    Some("shaft"),
+                    FileErrorKind::Invalid(
+                        "`[[shaft]]` entries make a station file, `coordinates` a model file: \
+                         load this file as a station rotor (rotorgen::rotor), or remove `[[shaft]]`"
+                            .into(),
+                    ),
+                )
+                .into());
+        }
         let mut errors = Vec::new();
         let mut step = |res: Result<(), FileError>| {
             if let Err(e) = res {

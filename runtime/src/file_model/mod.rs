@@ -80,7 +80,7 @@ mod derived;
 mod error;
 mod load;
 pub mod params;
-mod walk;
+pub(crate) mod walk;
 
 pub use derived::{
     DeriveError, DerivedModel, ParamMeta, StationPlace, UnbalanceKind, UnbalanceLoad,

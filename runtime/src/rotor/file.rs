@@ -1,0 +1,500 @@
+//! The station file: a [`RotorSpec`] as TOML, read with spans so every error names the file,
+//! line, column and key (the model files' [`FileError`] machinery).
+//!
+//! # The station-file schema
+//!
+//! | key | type | meaning |
+//! | --- | --- | --- |
+//! | `name`, `description` | string | the rotor's name and one line about it |
+//! | `z0` | number | axial position of node 0 (m, default 0) |
+//! | `[[materials]]` | array of tables | `name`, `rho` (kg/m³), `e` (Pa), and `g` (Pa) or `poisson` |
+//! | `[[shaft]]` | array of tables | one element from node `n` to `n + 1`: `length`, `od`, `id` (default 0) in m, `material`; `shear`, `rotary_inertia`, `gyroscopic` (default true); `shear_coefficient` (`"cowper"`, `"hutchinson"` or a number). Several with the same `n` are layers |
+//! | `[[disks]]` | array of tables | `n`, `m` (kg), `it`, `ip` (kg m²), optional `name` |
+//! | `[[bearings]]` | array of tables | `n`, optional `name`, `kxx kxy kyx kyy` (N/m), `cxx cxy cyx cyy` (N s/m) each a number or a list over `speeds_rpm` / `speeds_rad_s`; `interpolation` (`"pchip"` default, or `"linear"`), `extrapolate` (default false) |
+//! | `[[unbalance]]` | array of tables | `n`, `magnitude` (kg m), `phase_deg` (default 0) |
+//!
+//! A file with `[[shaft]]` is a station file, one with `coordinates` a model file
+//! ([`file_kind`]).
+//!
+//! ```
+//! let text = r#"
+//! name = "Jeffcott"
+//! [[materials]]
+//! name = "steel"
+//! rho = 7810.0
+//! e = 2.11e11
+//! poisson = 0.3
+//! [[shaft]]
+//! n = 0
+//! length = 0.5
+//! od = 0.02
+//! material = "steel"
+//! [[disks]]
+//! n = 1
+//! m = 10.0
+//! [[bearings]]
+//! n = 0
+//! kxx = 1e7
+//! kyy = 1e7
+//! "#;
+//! use rotorgen::DynMatrices;
+//! let rotor = rotorgen::rotor::load_station_file("jeffcott.toml", text)?;
+//! assert_eq!(rotor.dof_names().len(), 8);
+//! let bad = text.replace("\"steel\"\n[[disks]]", "\"steal\"\n[[disks]]");
+//! let err = rotorgen::rotor::load_station_file("jeffcott.toml", &bad).unwrap_err();
+//! assert_eq!(
+//!     err.to_string(),
+//!     "jeffcott.toml:13:12: shaft[0].material: unknown material `steal`; did you mean `steel`?"
+//! );
+//! # Ok::<(), rotorgen::FileErrors>(())
+//! ```
+
+use std::collections::HashMap;
+use std::path::Path;
+
+use toml::de::DeValue;
+
+use super::Rotor;
+use super::error::{Place, RotorError, Section};
+use super::spec::{
+    BearingSpec, Coefficient, DiskSpec, MaterialSpec, RotorSpec, ShaftSpec, ShearCoefficientSpec,
+    ShearFormula, UnbalanceSpec,
+};
+use super::table::Interpolation;
+use crate::Bearing;
+use crate::file_model::walk::{Source, Table, Value, type_name};
+use crate::file_model::{FileError, FileErrorKind, FileErrors, closest};
+
+/// The top-level keys of a station file.
+pub const STATION_KEYS: [&str; 8] = [
+    "name",
+    "description",
+    "z0",
+    "materials",
+    "shaft",
+    "disks",
+    "bearings",
+    "unbalance",
+];
+const MATERIAL_KEYS: [&str; 5] = ["name", "rho", "e", "g", "poisson"];
+const SHAFT_KEYS: [&str; 9] = [
+    "n",
+    "length",
+    "od",
+    "id",
+    "material",
+    "shear",
+    "rotary_inertia",
+    "gyroscopic",
+    "shear_coefficient",
+];
+const DISK_KEYS: [&str; 5] = ["n", "name", "m", "it", "ip"];
+const BEARING_KEYS: [&str; 14] = [
+    "n",
+    "name",
+    "kxx",
+    "kxy",
+    "kyx",
+    "kyy",
+    "cxx",
+    "cxy",
+    "cyx",
+    "cyy",
+    "speeds_rpm",
+    "speeds_rad_s",
+    "interpolation",
+    "extrapolate",
+];
+const UNBALANCE_KEYS: [&str; 3] = ["n", "magnitude", "phase_deg"];
+
+/// The largest node index a file may name (keeps a typo from allocating a huge rotor).
+pub const MAX_NODE: usize = 100_000;
+
+/// What a `.toml` file declares.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FileKind {
+    /// A station rotor (`[[shaft]]` entries).
+    Station,
+    /// A model of coordinates and energies (`coordinates`), see [`crate::file_model`].
+    Model,
+}
+
+/// Whether `text` is a station file (it has `[[shaft]]`) or a model file (anything else:
+/// `coordinates`, or text that does not parse, which the model loader then reports).
+///
+/// ```
+/// use rotorgen::rotor::{FileKind, file_kind};
+/// assert_eq!(file_kind("[[shaft]]\nn = 0"), FileKind::Station);
+/// assert_eq!(file_kind("coordinates = [\"x\"]"), FileKind::Model);
+/// ```
+pub fn file_kind(text: &str) -> FileKind {
+    match toml::de::DeTable::parse(text) {
+        Ok(doc) if doc.get_ref().contains_key("shaft") => FileKind::Station,
+        _ => FileKind::Model,
+    }
+}
+
+/// Reads a station file from disk and builds its rotor.
+pub fn load_station_path(path: &Path) -> Result<Rotor, FileErrors> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| FileError {
+        file: file.clone(),
+        line: 0,
+        column: 0,
+        key: None,
+        kind: FileErrorKind::Io(e.to_string()),
+    })?;
+    load_station_file(&file, &text)
+}
+
+/// Reads a station file (`file` names it in errors; `text` is its content) and builds its
+/// rotor. Every error is one line, `file:line:col: key: message`.
+pub fn load_station_file(file: &str, text: &str) -> Result<Rotor, FileErrors> {
+    let src = Source { file, text };
+    let (spec, spans) = read_spec(src)?;
+    spec.build().map_err(|e| FileErrors(vec![locate(src, &spans, &e)]))
+}
+
+/// Reads a station file into its [`RotorSpec`] without building it; also returns where each
+/// entry and value is written.
+pub fn read_station_spec(file: &str, text: &str) -> Result<RotorSpec, FileErrors> {
+    read_spec(Source { file, text }).map(|(spec, _)| spec)
+}
+
+/// Byte offsets of entries (`field: None`) and of their values.
+type Spans = HashMap<Place, usize>;
+
+/// A rotor error placed at the value (or entry) it names.
+fn locate(src: Source<'_>, spans: &Spans, e: &RotorError) -> FileError {
+    let kind = FileErrorKind::Invalid(e.kind.to_string());
+    let Some(place) = e.place else {
+        return src.error_nowhere(None, kind);
+    };
+    let key = place.to_string();
+    let offset = spans
+        .get(&place)
+        .or_else(|| spans.get(&Place::entry(place.section, place.index)));
+    match offset {
+        Some(&at) => src.error(at, Some(&key), kind),
+        None => src.error_nowhere(Some(&key), kind),
+    }
+}
+
+fn read_spec(src: Source<'_>) -> Result<(RotorSpec, Spans), FileErrors> {
+    let doc = src.parse()?;
+    let root = Table::new(src, doc.get_ref(), String::new(), doc.span());
+    let mut r = Reader {
+        spans: Spans::new(),
+        errors: Vec::new(),
+    };
+    let mut spec = RotorSpec::default();
+    let has_shaft = doc.get_ref().contains_key("shaft");
+    if let Some(v) = doc.get_ref().get("coordinates") {
+        let msg = if has_shaft {
+            "`coordinates` belongs to a model file, `[[shaft]]` to a station file: a file is one or the other"
+        } else {
+            "this is a model file (it has `coordinates`), not a station file (`[[shaft]]` entries); load it as a model"
+        };
+        r.errors.push(src.error(
+            v.span().start,
+            Some("coordinates"),
+            FileErrorKind::Invalid(msg.into()),
+        ));
+        if !has_shaft {
+            return Err(FileErrors(r.errors));
+        }
+    }
+    let header = (|| {
+        spec.name = root.string("name")?.map(|s| s.0).unwrap_or_default();
+        spec.description = root.string("description")?.map(|s| s.0).unwrap_or_default();
+        spec.z0 = root.with("z0", |v| v.as_number())?.unwrap_or(0.0);
+        Ok(())
+    })();
+    r.push(header);
+    spec.materials = r.section(&root, Section::Materials, &MATERIAL_KEYS, material);
+    spec.shaft = r.section(&root, Section::Shaft, &SHAFT_KEYS, shaft);
+    if !has_shaft {
+        r.push(root.required("shaft", |_| Ok(())));
+    }
+    spec.disks = r.section(&root, Section::Disks, &DISK_KEYS, disk);
+    spec.bearings = r.section(&root, Section::Bearings, &BEARING_KEYS, bearing);
+    spec.unbalance = r.section(&root, Section::Unbalance, &UNBALANCE_KEYS, unbalance);
+    let _ = root.with("coordinates", |_| Ok(()));
+    r.push(root.finish(&STATION_KEYS));
+    if r.errors.is_empty() {
+        Ok((spec, r.spans))
+    } else {
+        Err(FileErrors(r.errors))
+    }
+}
+
+struct Reader {
+    spans: Spans,
+    errors: Vec<FileError>,
+}
+
+/// One entry being read: its table and its place in the rotor.
+struct Entry<'t, 'a, 's> {
+    table: &'t Table<'a, 's>,
+    section: Section,
+    index: usize,
+    spans: &'t mut Spans,
+}
+
+impl Reader {
+    fn push(&mut self, res: Result<(), FileError>) {
+        if let Err(e) = res {
+            self.errors.push(e);
+        }
+    }
+
+    /// Reads the array of tables `section` with `read`, collecting every entry's errors.
+    fn section<T>(
+        &mut self,
+        root: &Table<'_, '_>,
+        section: Section,
+        known: &[&str],
+        read: impl Fn(&mut Entry<'_, '_, '_>) -> Result<T, FileError>,
+    ) -> Vec<T> {
+        let mut out = Vec::new();
+        let res = root.with(section.key(), |v| {
+            for (index, item) in v.as_array()?.iter().enumerate() {
+                let path = format!("{}[{index}]", section.key());
+                let item = Value {
+                    src: v.src,
+                    path: &path,
+                    v: item,
+                };
+                let table = match item.as_table() {
+                    Ok(t) => t,
+                    Err(e) => {
+                        self.errors.push(e);
+                        continue;
+                    }
+                };
+                self.spans
+                    .insert(Place::entry(section, index), table.span().start);
+                let mut entry = Entry {
+                    table: &table,
+                    section,
+                    index,
+                    spans: &mut self.spans,
+                };
+                match read(&mut entry) {
+                    Ok(t) => out.push(t),
+                    Err(e) => self.errors.push(e),
+                }
+                if let Err(e) = table.finish(known) {
+                    self.errors.push(e);
+                }
+            }
+            Ok(())
+        });
+        self.push(res.map(|_| ()));
+        out
+    }
+}
+
+impl Entry<'_, '_, '_> {
+    /// Reads `key` with `f`, remembering where its value is.
+    fn value<T>(
+        &mut self,
+        key: &'static str,
+        f: impl FnOnce(Value<'_, '_>) -> Result<T, FileError>,
+    ) -> Result<Option<T>, FileError> {
+        let place = Place::field(self.section, self.index, key);
+        let spans = &mut *self.spans;
+        self.table.with(key, |v| {
+            spans.insert(place, v.span().start);
+            f(v)
+        })
+    }
+
+    fn required<T>(
+        &mut self,
+        key: &'static str,
+        f: impl FnOnce(Value<'_, '_>) -> Result<T, FileError>,
+    ) -> Result<T, FileError> {
+        let place = Place::field(self.section, self.index, key);
+        let spans = &mut *self.spans;
+        self.table.required(key, |v| {
+            spans.insert(place, v.span().start);
+            f(v)
+        })
+    }
+
+    fn number(&mut self, key: &'static str) -> Result<f64, FileError> {
+        self.required(key, |v| v.as_number())
+    }
+
+    fn number_or(&mut self, key: &'static str, default: f64) -> Result<f64, FileError> {
+        Ok(self.value(key, |v| v.as_number())?.unwrap_or(default))
+    }
+
+    fn node(&mut self) -> Result<usize, FileError> {
+        self.required("n", node)
+    }
+
+    fn string(&mut self, key: &'static str) -> Result<Option<String>, FileError> {
+        self.value(key, |v| v.as_str().map(|s| s.0.to_string()))
+    }
+
+    fn boolean(&mut self, key: &'static str) -> Result<bool, FileError> {
+        Ok(self.value(key, boolean)?.unwrap_or(true))
+    }
+}
+
+fn type_error(v: &Value<'_, '_>, expected: &'static str) -> FileError {
+    v.error(FileErrorKind::Type {
+        expected,
+        found: type_name(v.v.get_ref()),
+    })
+}
+
+fn boolean(v: Value<'_, '_>) -> Result<bool, FileError> {
+    match v.v.get_ref() {
+        DeValue::Boolean(b) => Ok(*b),
+        _ => Err(type_error(&v, "a boolean")),
+    }
+}
+
+/// A node index: a non-negative integer up to [`MAX_NODE`].
+fn node(v: Value<'_, '_>) -> Result<usize, FileError> {
+    let DeValue::Integer(_) = v.v.get_ref() else {
+        return Err(type_error(&v, "an integer node index"));
+    };
+    let x = v.as_number()?;
+    if x < 0.0 || x > MAX_NODE as f64 {
+        return Err(v.error(FileErrorKind::Invalid(format!(
+            "a node index is an integer from 0 to {MAX_NODE}, got {x}"
+        ))));
+    }
+    Ok(x as usize)
+}
+
+/// A name among `known`, with a suggestion when it is not.
+fn choice<'k>(v: Value<'_, '_>, known: &[&'k str]) -> Result<&'k str, FileError> {
+    let (s, _) = v.as_str()?;
+    known.iter().find(|k| **k == s).copied().ok_or_else(|| {
+        let hint = match closest(s, known.iter().copied()) {
+            Some(c) => format!("; did you mean `{c}`?"),
+            None => format!("; expected one of: {}", known.join(", ")),
+        };
+        v.error(FileErrorKind::Invalid(format!("unknown value `{s}`{hint}")))
+    })
+}
+
+/// An array of finite numbers.
+fn numbers(v: Value<'_, '_>) -> Result<Vec<f64>, FileError> {
+    let items = v.as_array()?;
+    let mut out = Vec::with_capacity(items.len());
+    for (i, item) in items.iter().enumerate() {
+        let path = format!("{}[{i}]", v.path);
+        out.push(
+            Value {
+                src: v.src,
+                path: &path,
+                v: item,
+            }
+            .as_number()?,
+        );
+    }
+    Ok(out)
+}
+
+fn material(e: &mut Entry<'_, '_, '_>) -> Result<MaterialSpec, FileError> {
+    let name = e.required("name", |v| v.as_str().map(|s| s.0.to_string()))?;
+    Ok(MaterialSpec {
+        name,
+        rho: e.number("rho")?,
+        e: e.number("e")?,
+        g: e.value("g", |v| v.as_number())?,
+        poisson: e.value("poisson", |v| v.as_number())?,
+    })
+}
+
+fn shaft(e: &mut Entry<'_, '_, '_>) -> Result<ShaftSpec, FileError> {
+    let mut s = ShaftSpec::new(
+        e.node()?,
+        e.number("length")?,
+        e.number("od")?,
+        e.number_or("id", 0.0)?,
+        &e.required("material", |v| v.as_str().map(|s| s.0.to_string()))?,
+    );
+    s.shear = e.boolean("shear")?;
+    s.rotary_inertia = e.boolean("rotary_inertia")?;
+    s.gyroscopic = e.boolean("gyroscopic")?;
+    let kappa = e.value("shear_coefficient", |v| {
+        if v.is_number() {
+            return v.as_number().map(ShearCoefficientSpec::Value);
+        }
+        Ok(ShearCoefficientSpec::Formula(
+            match choice(v, &["cowper", "hutchinson"])? {
+                "cowper" => ShearFormula::Cowper,
+                _ => ShearFormula::Hutchinson,
+            },
+        ))
+    })?;
+    s.shear_coefficient = kappa.unwrap_or_default();
+    Ok(s)
+}
+
+fn disk(e: &mut Entry<'_, '_, '_>) -> Result<DiskSpec, FileError> {
+    Ok(DiskSpec {
+        n: e.node()?,
+        name: e.string("name")?,
+        m: e.number("m")?,
+        it: e.number_or("it", 0.0)?,
+        ip: e.number_or("ip", 0.0)?,
+    })
+}
+
+fn bearing(e: &mut Entry<'_, '_, '_>) -> Result<BearingSpec, FileError> {
+    let mut b = BearingSpec {
+        n: e.node()?,
+        name: e.string("name")?,
+        ..BearingSpec::default()
+    };
+    let mut coefficients = [const { Coefficient::Constant(0.0) }; 8];
+    for (key, c) in Bearing::FIELDS.iter().zip(&mut coefficients) {
+        if let Some(v) = e.value(key, |v| {
+            if v.is_number() {
+                v.as_number().map(Coefficient::Constant)
+            } else {
+                numbers(v).map(Coefficient::Table)
+            }
+        })? {
+            *c = v;
+        }
+    }
+    let [kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy] = coefficients;
+    b = BearingSpec {
+        kxx,
+        kxy,
+        kyx,
+        kyy,
+        cxx,
+        cxy,
+        cyx,
+        cyy,
+        ..b
+    };
+    b.speeds_rpm = e.value("speeds_rpm", numbers)?;
+    b.speeds_rad_s = e.value("speeds_rad_s", numbers)?;
+    if let Some(kind) = e.value("interpolation", |v| choice(v, &["pchip", "linear"]))? {
+        b.interpolation = match kind {
+            "linear" => Interpolation::Linear,
+            _ => Interpolation::Pchip,
+        };
+    }
+    b.extrapolate = e.value("extrapolate", boolean)?.unwrap_or(false);
+    Ok(b)
+}
+
+fn unbalance(e: &mut Entry<'_, '_, '_>) -> Result<UnbalanceSpec, FileError> {
+    Ok(UnbalanceSpec {
+        n: e.node()?,
+        magnitude: e.number("magnitude")?,
+        phase_deg: e.number_or("phase_deg", 0.0)?,
+    })
+}

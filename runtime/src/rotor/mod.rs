@@ -1,0 +1,239 @@
+//! Station rotors: a shaft line of finite elements between nodes, with rigid disks, bearings
+//! (coefficients constant or tabulated over speed) and unbalances at the nodes — built in Rust
+//! with [`Rotor::builder`] or read from a **station file** ([`load_station_file`]).
+//!
+//! A [`Rotor`] implements [`DynMatrices`], so every analysis runs on it. Its coordinates are
+//! four per node, `x{n}, y{n}, theta_x{n}, theta_y{n}` (θx = −dy/dz, θy = dx/dz); the
+//! stations are the nodes, at their axial positions. The shaft elements are
+//! [`ShaftElement`]s (Timoshenko, derived by the engine); layers on the same node pair add.
+//! Bearing forces are `fx = −kxx x − kxy y − cxx ẋ − cxy ẏ`, `fy = −kyx x − kyy y − cyx ẋ −
+//! cyy ẏ`; a disk adds diag(m, m, it, it) to M and `G[θx, θy] = +ip`.
+//!
+//! See [`file`] for the station-file schema.
+
+mod assemble;
+mod builder;
+mod error;
+pub mod file;
+mod spec;
+mod table;
+
+use nalgebra::DMatrix;
+
+pub use assemble::{Assembled, DOFS_PER_NODE, add_bearing, assemble};
+pub use builder::RotorBuilder;
+pub use error::{Place, RotorError, RotorErrorKind, Section};
+pub use file::{FileKind, file_kind, load_station_file, load_station_path};
+pub use spec::{
+    BearingSpec, Coefficient, DiskSpec, MaterialSpec, RotorSpec, ShaftSpec, ShearCoefficientSpec,
+    ShearFormula, UnbalanceSpec,
+};
+pub use table::{CoefficientTable, Interpolation};
+
+use crate::analysis::{Forcing, RotatingLoad, Station};
+use crate::error::ModelError;
+use crate::shaft::ShaftElement;
+use crate::state_space::{DynMatrices, SystemMatrices};
+use crate::Bearing;
+
+/// A validated station rotor with its shaft and disk matrices assembled.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rotor {
+    spec: RotorSpec,
+    z: Vec<f64>,
+    elements: Vec<ShaftElement>,
+    bearings: Vec<RotorBearing>,
+    limits: Option<(f64, f64)>,
+    mass: DMatrix<f64>,
+    gyroscopic: DMatrix<f64>,
+    stiffness: DMatrix<f64>,
+}
+
+/// A bearing as the rotor evaluates it.
+#[derive(Debug, Clone, PartialEq)]
+struct RotorBearing {
+    n: usize,
+    name: String,
+    /// The constant coefficients, in [`Bearing::FIELDS`] order (0 where tabulated).
+    constant: [f64; 8],
+    tables: Option<BearingTables>,
+}
+
+/// The tabulated coefficients of one bearing.
+#[derive(Debug, Clone, PartialEq)]
+struct BearingTables {
+    /// The tabulated speeds' range (rad/s).
+    range: (f64, f64),
+    extrapolate: bool,
+    coefficients: Vec<TableCoefficient>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+struct TableCoefficient {
+    /// Index in [`Bearing::FIELDS`].
+    index: usize,
+    table: CoefficientTable,
+}
+
+impl RotorBearing {
+    /// The coefficients at `spin` (rad/s); outside a table without `extrapolate` an error
+    /// naming the bearing and its range.
+    fn at(&self, spin: f64) -> Result<Bearing, ModelError> {
+        let mut c = self.constant;
+        if let Some(t) = &self.tables {
+            let (min, max) = t.range;
+            if !t.extrapolate && !(spin >= min && spin <= max) {
+                return Err(ModelError::SpeedOutsideNamedTable {
+                    table: self.name.clone(),
+                    speed: spin,
+                    min,
+                    max,
+                });
+            }
+            for tc in &t.coefficients {
+                c[tc.index] = tc.table.eval(spin);
+            }
+        }
+        let [kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy] = c;
+        Ok(Bearing {
+            kxx,
+            kxy,
+            kyx,
+            kyy,
+            cxx,
+            cxy,
+            cyx,
+            cyy,
+        })
+    }
+}
+
+impl Rotor {
+    /// A builder to add materials, elements, disks, bearings and unbalances to.
+    pub fn builder() -> RotorBuilder {
+        RotorBuilder::default()
+    }
+
+    /// The rotor as data (what a station file holds).
+    pub fn spec(&self) -> &RotorSpec {
+        &self.spec
+    }
+
+    /// The rotor's name.
+    pub fn name(&self) -> &str {
+        &self.spec.name
+    }
+
+    /// Its one-line description.
+    pub fn description(&self) -> &str {
+        &self.spec.description
+    }
+
+    /// The number of nodes (stations).
+    pub fn node_count(&self) -> usize {
+        self.z.len()
+    }
+
+    /// The axial position (m) of each node.
+    pub fn node_positions(&self) -> &[f64] {
+        &self.z
+    }
+
+    /// The shaft elements, in declaration order (`spec().shaft[i].n` is element i's node).
+    pub fn elements(&self) -> &[ShaftElement] {
+        &self.elements
+    }
+
+    /// The indices of the angle coordinates θx, θy of every node.
+    pub fn angular_dofs(&self) -> Vec<usize> {
+        (0..self.node_count())
+            .flat_map(|n| [DOFS_PER_NODE * n + 2, DOFS_PER_NODE * n + 3])
+            .collect()
+    }
+
+    /// The shaft and disk matrices M, G and K (no bearings).
+    pub fn shaft_matrices(&self) -> (&DMatrix<f64>, &DMatrix<f64>, &DMatrix<f64>) {
+        (&self.mass, &self.gyroscopic, &self.stiffness)
+    }
+
+    /// The coefficients of bearing `i` at `spin` (rad/s).
+    pub fn bearing_at(&self, i: usize, spin: f64) -> Option<Result<Bearing, ModelError>> {
+        self.bearings.get(i).map(|b| b.at(spin))
+    }
+
+    /// The `[[unbalance]]` entries as the rotating loads the unbalance analysis takes
+    /// ([`unbalance_response`](crate::analysis::unbalance_response)): each on (x{n}, y{n}).
+    pub fn unbalance(&self) -> Forcing {
+        Forcing::new(
+            self.spec
+                .unbalance
+                .iter()
+                .map(|u| {
+                    RotatingLoad::unbalance(
+                        &format!("x{}", u.n),
+                        &format!("y{}", u.n),
+                        u.magnitude,
+                        u.phase_deg,
+                    )
+                })
+                .collect(),
+        )
+    }
+}
+
+impl DynMatrices for Rotor {
+    fn dof_names(&self) -> Vec<String> {
+        (0..self.node_count())
+            .flat_map(|n| {
+                [
+                    format!("x{n}"),
+                    format!("y{n}"),
+                    format!("theta_x{n}"),
+                    format!("theta_y{n}"),
+                ]
+            })
+            .collect()
+    }
+
+    fn matrices_at(&self, spin: f64) -> Result<SystemMatrices, ModelError> {
+        if !spin.is_finite() {
+            return Err(ModelError::NonFinite {
+                name: "speed".into(),
+                value: spin,
+            });
+        }
+        let n = self.mass.nrows();
+        let mut stiffness = self.stiffness.clone();
+        let mut damping = DMatrix::zeros(n, n);
+        for b in &self.bearings {
+            add_bearing(&mut stiffness, &mut damping, b.n, &b.at(spin)?);
+        }
+        Ok(SystemMatrices {
+            mass: self.mass.clone(),
+            damping,
+            gyroscopic: self.gyroscopic.clone(),
+            stiffness,
+        })
+    }
+
+    fn speed_dependent(&self) -> bool {
+        self.bearings.iter().any(|b| b.tables.is_some())
+    }
+
+    fn stations(&self) -> Vec<Station> {
+        self.z
+            .iter()
+            .enumerate()
+            .map(|(n, &z)| Station {
+                name: n.to_string().into(),
+                x: DOFS_PER_NODE * n,
+                y: DOFS_PER_NODE * n + 1,
+                position: Some(z),
+            })
+            .collect()
+    }
+
+    fn speed_limits(&self) -> Option<(f64, f64)> {
+        self.limits
+    }
+}
