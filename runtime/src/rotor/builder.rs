@@ -205,7 +205,7 @@ impl RotorSpec {
         for &i in &order {
             let s = &self.shaft[i];
             let node = z.len() - 1;
-            if s.n + 1 == node {
+            if node > 0 && s.n == node - 1 {
                 if s.length != self.shaft[first].length {
                     return Err(RotorError::at(
                         Place::field(Section::Shaft, i, "length"),
