@@ -38,7 +38,6 @@ mod error;
 pub mod file_model;
 mod model;
 pub mod rotor;
-pub mod shaft;
 mod state_space;
 
 pub use bearing::Bearing;
