@@ -124,6 +124,30 @@ fn check(text: &str) {
     }
 }
 
+const STATION_FILES: [&str; 2] = [
+    include_str!("../../examples/rotors/eight_dof.toml"),
+    include_str!("../../examples/rotors/sleeved.toml"),
+];
+
+fn check_station(text: &str) {
+    match rotorgen::rotor::load_station_file("fuzz.toml", text) {
+        Ok(rotor) => {
+            // A rotor that loads is analysed without panicking, whatever its numbers.
+            let spin = rotor.speed_limits().map_or(100.0, |(lo, _)| lo);
+            let _ = rotorgen::analysis::modal_analysis(&rotor, spin);
+            let _ = rotorgen::analysis::unbalance_response(&rotor, &rotor.unbalance(), &[spin]);
+            let _ = rotorgen::DynMatrices::matrices_at(&rotor, -1.0);
+        }
+        Err(errors) => {
+            for e in &errors.0 {
+                let line = e.to_string();
+                assert!(line.starts_with("fuzz.toml"), "{line}");
+                assert!(!line.contains('\n'), "{line}");
+            }
+        }
+    }
+}
+
 const MATRIX_FILE: &str = include_str!("../../examples/models/eight_dof_matrices.json");
 
 fn check_matrix(text: &str) {
@@ -153,6 +177,26 @@ proptest! {
     ) {
         let text = mutations.iter().fold(FILES[file].to_string(), apply);
         check(&text);
+    }
+
+    #[test]
+    fn mutated_station_files_never_panic(
+        file in 0..STATION_FILES.len(),
+        mutations in proptest::collection::vec(mutation(), 1..6),
+    ) {
+        let text = mutations.iter().fold(STATION_FILES[file].to_string(), apply);
+        check_station(&text);
+    }
+
+    #[test]
+    fn random_station_key_values_never_panic(
+        section in prop_oneof![Just("shaft"), Just("disks"), Just("bearings"), Just("materials"), Just("unbalance")],
+        key in "[a-z_]{1,8}",
+        value in prop_oneof![Just("1.0".to_string()), Just("-1".to_string()), Just("[1, 2]".to_string()), Just("\"steel\"".to_string()), "[ -~]{0,20}"],
+    ) {
+        let text = format!("{}\n[[{section}]]\n{key} = {value}\n", STATION_FILES[0]);
+        check_station(&text);
+        check_station(&STATION_FILES[1].replacen("n = 2\n", &format!("n = 2\n{key} = {value}\n"), 1));
     }
 
     #[test]

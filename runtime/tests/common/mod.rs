@@ -327,3 +327,41 @@ pub fn disk_and_jeffcott() -> MatrixModel {
     let c = &mass * 0.5;
     MatrixModel::new(names(&["x", "y", "theta_x", "theta_y"]), mass, c, g, stiff).expect("valid")
 }
+
+/// The text of a 56-node, 91-element station rotor: a stepped 55-element main shaft, 36
+/// sleeve layers (an impeller hub and a thrust collar region), three disks, two bearings
+/// with speed tables and a seal, and an unbalance.
+pub fn station_rotor_56() -> String {
+    let mut s = String::from(
+        "name = \"Bench56\"\n\
+         [[materials]]\nname = \"steel\"\nrho = 7833.4\ne = 2.0684e11\ng = 8.2737e10\n\
+         [[materials]]\nname = \"sleeve\"\nrho = 7833.4\ne = 2.0684e11\npoisson = 0.3\n",
+    );
+    for n in 0..55 {
+        let od = 0.08 + 0.002 * (n % 7) as f64;
+        s += &format!(
+            "[[shaft]]\nn = {n}\nlength = {}\nod = {od}\nid = 0.01\nmaterial = \"steel\"\n",
+            0.02 + 0.0005 * (n % 5) as f64
+        );
+    }
+    for n in 10..46 {
+        s += &format!(
+            "[[shaft]]\nn = {n}\nlength = {}\nod = 0.13\nid = 0.095\nmaterial = \"sleeve\"\n",
+            0.02 + 0.0005 * (n % 5) as f64
+        );
+    }
+    for (n, m) in [(15, 6.9), (28, 12.0), (40, 5.5)] {
+        s += &format!("[[disks]]\nn = {n}\nm = {m}\nit = 0.025\nip = 0.047\n");
+    }
+    for n in [4, 50] {
+        s += &format!(
+            "[[bearings]]\nn = {n}\nspeeds_rpm = [1000, 4000, 7000, 10000]\n\
+             kxx = [1.0e8, 1.2e8, 1.5e8, 1.7e8]\nkyy = [1.1e8, 1.3e8, 1.6e8, 1.8e8]\n\
+             kxy = [1e6, 3e6, 6e6, 9e6]\nkyx = [-1e6, -3e6, -6e6, -9e6]\n\
+             cxx = [2e5, 1.8e5, 1.6e5, 1.5e5]\ncyy = [2e5, 1.8e5, 1.6e5, 1.5e5]\n"
+        );
+    }
+    s += "[[bearings]]\nn = 30\nname = \"seal\"\nkxx = 1e6\nkyy = 1e6\nkxy = 2e5\nkyx = -2e5\ncxx = 1e3\ncyy = 1e3\n";
+    s += "[[unbalance]]\nn = 28\nmagnitude = 1e-4\n";
+    s
+}
