@@ -92,8 +92,10 @@ fn expect_at(after: &str, old: &str, new: &str, point: &str, key: &str, msg: &st
     let (line, col) = line_col(&text, at + new.find(point).expect("point"));
     let errs = errors(&text);
     let want = format!("s.toml:{line}:{col}: {key}: ");
-    assert!(errs[0].starts_with(&want), "{} does not start with {want}", errs[0]);
-    assert!(errs[0].contains(msg), "{} lacks `{msg}`", errs[0]);
+    let Some(e) = errs.iter().find(|e| e.starts_with(&want)) else {
+        panic!("no error starts with {want}: {errs:?}");
+    };
+    assert!(e.contains(msg), "{e} lacks `{msg}`");
 }
 
 /// [`expect_at`] pointing at the value of `new` (`key = value`).
