@@ -347,7 +347,8 @@ fn element(
         e,
         g,
         shear_coefficient,
-        shear: s.shear,
+        // Φ = 12EI/(κGAL²) is 0 for a mass-only layer (E = 0) whatever κ (ν = −1 there).
+        shear: s.shear && e > 0.0,
         rotary_inertia: s.rotary_inertia,
         gyroscopic: s.gyroscopic,
     })

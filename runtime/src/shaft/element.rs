@@ -83,8 +83,9 @@ impl ShaftElement {
             / (self.kappa() * self.g * self.area() * self.length.powi(2))
     }
 
-    /// Checks the geometry and material: finite values, positive length, outer diameter,
-    /// density and moduli, `0 ≤ id < od`, and (with shear) a positive shear coefficient.
+    /// Checks the geometry and material: finite values, positive length, outer diameter and
+    /// shear modulus, non-negative density and Young's modulus, `0 ≤ id < od`, and (with
+    /// shear) a positive shear coefficient.
     pub fn check(&self) -> Result<(), ShaftError> {
         let fields = [
             ("length", self.length),
@@ -100,7 +101,9 @@ impl ShaftElement {
             }
         }
         for (name, value) in fields {
-            if name != "id" && value <= 0.0 {
+            // ρ = 0 (a massless shaft, the seed rotor) and E = 0 (a mass-only layer) are valid.
+            let zero_ok = matches!(name, "rho" | "e");
+            if name != "id" && (value < 0.0 || (value == 0.0 && !zero_ok)) {
                 return Err(ShaftError::NotPositive { name, value });
             }
         }
