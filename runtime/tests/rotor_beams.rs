@@ -90,9 +90,9 @@ fn pinned_pinned_euler_bernoulli_converges_as_h4() {
         }
         previous = Some(errors);
     }
-    let fine = uniform(l, od, 16, false, false);
-    let w = frequencies(&fine, &plane_dofs(17, &[0, 64]));
-    assert!(rel(w[0], exact(1)) < 1e-6, "{} vs {}", w[0], exact(1));
+    let fine = uniform(l, od, 32, false, false);
+    let w = frequencies(&fine, &plane_dofs(33, &[0, 128]));
+    assert!(rel(w[0], exact(1)) < 1e-7, "{} vs {}", w[0], exact(1));
 }
 
 #[test]
@@ -106,14 +106,16 @@ fn free_free_euler_bernoulli_matches_beta_l() {
     ];
     let (l, od) = (2.0, 0.06);
     let (a, i) = section(od);
-    let rotor = uniform(l, od, 30, false, false);
-    let w = frequencies(&rotor, &plane_dofs(31, &[]));
+    let rotor = uniform(l, od, 60, false, false);
+    let w = frequencies(&rotor, &plane_dofs(61, &[]));
     // Two rigid-body modes (translation and rotation) per plane.
     assert!(w[0] < 1e-3 && w[1] < 1e-3, "rigid modes {} {}", w[0], w[1]);
     for (k, bl) in BETA_L.iter().enumerate() {
         let exact = (bl / l).powi(2) * (E * i / (RHO * a)).sqrt();
+        // The h⁴ error grows as (βL)⁴: 3e-6 bounds mode 4 at 60 elements.
         let err = rel(w[k + 2], exact);
-        assert!(err < 2e-6, "mode {}: {} vs {exact} (error {err})", k + 1, w[k + 2]);
+        let bound = 3e-6 * (bl / BETA_L[3]).powi(4);
+        assert!(err < bound, "mode {}: {} vs {exact} (error {err} > {bound})", k + 1, w[k + 2]);
     }
 }
 
@@ -139,21 +141,34 @@ fn timoshenko_pinned(l: f64, od: f64, kappa: f64, n: usize) -> f64 {
 
 #[test]
 fn short_thick_pinned_beam_matches_the_timoshenko_equation() {
-    // L/d = 4: shear and rotary inertia lower the first frequency by about 8 %.
+    // L/d = 4: shear and rotary inertia lower the first frequency by several per cent. The
+    // element's shear strain is constant per element, so the frequencies converge as h²:
+    // the limit is the Timoshenko value, and halving h divides the error by 4.
     let (l, od) = (0.4, 0.1);
     let kappa = cowper_solid(NU);
-    let elements = 40;
-    let rotor = uniform(l, od, elements, true, true);
-    assert!((rotor.elements()[0].kappa() - kappa).abs() < 1e-14);
-    assert!(matches!(rotor.elements()[0].shear_coefficient, ShearCoefficient::Cowper));
-    let w = frequencies(&rotor, &plane_dofs(elements + 1, &[0, 4 * elements]));
     let (a, i) = section(od);
-    for n in 1..=3 {
-        let exact = timoshenko_pinned(l, od, kappa, n);
-        let euler = (n as f64 * PI / l).powi(2) * (E * i / (RHO * a)).sqrt();
-        assert!(exact < 0.95 * euler, "the case must be shear-sensitive");
-        let err = rel(w[n - 1], exact);
-        assert!(err < 2e-5, "mode {n}: {} vs {exact} (error {err})", w[n - 1]);
+    let mut previous: Option<Vec<f64>> = None;
+    for elements in [20usize, 40, 80] {
+        let rotor = uniform(l, od, elements, true, true);
+        assert!((rotor.elements()[0].kappa() - kappa).abs() < 1e-14);
+        assert!(matches!(rotor.elements()[0].shear_coefficient, ShearCoefficient::Cowper));
+        let w = frequencies(&rotor, &plane_dofs(elements + 1, &[0, 4 * elements]));
+        let mut errors = Vec::new();
+        for n in 1..=3 {
+            let exact = timoshenko_pinned(l, od, kappa, n);
+            let euler = (n as f64 * PI / l).powi(2) * (E * i / (RHO * a)).sqrt();
+            assert!(exact < 0.95 * euler, "the case must be shear-sensitive");
+            assert!(w[n - 1] > exact, "mode {n} below the Timoshenko value");
+            errors.push(rel(w[n - 1], exact));
+        }
+        assert!(errors[0] < 1e-4 * (20.0 / elements as f64).powi(2), "{elements}: {errors:?}");
+        if let Some(prev) = &previous {
+            for n in 0..3 {
+                let ratio = prev[n] / errors[n];
+                assert!((3.8..4.2).contains(&ratio), "mode {}: ratio {ratio}", n + 1);
+            }
+        }
+        previous = Some(errors);
     }
 }
 
@@ -172,20 +187,28 @@ fn closest_mode(modes: &[rotorgen::analysis::Mode], w: f64) -> &rotorgen::analys
 fn spinning_free_free_shaft_splits_its_conical_mode() {
     // A rigid free-free cylinder spinning at Ω: the conical mode splits into backward
     // precession at 0 and forward nutation at Ω Ip/It, with Ip = 2ρIL and
-    // It = ρIL + ρAL³/12 about the centre. The elements represent rigid motion exactly.
-    let (l, od, spin) = (0.3, 0.2, 2000.0);
+    // It = ρIL + ρAL³/12 about the centre. The elements represent the rigid tilt exactly; the
+    // flexible shaft's bending modes (above 6e4 rad/s here) shift it by O((ω/ω_bend)²).
+    let (l, od) = (0.3, 0.2);
     let (a, i) = section(od);
     let ip = 2.0 * RHO * i * l;
     let it = RHO * i * l + RHO * a * l.powi(3) / 12.0;
-    let nutation = spin * ip / it;
     let rotor = uniform(l, od, 6, true, true);
-    let modal = modal_analysis(&rotor, spin).unwrap();
-    let mode = closest_mode(&modal.modes, nutation);
-    let err = rel(mode.damped_natural_frequency_rad_s, nutation);
-    assert!(err < 1e-8, "nutation {} vs {nutation}", mode.damped_natural_frequency_rad_s);
-    assert_eq!(mode.whirl.direction, WhirlDirection::Forward);
+    let deviation = |spin: f64| {
+        let nutation = spin * ip / it;
+        let modal = modal_analysis(&rotor, spin).unwrap();
+        let mode = closest_mode(&modal.modes, nutation);
+        assert_eq!(mode.whirl.direction, WhirlDirection::Forward, "at {spin} rad/s");
+        (mode.damped_natural_frequency_rad_s - nutation) / nutation
+    };
+    let (slow, fast) = (deviation(200.0), deviation(2000.0));
+    assert!(slow.abs() < 1e-5, "nutation off by {slow} at 200 rad/s");
+    // The deviation is the bending coupling: it scales as Ω².
+    let ratio = fast / slow;
+    assert!((95.0..105.0).contains(&ratio), "deviation ratio {ratio} for 10× the speed");
     // At rest the conical mode is at zero: nothing near the nutation frequency.
     let rest = modal_analysis(&rotor, 0.0).unwrap();
+    let nutation = 2000.0 * ip / it;
     assert!(
         rest.modes
             .iter()
@@ -210,8 +233,8 @@ fn spinning_pinned_rayleigh_shaft_splits_forward_and_backward() {
         gyroscopic: sub(&mats.gyroscopic, &keep),
         stiffness: sub(&mats.stiffness, &keep),
     };
-    // The mid node's x, y in the reduced numbering.
-    let mid = elements / 2;
+    // A quarter-span node's x, y in the reduced numbering (mode 2 has a node at mid span).
+    let mid = elements / 4;
     let pos = |dof: usize| keep.iter().position(|&k| k == dof).unwrap();
     let station = Station {
         name: "mid".into(),
@@ -275,3 +298,4 @@ fn a_tube_plus_a_mass_only_sleeve_is_one_element_with_summed_properties() {
     assert!((bare.shaft_matrices().0 - a.0).amax() > 0.1);
     assert_eq!(bare.shaft_matrices().2, a.2);
 }
+

@@ -133,10 +133,12 @@ fn bearing_tables_interpolate_at_the_node() {
     assert!((at(4500.0).kxy - 1.1e6).abs() < 1e-6);
     assert_eq!(at(4500.0).cxx, 2.0e5);
     let m = rotor.matrices_at(rpm_to_rad_s(4500.0)).unwrap();
-    let (k, _, _) = rotor.shaft_matrices();
+    let (_, _, k) = rotor.shaft_matrices();
     assert!((m.stiffness[(0, 1)] - k[(0, 1)] - 1.1e6).abs() < 1e-6);
     assert_eq!(m.damping[(0, 0)], 2.0e5);
-    assert_eq!(m.stiffness[(8, 8)] - k[(8, 8)], 1.0e8);
+    assert!((m.stiffness[(8, 8)] - k[(8, 8)] - 1.0e8).abs() < 1e-6);
+    assert!((m.stiffness[(9, 9)] - k[(9, 9)] - 1.0e8).abs() < 1e-6);
+    assert_eq!(m.damping[(8, 8)], 0.0);
 }
 
 #[test]
