@@ -39,6 +39,7 @@ pub mod analysis;
 mod bearing;
 mod error;
 pub mod file_model;
+pub mod massless;
 mod model;
 pub mod rotor;
 pub mod shaft;
