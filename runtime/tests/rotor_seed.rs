@@ -1,6 +1,6 @@
 //! The seed rotor (Adams sec. 2.2.3) as a station file, `examples/rotors/eight_dof.toml`:
 //! after condensing the massless bearing-end rotations it gives exactly Eq. 2.18 and the
-//! 8-DOF model's eigenvalues.
+//! 8-DOF model's eigenvalues; the modal analysis of the uncondensed rotor gives them too.
 
 mod common;
 
@@ -93,12 +93,21 @@ fn condensed_seed_is_eq_2_18() {
     let rotor = seed();
     let reference = common::EightDof::default().system();
     for rpm in [0.0, 10_000.0] {
-        let c = condense(&rotor.matrices_at(rpm_to_rad_s(rpm)).unwrap());
-        assert_close("M", &c.mass, &reference.mass, 0.0);
-        assert_close("C_b", &c.damping, &reference.damping, 0.0);
-        assert_close("G", &c.gyroscopic, &reference.gyroscopic, 0.0);
-        // EI = E π d⁴/64 differs from the doc's EI in the last digit.
-        assert_close("K", &c.stiffness, &reference.stiffness, 1e-13);
+        let full = rotor.matrices_at(rpm_to_rad_s(rpm)).unwrap();
+        // The library's condensation finds the four massless rotations and agrees with the
+        // one typed here.
+        let lib = rotorgen::massless::condense(&full).unwrap();
+        assert_eq!(lib.partition.condensed, CONDENSED);
+        assert!(lib.partition.damped.is_empty());
+        assert_eq!(lib.retained, KEPT);
+        let c = condense(&full);
+        for m in [&c, &lib.reduced] {
+            assert_close("M", &m.mass, &reference.mass, 0.0);
+            assert_close("C_b", &m.damping, &reference.damping, 0.0);
+            assert_close("G", &m.gyroscopic, &reference.gyroscopic, 0.0);
+            // EI = E π d⁴/64 differs from the doc's EI in the last digit.
+            assert_close("K", &m.stiffness, &reference.stiffness, 1e-13);
+        }
     }
 }
 
@@ -119,7 +128,15 @@ fn condensed_seed_has_the_eight_dof_eigenvalues() {
     for rpm in [0.0, 3000.0, 10_000.0, 20_000.0] {
         let spin = rpm_to_rad_s(rpm);
         let c = condense(&rotor.matrices_at(spin).unwrap());
-        let ours = eigenvalues(&modal_from_matrices(&c, spin, &[]).unwrap());
+        let condensed = eigenvalues(&modal_from_matrices(&c, spin, &[]).unwrap());
+        // The analyses take the 12-coordinate rotor as it is (massless rotations and all).
+        let full = modal_analysis(&rotor, spin).unwrap();
+        assert_eq!(full.modes[0].shape.len(), 12);
+        let ours = eigenvalues(&full);
+        assert_eq!(ours.len(), condensed.len());
+        for (a, b) in ours.iter().zip(&condensed) {
+            assert!((a - b).norm() <= 1e-10 * b.norm(), "{rpm} rpm: {a} vs {b}");
+        }
         for reference in [
             modal_analysis(&hand, spin).unwrap(),
             modal_analysis(&derived, spin).unwrap(),
