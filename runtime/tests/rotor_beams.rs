@@ -18,11 +18,8 @@ fn uniform(length: f64, od: f64, elements: usize, shear: bool, rotary: bool) -> 
     let mut b = Rotor::builder().material(MaterialSpec::with_poisson("steel", RHO, E, NU));
     for n in 0..elements {
         b = b.shaft(
-            ShaftSpec::new(n, length / elements as f64, od, 0.0, "steel").effects(
-                shear,
-                rotary,
-                rotary,
-            ),
+            ShaftSpec::new(n, length / elements as f64, od, 0.0, "steel")
+                .effects(shear, rotary, rotary),
         );
     }
     b.build().expect("a valid uniform shaft")
@@ -115,7 +112,12 @@ fn free_free_euler_bernoulli_matches_beta_l() {
         // The h⁴ error grows as (βL)⁴: 3e-6 bounds mode 4 at 60 elements.
         let err = rel(w[k + 2], exact);
         let bound = 3e-6 * (bl / BETA_L[3]).powi(4);
-        assert!(err < bound, "mode {}: {} vs {exact} (error {err} > {bound})", k + 1, w[k + 2]);
+        assert!(
+            err < bound,
+            "mode {}: {} vs {exact} (error {err} > {bound})",
+            k + 1,
+            w[k + 2]
+        );
     }
 }
 
@@ -151,7 +153,10 @@ fn short_thick_pinned_beam_matches_the_timoshenko_equation() {
     for elements in [20usize, 40, 80] {
         let rotor = uniform(l, od, elements, true, true);
         assert!((rotor.elements()[0].kappa() - kappa).abs() < 1e-14);
-        assert!(matches!(rotor.elements()[0].shear_coefficient, ShearCoefficient::Cowper));
+        assert!(matches!(
+            rotor.elements()[0].shear_coefficient,
+            ShearCoefficient::Cowper
+        ));
         let w = frequencies(&rotor, &plane_dofs(elements + 1, &[0, 4 * elements]));
         let mut errors = Vec::new();
         for n in 1..=3 {
@@ -161,7 +166,10 @@ fn short_thick_pinned_beam_matches_the_timoshenko_equation() {
             assert!(w[n - 1] > exact, "mode {n} below the Timoshenko value");
             errors.push(rel(w[n - 1], exact));
         }
-        assert!(errors[0] < 1e-4 * (20.0 / elements as f64).powi(2), "{elements}: {errors:?}");
+        assert!(
+            errors[0] < 1e-4 * (20.0 / elements as f64).powi(2),
+            "{elements}: {errors:?}"
+        );
         if let Some(prev) = &previous {
             for n in 0..3 {
                 let ratio = prev[n] / errors[n];
@@ -198,14 +206,21 @@ fn spinning_free_free_shaft_splits_its_conical_mode() {
         let nutation = spin * ip / it;
         let modal = modal_analysis(&rotor, spin).unwrap();
         let mode = closest_mode(&modal.modes, nutation);
-        assert_eq!(mode.whirl.direction, WhirlDirection::Forward, "at {spin} rad/s");
+        assert_eq!(
+            mode.whirl.direction,
+            WhirlDirection::Forward,
+            "at {spin} rad/s"
+        );
         (mode.damped_natural_frequency_rad_s - nutation) / nutation
     };
     let (slow, fast) = (deviation(200.0), deviation(2000.0));
     assert!(slow.abs() < 1e-5, "nutation off by {slow} at 200 rad/s");
     // The deviation is the bending coupling: it scales as Ω².
     let ratio = fast / slow;
-    assert!((95.0..105.0).contains(&ratio), "deviation ratio {ratio} for 10× the speed");
+    assert!(
+        (95.0..105.0).contains(&ratio),
+        "deviation ratio {ratio} for 10× the speed"
+    );
     // At rest the conical mode is at zero: nothing near the nutation frequency.
     let rest = modal_analysis(&rotor, 0.0).unwrap();
     let nutation = 2000.0 * ip / it;
@@ -245,14 +260,28 @@ fn spinning_pinned_rayleigh_shaft_splits_forward_and_backward() {
     let modal = modal_from_matrices(&reduced, spin, &[station]).unwrap();
     for n in 1..=2 {
         let k = n as f64 * PI / l;
-        let (qa, qb, qc) = (RHO * a + RHO * i * k * k, 2.0 * RHO * i * k * k * spin, E * i * k.powi(4));
+        let (qa, qb, qc) = (
+            RHO * a + RHO * i * k * k,
+            2.0 * RHO * i * k * k * spin,
+            E * i * k.powi(4),
+        );
         let forward = (qb + (qb * qb + 4.0 * qa * qc).sqrt()) / (2.0 * qa);
         let backward = (-qb + (qb * qb + 4.0 * qa * qc).sqrt()) / (2.0 * qa);
-        assert!(forward - backward > 1e-3 * forward, "the split must be visible");
-        for (w, dir) in [(forward, WhirlDirection::Forward), (backward, WhirlDirection::Backward)] {
+        assert!(
+            forward - backward > 1e-3 * forward,
+            "the split must be visible"
+        );
+        for (w, dir) in [
+            (forward, WhirlDirection::Forward),
+            (backward, WhirlDirection::Backward),
+        ] {
             let mode = closest_mode(&modal.modes, w);
             let err = rel(mode.damped_natural_frequency_rad_s, w);
-            assert!(err < 1e-5, "mode {n} {dir:?}: {} vs {w}", mode.damped_natural_frequency_rad_s);
+            assert!(
+                err < 1e-5,
+                "mode {n} {dir:?}: {} vs {w}",
+                mode.damped_natural_frequency_rad_s
+            );
             assert_eq!(mode.whirl.direction, dir, "mode {n} at {w}");
         }
     }
@@ -286,7 +315,10 @@ fn a_tube_plus_a_mass_only_sleeve_is_one_element_with_summed_properties() {
         let scale = y.amax();
         assert!(scale > 0.0);
         let diff = (x - y).amax();
-        assert!(diff <= 1e-12 * scale, "{name}: max difference {diff} of {scale}");
+        assert!(
+            diff <= 1e-12 * scale,
+            "{name}: max difference {diff} of {scale}"
+        );
     }
     // The sleeve does add mass: without it M differs.
     let bare = Rotor::builder()
@@ -298,4 +330,3 @@ fn a_tube_plus_a_mass_only_sleeve_is_one_element_with_summed_properties() {
     assert!((bare.shaft_matrices().0 - a.0).amax() > 0.1);
     assert_eq!(bare.shaft_matrices().2, a.2);
 }
-

@@ -28,7 +28,11 @@ fn ross_rotor_example_eigenvalues() {
             let (re, im) = (l[0].as_f64().unwrap(), l[1].as_f64().unwrap());
             let scale = re.hypot(im);
             let err = (mode.eigenvalue - num_complex::Complex64::new(re, im)).norm() / scale;
-            assert!(err < 1e-9, "{rpm} rpm, mode {k}: {} vs {re} + {im}i ({err})", mode.eigenvalue);
+            assert!(
+                err < 1e-9,
+                "{rpm} rpm, mode {k}: {} vs {re} + {im}i ({err})",
+                mode.eigenvalue
+            );
         }
     }
 }

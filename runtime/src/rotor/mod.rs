@@ -23,18 +23,18 @@ use nalgebra::DMatrix;
 pub use assemble::{Assembled, DOFS_PER_NODE, add_bearing, assemble};
 pub use builder::RotorBuilder;
 pub use error::{Place, RotorError, RotorErrorKind, Section};
-pub use file::{FileKind, file_kind, load_station_file, load_station_path};
+pub use file::{FileKind, file_kind, load_station_file, load_station_path, read_station_spec};
 pub use spec::{
     BearingSpec, Coefficient, DiskSpec, MaterialSpec, RotorSpec, ShaftSpec, ShearCoefficientSpec,
     ShearFormula, UnbalanceSpec,
 };
 pub use table::{CoefficientTable, Interpolation};
 
+use crate::Bearing;
 use crate::analysis::{Forcing, RotatingLoad, Station};
 use crate::error::ModelError;
 use crate::shaft::ShaftElement;
 use crate::state_space::{DynMatrices, SystemMatrices};
-use crate::Bearing;
 
 /// A validated station rotor with its shaft and disk matrices assembled.
 #[derive(Debug, Clone, PartialEq)]
@@ -82,7 +82,8 @@ impl RotorBearing {
         let mut c = self.constant;
         if let Some(t) = &self.tables {
             let (min, max) = t.range;
-            if !t.extrapolate && !(spin >= min && spin <= max) {
+            let inside = spin >= min && spin <= max;
+            if !(t.extrapolate || inside) {
                 return Err(ModelError::SpeedOutsideNamedTable {
                     table: self.name.clone(),
                     speed: spin,
