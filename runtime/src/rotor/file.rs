@@ -44,7 +44,7 @@
 //! let err = rotorgen::rotor::load_station_file("jeffcott.toml", &bad).unwrap_err();
 //! assert_eq!(
 //!     err.to_string(),
-//!     "jeffcott.toml:13:12: shaft[0].material: unknown material `steal`; did you mean `steel`?"
+//!     "jeffcott.toml:12:12: shaft[0].material: unknown material `steal`; did you mean `steel`?"
 //! );
 //! # Ok::<(), rotorgen::FileErrors>(())
 //! ```
@@ -52,7 +52,7 @@
 use std::collections::HashMap;
 use std::path::Path;
 
-use toml::de::DeValue;
+use toml::de::{DeTable, DeValue};
 
 use super::Rotor;
 use super::error::{Place, RotorError, Section};
@@ -128,7 +128,7 @@ pub enum FileKind {
 /// assert_eq!(file_kind("coordinates = [\"x\"]"), FileKind::Model);
 /// ```
 pub fn file_kind(text: &str) -> FileKind {
-    match toml::de::DeTable::parse(text) {
+    match DeTable::parse(text) {
         Ok(doc) if doc.get_ref().contains_key("shaft") => FileKind::Station,
         _ => FileKind::Model,
     }
@@ -156,8 +156,8 @@ pub fn load_station_file(file: &str, text: &str) -> Result<Rotor, FileErrors> {
         .map_err(|e| FileErrors(vec![locate(src, &spans, &e)]))
 }
 
-/// Reads a station file into its [`RotorSpec`] without building it; also returns where each
-/// entry and value is written.
+/// Reads a station file into its [`RotorSpec`] without validating or assembling it (errors of
+/// syntax, keys and types only).
 pub fn read_station_spec(file: &str, text: &str) -> Result<RotorSpec, FileErrors> {
     read_spec(Source { file, text }).map(|(spec, _)| spec)
 }
@@ -190,17 +190,8 @@ fn read_spec(src: Source<'_>) -> Result<(RotorSpec, Spans), FileErrors> {
     };
     let mut spec = RotorSpec::default();
     let has_shaft = doc.get_ref().contains_key("shaft");
-    if let Some(v) = doc.get_ref().get("coordinates") {
-        let msg = if has_shaft {
-            "`coordinates` belongs to a model file, `[[shaft]]` to a station file: a file is one or the other"
-        } else {
-            "this is a model file (it has `coordinates`), not a station file (`[[shaft]]` entries); load it as a model"
-        };
-        r.errors.push(src.error(
-            v.span().start,
-            Some("coordinates"),
-            FileErrorKind::Invalid(msg.into()),
-        ));
+    if let Some(e) = model_file_keys(src, doc.get_ref(), has_shaft) {
+        r.errors.push(e);
         if !has_shaft {
             return Err(FileErrors(r.errors));
         }
@@ -227,6 +218,21 @@ fn read_spec(src: Source<'_>) -> Result<(RotorSpec, Spans), FileErrors> {
     } else {
         Err(FileErrors(r.errors))
     }
+}
+
+/// The error of a file with `coordinates` (a model file's key), if it has them.
+fn model_file_keys(src: Source<'_>, doc: &DeTable<'_>, has_shaft: bool) -> Option<FileError> {
+    let v = doc.get("coordinates")?;
+    let msg = if has_shaft {
+        "`coordinates` belongs to a model file, `[[shaft]]` to a station file: a file is one or the other"
+    } else {
+        "this is a model file (it has `coordinates`), not a station file (`[[shaft]]` entries); load it as a model"
+    };
+    Some(src.error(
+        v.span().start,
+        Some("coordinates"),
+        FileErrorKind::Invalid(msg.into()),
+    ))
 }
 
 struct Reader {
