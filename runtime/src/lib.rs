@@ -41,6 +41,7 @@ mod error;
 pub mod file_model;
 pub mod massless;
 mod model;
+pub mod rotor;
 pub mod shaft;
 mod state_space;
 
