@@ -8,14 +8,22 @@
 mod bode;
 mod campbell;
 mod common;
+mod geometry;
 mod mode_shape;
 mod orbit;
+mod rotor;
+mod shaft_mode;
 mod stability;
 
 pub use bode::{bode_svg, polar_svg};
 pub use campbell::campbell_svg;
+pub use geometry::{DiskMark, GeometryNode, RotorGeometry, ShaftSection, SupportKind, SupportMark};
 pub use mode_shape::mode_shapes_svg;
 pub use orbit::orbit_svg;
+pub use rotor::rotor_svg;
+pub use shaft_mode::{
+    ElementInterpolation, ShaftModeCurves, shaft_mode_curves, shaft_mode_shapes_svg,
+};
 pub use stability::log_dec_svg;
 
 use super::error::AnalysisError;
