@@ -1,66 +1,44 @@
-//! PLACEHOLDER of the interface of branch `element` (the engine-derived Timoshenko element):
-//! replaced by that branch's module when it is merged. `matrices()` returns an error here.
+//! The rotating Timoshenko shaft element, derived by the engine.
+//!
+//! A uniform hollow circular shaft segment between two nodes, with the coordinates
+//! `x0, y0, theta_x0, theta_y0, x1, y1, theta_x1, theta_y1` (θx = −dy/dz, θy = dx/dz, as
+//! for the seed rotor and ROSS). Its fields are interpolated with Nelson's (1980) Timoshenko
+//! shape functions and its kinetic and potential energies are declared in
+//! [`ShaftElementModel`]: `#[derive(Model)]` integrates them along the element and applies the
+//! Lagrange equations at compile time, so the element's M, G and K are the engine's, exact
+//! in the parameters (ρA L, ρI, EI, Φ, ...) with the factors 1/(1+Φ) kept symbolic.
+//!
+//! [`ShaftElement`] holds the engineering description (length, diameters, material, shear
+//! coefficient and switches), computes the section properties and returns the 8×8
+//! matrices:
+//!
+//! ```
+//! use rotorgen::shaft::{ShaftElement, ShearCoefficient};
+//! let steel = ShaftElement {
+//!     length: 0.25, od: 0.05, id: 0.0,
+//!     rho: 7810.0, e: 211e9, g: 81.2e9,
+//!     shear_coefficient: ShearCoefficient::Cowper,
+//!     shear: true, rotary_inertia: true, gyroscopic: true,
+//! };
+//! let m = steel.matrices().unwrap();
+//! // The translational mass adds up to the element's mass in each direction.
+//! let total: f64 = [0, 4].iter().flat_map(|&i| [0, 4].map(|j| m.mass[(i, j)])).sum();
+//! let mass = steel.rho * steel.area() * steel.length;
+//! assert!((total - mass).abs() < 1e-12 * mass);
+//! ```
 
-use nalgebra::SMatrix;
+mod element;
+mod error;
+mod matrices;
+mod model;
+mod shape;
 
-/// The shear coefficient κ.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum ShearCoefficient {
-    /// Cowper (1966).
-    Cowper,
-    /// Hutchinson (2001).
-    Hutchinson,
-    /// A given value.
-    Value(f64),
-}
+pub use element::{ShaftElement, ShearCoefficient};
+pub use error::ShaftError;
+pub use matrices::ElementMatrices;
+pub use model::ShaftElementModel;
 
-/// One shaft element.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ShaftElement {
-    /// Length (m).
-    pub length: f64,
-    /// Outer diameter (m).
-    pub od: f64,
-    /// Inner diameter (m).
-    pub id: f64,
-    /// Density.
-    pub rho: f64,
-    /// Young's modulus.
-    pub e: f64,
-    /// Shear modulus.
-    pub g: f64,
-    /// κ.
-    pub shear_coefficient: ShearCoefficient,
-    /// Shear on.
-    pub shear: bool,
-    /// Rotary inertia on.
-    pub rotary_inertia: bool,
-    /// Gyroscopic on.
-    pub gyroscopic: bool,
-}
-
-/// M, G, K of an element.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ElementMatrices {
-    /// M.
-    pub mass: SMatrix<f64, 8, 8>,
-    /// G.
-    pub gyroscopic: SMatrix<f64, 8, 8>,
-    /// K.
-    pub stiffness: SMatrix<f64, 8, 8>,
-}
-
-/// Element errors.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum ShaftError {
-    /// Placeholder.
-    #[error("the shaft element is not merged yet")]
-    NotMerged,
-}
-
-impl ShaftElement {
-    /// Placeholder.
-    pub fn matrices(&self) -> Result<ElementMatrices, ShaftError> {
-        Err(ShaftError::NotMerged)
-    }
-}
+/// The element's coordinates, in the order of its matrices' rows and columns.
+pub const ELEMENT_DOF_NAMES: [&str; 8] = [
+    "x0", "y0", "theta_x0", "theta_y0", "x1", "y1", "theta_x1", "theta_y1",
+];
