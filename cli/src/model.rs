@@ -1,5 +1,5 @@
-//! Resolving a MODEL argument (a built-in name, a `.toml` model file or a `.json` matrix
-//! file) into one [`Loaded`] model, and applying a parameter file to it.
+//! Resolving a MODEL argument (a built-in name, a `.toml` model file, a `.toml` station file
+//! or a `.json` matrix file) into one [`Loaded`] model, and applying a parameter file to it.
 
 use std::path::Path;
 
@@ -8,6 +8,7 @@ use rotorgen::analysis::{AnalysisError, Forcing, MatrixModel, Station};
 use rotorgen::file_model::{DerivedModel, apply_param_file, load_model_path, type_name_from_stem};
 use rotorgen::lagrange::Derivation;
 use rotorgen::lagrange::print::{Printed, PrintedEquations};
+use rotorgen::rotor::{FileKind, Rotor, file_kind, load_station_path};
 use rotorgen::{DynMatrices, MatrixEquations, ModelError, ModelInfo, SystemMatrices};
 
 use crate::builtin;
@@ -24,6 +25,9 @@ pub enum Backend {
     /// A matrix file (`.json`, the [`MatrixModel`] schema): numbers only, no symbolic
     /// equations and no parameters.
     Matrix(MatrixModel),
+    /// A station file (`.toml` with `[[shaft]]`): a shaft line of elements, disks, bearings
+    /// and seals at nodes, assembled numerically; no symbolic equations and no parameters.
+    Station(Box<Rotor>),
 }
 
 /// A macro-compiled model, used through its object-safe trait.
@@ -133,7 +137,15 @@ impl Loaded {
         match &self.backend {
             Backend::Derived(m) => Some(m),
             Backend::Compiled(c) => Some(&c.meta),
-            Backend::Matrix(_) => None,
+            Backend::Matrix(_) | Backend::Station(_) => None,
+        }
+    }
+
+    /// The station rotor, for a station file.
+    pub fn rotor(&self) -> Option<&Rotor> {
+        match &self.backend {
+            Backend::Station(r) => Some(r),
+            _ => None,
         }
     }
 
@@ -142,6 +154,7 @@ impl Loaded {
         match &self.backend {
             Backend::Derived(m) => m.name().to_string(),
             Backend::Compiled(c) => c.model.name().to_string(),
+            Backend::Station(r) => r.name().to_string(),
             Backend::Matrix(_) => {
                 let stem = Path::new(&self.label)
                     .file_stem()
@@ -154,6 +167,9 @@ impl Loaded {
 
     /// One line.
     pub fn description(&self) -> String {
+        if let Some(r) = self.rotor() {
+            return r.description().to_string();
+        }
         match self.meta() {
             Some(m) => m.description().to_string(),
             None => format!(
@@ -169,6 +185,21 @@ impl Loaded {
         matches!(self.backend, Backend::Matrix(_))
     }
 
+    /// Whether this is a station file (no symbolic equations, no parameters).
+    pub fn is_station(&self) -> bool {
+        matches!(self.backend, Backend::Station(_))
+    }
+
+    /// What the model is, for messages about commands that do not apply: `a matrix file`,
+    /// `a station file`, `a model`.
+    pub fn kind_phrase(&self) -> &'static str {
+        match self.backend {
+            Backend::Matrix(_) => "a matrix file",
+            Backend::Station(_) => "a station file",
+            _ => "a model",
+        }
+    }
+
     /// Whether the matrices come from macro-generated code.
     pub fn is_compiled(&self) -> bool {
         matches!(self.backend, Backend::Compiled(_))
@@ -177,7 +208,7 @@ impl Loaded {
     /// The printed symbolic equations: the macro's, or printed from the run-time derivation.
     pub fn equations(&self) -> Option<PrintedEquations> {
         match &self.backend {
-            Backend::Matrix(_) => None,
+            Backend::Matrix(_) | Backend::Station(_) => None,
             Backend::Derived(m) => Some(PrintedEquations::new(m.derivation())),
             Backend::Compiled(c) => {
                 let e = c.model.equations();
@@ -203,7 +234,7 @@ impl Loaded {
         match &self.backend {
             Backend::Derived(m) => m.spin_symbol(),
             Backend::Compiled(c) => c.model.spin_symbol(),
-            Backend::Matrix(_) => None,
+            Backend::Matrix(_) | Backend::Station(_) => None,
         }
     }
 
@@ -214,6 +245,7 @@ impl Loaded {
             Backend::Derived(m) => m,
             Backend::Compiled(c) => c,
             Backend::Matrix(m) => m,
+            Backend::Station(r) => r.as_ref(),
         }
     }
 
@@ -253,7 +285,7 @@ impl Loaded {
         match &mut self.backend {
             Backend::Derived(m) => m.set_param(key, value),
             Backend::Compiled(c) => c.set_param(key, value),
-            Backend::Matrix(_) => Err(ModelError::UnknownParameter {
+            Backend::Matrix(_) | Backend::Station(_) => Err(ModelError::UnknownParameter {
                 name: key.to_string(),
                 known: String::new(),
             }),
@@ -281,6 +313,7 @@ impl Loaded {
     pub fn forcing(&self) -> Option<Forcing> {
         match &self.backend {
             Backend::Matrix(m) => m.unbalance().cloned().filter(|f| !f.loads.is_empty()),
+            Backend::Station(r) => Some(r.unbalance()).filter(|f| !f.loads.is_empty()),
             _ => {
                 let m = self.meta()?;
                 (!m.unbalance().is_empty()).then(|| m.forcing())
@@ -303,14 +336,15 @@ impl Loaded {
 }
 
 /// Resolves MODEL: a built-in name (`chain:N` or `stations` for the chain), a `.toml` model
-/// file or a `.json` matrix file; then applies the parameter file, if any.
+/// file, a `.toml` station file (one with `[[shaft]]`) or a `.json` matrix file; then
+/// applies the parameter file, if any.
 pub fn resolve(model: &str, stations: Option<usize>, params: Option<&Path>) -> Result<Loaded> {
     let backend = if let Some(b) = builtin::load_builtin(model, stations) {
         b?
     } else {
         let path = Path::new(model);
         match path.extension().and_then(|e| e.to_str()) {
-            Some("toml") => Backend::Derived(load_model_path(path)?),
+            Some("toml") => load_toml(path)?,
             Some("json") => Backend::Matrix(load_matrix_file(path)?),
             _ => {
                 return Err(CliError::UnknownModel {
@@ -325,15 +359,25 @@ pub fn resolve(model: &str, stations: Option<usize>, params: Option<&Path>) -> R
         backend,
     };
     if let Some(p) = params {
-        if loaded.is_matrix() {
+        if loaded.is_matrix() || loaded.is_station() {
             return Err(CliError::Argument(format!(
-                "--params {}: a matrix file has no parameters to set",
-                p.display()
+                "--params {}: {} has no parameters to set",
+                p.display(),
+                loaded.kind_phrase()
             )));
         }
         apply_params(&mut loaded, p)?;
     }
     Ok(loaded)
+}
+
+/// Reads a `.toml` MODEL: a station file when it has `[[shaft]]`, else a model file.
+fn load_toml(path: &Path) -> Result<Backend> {
+    let text = std::fs::read_to_string(path).map_err(|e| CliError::io(path.display(), e))?;
+    Ok(match file_kind(&text) {
+        FileKind::Station => Backend::Station(Box::new(load_station_path(path)?)),
+        FileKind::Model => Backend::Derived(load_model_path(path)?),
+    })
 }
 
 /// Applies a parameter file.

@@ -4,7 +4,7 @@
 //!
 //! Every parser returns a one-line [`CliError::Argument`] naming the flag and the value.
 
-use rotorgen::analysis::{Forcing, rpm_to_rad_s};
+use rotorgen::analysis::{Forcing, rad_s_to_rpm, rpm_to_rad_s};
 
 use crate::error::{CliError, Result};
 use crate::model::Loaded;
@@ -211,10 +211,15 @@ pub fn nice_ceil(x: f64) -> f64 {
     10.0 * p
 }
 
-/// The default speed range (rpm) of a model: 0 to 30 000 rpm for the 8-DOF rotor (the
-/// model doc's speeds of interest); otherwise 0 to 1.5 × the second-lowest damped natural
-/// frequency at rest (or 2 × the lowest when there is one mode), in rpm, rounded up.
+/// The default speed range (rpm) of a model: for a model defined on a limited range of
+/// speeds (coefficient tables), that range (a station rotor's: the range common to its
+/// tables); 0 to 30 000 rpm for the 8-DOF rotor (the model doc's speeds of interest);
+/// otherwise 0 to 1.5 × the second-lowest damped natural frequency at rest (or 2 × the
+/// lowest when there is one mode), in rpm, rounded up.
 pub fn default_range(model: &Loaded) -> Result<(f64, f64)> {
+    if let Some((lo, hi)) = model.as_dyn().speed_limits() {
+        return Ok(limits_rpm(lo, hi));
+    }
     if model.name().starts_with("EightDof") {
         return Ok((0.0, 30_000.0));
     }
@@ -231,6 +236,21 @@ pub fn default_range(model: &Loaded) -> Result<(f64, f64)> {
         _ => 1.5 * f[1].max(f[0]),
     };
     Ok((0.0, nice_ceil(top)))
+}
+
+/// The speed limits `lo`–`hi` (rad/s) in rpm, rounded inwards so that the ends converted
+/// back to rad/s stay inside the limits.
+fn limits_rpm(lo: f64, hi: f64) -> (f64, f64) {
+    let (mut a, mut b) = (rad_s_to_rpm(lo), rad_s_to_rpm(hi));
+    for _ in 0..4 {
+        if rpm_to_rad_s(a) < lo {
+            a = a.next_up();
+        }
+        if rpm_to_rad_s(b) > hi {
+            b = b.next_down();
+        }
+    }
+    (a, b)
 }
 
 /// The sweep of `--speeds`, or the model's default range with `count` speeds.
@@ -304,6 +324,16 @@ mod tests {
         assert!(parse_speeds("speeds", "0:10").is_err());
         assert!(parse_speeds("speeds", "5:5:1").is_ok());
         assert!(parse_speeds("speeds", "0:inf:3").is_err());
+    }
+
+    #[test]
+    fn limits_stay_inside_when_converted_back() {
+        for rpm in [4000.0, 3000.0, 12_000.0, 13_000.0, 1234.5678] {
+            let (lo, hi) = (rpm_to_rad_s(rpm), rpm_to_rad_s(rpm * 2.7));
+            let (a, b) = limits_rpm(lo, hi);
+            assert!(rpm_to_rad_s(a) >= lo && rpm_to_rad_s(b) <= hi, "{rpm}");
+            assert!((a - rpm).abs() < 1e-9 * rpm);
+        }
     }
 
     #[test]

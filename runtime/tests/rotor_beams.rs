@@ -18,11 +18,8 @@ fn uniform(length: f64, od: f64, elements: usize, shear: bool, rotary: bool) -> 
     let mut b = Rotor::builder().material(MaterialSpec::with_poisson("steel", RHO, E, NU));
     for n in 0..elements {
         b = b.shaft(
-            ShaftSpec::new(n, length / elements as f64, od, 0.0, "steel").effects(
-                shear,
-                rotary,
-                rotary,
-            ),
+            ShaftSpec::new(n, length / elements as f64, od, 0.0, "steel")
+                .effects(shear, rotary, rotary),
         );
     }
     b.build().expect("a valid uniform shaft")
@@ -113,7 +110,12 @@ fn free_free_euler_bernoulli_matches_beta_l() {
     for (k, bl) in BETA_L.iter().enumerate() {
         let exact = (bl / l).powi(2) * (E * i / (RHO * a)).sqrt();
         let err = rel(w[k + 2], exact);
-        assert!(err < 2e-6, "mode {}: {} vs {exact} (error {err})", k + 1, w[k + 2]);
+        assert!(
+            err < 2e-6,
+            "mode {}: {} vs {exact} (error {err})",
+            k + 1,
+            w[k + 2]
+        );
     }
 }
 
@@ -145,7 +147,10 @@ fn short_thick_pinned_beam_matches_the_timoshenko_equation() {
     let elements = 40;
     let rotor = uniform(l, od, elements, true, true);
     assert!((rotor.elements()[0].kappa() - kappa).abs() < 1e-14);
-    assert!(matches!(rotor.elements()[0].shear_coefficient, ShearCoefficient::Cowper));
+    assert!(matches!(
+        rotor.elements()[0].shear_coefficient,
+        ShearCoefficient::Cowper
+    ));
     let w = frequencies(&rotor, &plane_dofs(elements + 1, &[0, 4 * elements]));
     let (a, i) = section(od);
     for n in 1..=3 {
@@ -153,7 +158,11 @@ fn short_thick_pinned_beam_matches_the_timoshenko_equation() {
         let euler = (n as f64 * PI / l).powi(2) * (E * i / (RHO * a)).sqrt();
         assert!(exact < 0.95 * euler, "the case must be shear-sensitive");
         let err = rel(w[n - 1], exact);
-        assert!(err < 2e-5, "mode {n}: {} vs {exact} (error {err})", w[n - 1]);
+        assert!(
+            err < 2e-5,
+            "mode {n}: {} vs {exact} (error {err})",
+            w[n - 1]
+        );
     }
 }
 
@@ -182,7 +191,11 @@ fn spinning_free_free_shaft_splits_its_conical_mode() {
     let modal = modal_analysis(&rotor, spin).unwrap();
     let mode = closest_mode(&modal.modes, nutation);
     let err = rel(mode.damped_natural_frequency_rad_s, nutation);
-    assert!(err < 1e-8, "nutation {} vs {nutation}", mode.damped_natural_frequency_rad_s);
+    assert!(
+        err < 1e-8,
+        "nutation {} vs {nutation}",
+        mode.damped_natural_frequency_rad_s
+    );
     assert_eq!(mode.whirl.direction, WhirlDirection::Forward);
     // At rest the conical mode is at zero: nothing near the nutation frequency.
     let rest = modal_analysis(&rotor, 0.0).unwrap();
@@ -222,14 +235,28 @@ fn spinning_pinned_rayleigh_shaft_splits_forward_and_backward() {
     let modal = modal_from_matrices(&reduced, spin, &[station]).unwrap();
     for n in 1..=2 {
         let k = n as f64 * PI / l;
-        let (qa, qb, qc) = (RHO * a + RHO * i * k * k, 2.0 * RHO * i * k * k * spin, E * i * k.powi(4));
+        let (qa, qb, qc) = (
+            RHO * a + RHO * i * k * k,
+            2.0 * RHO * i * k * k * spin,
+            E * i * k.powi(4),
+        );
         let forward = (qb + (qb * qb + 4.0 * qa * qc).sqrt()) / (2.0 * qa);
         let backward = (-qb + (qb * qb + 4.0 * qa * qc).sqrt()) / (2.0 * qa);
-        assert!(forward - backward > 1e-3 * forward, "the split must be visible");
-        for (w, dir) in [(forward, WhirlDirection::Forward), (backward, WhirlDirection::Backward)] {
+        assert!(
+            forward - backward > 1e-3 * forward,
+            "the split must be visible"
+        );
+        for (w, dir) in [
+            (forward, WhirlDirection::Forward),
+            (backward, WhirlDirection::Backward),
+        ] {
             let mode = closest_mode(&modal.modes, w);
             let err = rel(mode.damped_natural_frequency_rad_s, w);
-            assert!(err < 1e-5, "mode {n} {dir:?}: {} vs {w}", mode.damped_natural_frequency_rad_s);
+            assert!(
+                err < 1e-5,
+                "mode {n} {dir:?}: {} vs {w}",
+                mode.damped_natural_frequency_rad_s
+            );
             assert_eq!(mode.whirl.direction, dir, "mode {n} at {w}");
         }
     }
@@ -263,7 +290,10 @@ fn a_tube_plus_a_mass_only_sleeve_is_one_element_with_summed_properties() {
         let scale = y.amax();
         assert!(scale > 0.0);
         let diff = (x - y).amax();
-        assert!(diff <= 1e-12 * scale, "{name}: max difference {diff} of {scale}");
+        assert!(
+            diff <= 1e-12 * scale,
+            "{name}: max difference {diff} of {scale}"
+        );
     }
     // The sleeve does add mass: without it M differs.
     let bare = Rotor::builder()

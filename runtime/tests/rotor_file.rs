@@ -92,7 +92,11 @@ fn expect_at(after: &str, old: &str, new: &str, point: &str, key: &str, msg: &st
     let (line, col) = line_col(&text, at + new.find(point).expect("point"));
     let errs = errors(&text);
     let want = format!("s.toml:{line}:{col}: {key}: ");
-    assert!(errs[0].starts_with(&want), "{} does not start with {want}", errs[0]);
+    assert!(
+        errs[0].starts_with(&want),
+        "{} does not start with {want}",
+        errs[0]
+    );
     assert!(errs[0].contains(msg), "{} lacks `{msg}`", errs[0]);
 }
 
@@ -142,7 +146,9 @@ fn a_speed_outside_a_table_names_it_unless_it_extrapolates() {
     let rotor = load_station_file("s.toml", BASE).unwrap();
     let err = rotor.matrices_at(rpm_to_rad_s(7000.0)).unwrap_err();
     match &err {
-        ModelError::SpeedOutsideNamedTable { table, min, max, .. } => {
+        ModelError::SpeedOutsideNamedTable {
+            table, min, max, ..
+        } => {
             assert_eq!(table, "drive end");
             assert!((min - rpm_to_rad_s(4000.0)).abs() < 1e-9);
             assert!((max - rpm_to_rad_s(6000.0)).abs() < 1e-9);
@@ -154,7 +160,10 @@ fn a_speed_outside_a_table_names_it_unless_it_extrapolates() {
         modal_analysis(&rotor, rpm_to_rad_s(3000.0)),
         Err(AnalysisError::SpeedOutsideTable { .. })
     ));
-    let text = BASE.replace("cxx = 2.0e5\n", "cxx = 2.0e5\nextrapolate = true\ninterpolation = \"linear\"\n");
+    let text = BASE.replace(
+        "cxx = 2.0e5\n",
+        "cxx = 2.0e5\nextrapolate = true\ninterpolation = \"linear\"\n",
+    );
     let rotor = load_station_file("s.toml", &text).unwrap();
     assert_eq!(rotor.speed_limits(), None);
     let b = rotor.bearing_at(0, rpm_to_rad_s(7000.0)).unwrap().unwrap();
@@ -163,11 +172,29 @@ fn a_speed_outside_a_table_names_it_unless_it_extrapolates() {
 
 #[test]
 fn unknown_keys_get_suggestions() {
-    expect_at("[[shaft]]", "od = 0.1", "odd = 0.1", "odd", "shaft[0].odd", "did you mean `od`?");
+    expect_at(
+        "[[shaft]]",
+        "od = 0.1",
+        "odd = 0.1",
+        "odd",
+        "shaft[0].odd",
+        "did you mean `od`?",
+    );
     let errs = errors(&BASE.replace("name = \"Test\"", "nmae = \"Test\""));
-    assert!(errs[0].starts_with("s.toml:1:1: nmae: unknown key `nmae`; did you mean `name`?"), "{}", errs[0]);
-    let errs = errors(&BASE.replace("kxx = 1.0e8\nkyy = 1.0e8\nspeeds", "kxz = 1.0e8\nkyy = 1.0e8\nspeeds"));
-    assert!(errs[0].contains("bearings[0].kxz: unknown key `kxz`; did you mean `kxx`?"), "{}", errs[0]);
+    assert!(
+        errs[0].starts_with("s.toml:1:1: nmae: unknown key `nmae`; did you mean `name`?"),
+        "{}",
+        errs[0]
+    );
+    let errs = errors(&BASE.replace(
+        "kxx = 1.0e8\nkyy = 1.0e8\nspeeds",
+        "kxz = 1.0e8\nkyy = 1.0e8\nspeeds",
+    ));
+    assert!(
+        errs[0].contains("bearings[0].kxz: unknown key `kxz`; did you mean `kxx`?"),
+        "{}",
+        errs[0]
+    );
 }
 
 #[test]
@@ -196,7 +223,10 @@ fn a_gap_in_the_shaft_line() {
 fn a_gap_before_the_first_element() {
     let text = BASE.replace("n = 0\nlength = 0.2", "n = 3\nlength = 0.2");
     let e = &errors(&text)[0];
-    assert!(e.contains("gap in the shaft line: no element runs from node 0 to node 1"), "{e}");
+    assert!(
+        e.contains("gap in the shaft line: no element runs from node 0 to node 1"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -206,29 +236,109 @@ fn layers_must_agree_on_their_length() {
     let e = &errors(&text)[0];
     assert_eq!(
         e,
-        &format!("s.toml:{line}:{col}: shaft[2].length: the layers of element 1 must have the same length: 0.35 m here, 0.3 m in the first")
+        &format!(
+            "s.toml:{line}:{col}: shaft[2].length: the layers of element 1 must have the same length: 0.35 m here, 0.3 m in the first"
+        )
     );
 }
 
 #[test]
 fn node_out_of_range() {
-    expect("[[disks]]", "n = 1", "n = 3", "disks[0].n", "node 3 is out of range: the shaft line has nodes 0 to 2");
-    expect("[[bearings]]\nn = 2", "n = 2", "n = 9", "bearings[1].n", "node 9 is out of range");
-    expect("[[unbalance]]", "n = 1", "n = 5", "unbalance[0].n", "node 5 is out of range");
-    expect("[[disks]]", "n = 1", "n = -1", "disks[0].n", "a node index is an integer from 0");
-    expect("[[disks]]", "n = 1", "n = 1.5", "disks[0].n", "expected an integer node index, found a float");
+    expect(
+        "[[disks]]",
+        "n = 1",
+        "n = 3",
+        "disks[0].n",
+        "node 3 is out of range: the shaft line has nodes 0 to 2",
+    );
+    expect(
+        "[[bearings]]\nn = 2",
+        "n = 2",
+        "n = 9",
+        "bearings[1].n",
+        "node 9 is out of range",
+    );
+    expect(
+        "[[unbalance]]",
+        "n = 1",
+        "n = 5",
+        "unbalance[0].n",
+        "node 5 is out of range",
+    );
+    expect(
+        "[[disks]]",
+        "n = 1",
+        "n = -1",
+        "disks[0].n",
+        "a node index is an integer from 0",
+    );
+    expect(
+        "[[disks]]",
+        "n = 1",
+        "n = 1.5",
+        "disks[0].n",
+        "expected an integer node index, found a float",
+    );
 }
 
 #[test]
 fn bad_sections() {
-    expect("[[shaft]]", "id = 0.02", "id = 0.1", "shaft[0].id", "the inner diameter 0.1 m must be smaller than the outer diameter 0.1 m");
-    expect("[[shaft]]", "id = 0.02", "id = 0.2", "shaft[0].id", "must be smaller");
-    expect("[[shaft]]", "length = 0.2", "length = 0.0", "shaft[0].length", "the length must be positive, got 0");
-    expect("[[shaft]]", "length = 0.2", "length = -0.2", "shaft[0].length", "the length must be positive, got -0.2");
-    expect("[[shaft]]", "od = 0.1", "od = 0", "shaft[0].od", "the outer diameter must be positive, got 0");
-    expect("[[shaft]]", "id = 0.02", "id = -0.02", "shaft[0].id", "the inner diameter must not be negative");
-    expect("[[disks]]", "m = 6.91", "m = -1.0", "disks[0].m", "the mass must not be negative");
-    expect("[[materials]]", "e = 2.0684e11", "e = -1.0", "materials[0].e", "Young's modulus must not be negative");
+    expect(
+        "[[shaft]]",
+        "id = 0.02",
+        "id = 0.1",
+        "shaft[0].id",
+        "the inner diameter 0.1 m must be smaller than the outer diameter 0.1 m",
+    );
+    expect(
+        "[[shaft]]",
+        "id = 0.02",
+        "id = 0.2",
+        "shaft[0].id",
+        "must be smaller",
+    );
+    expect(
+        "[[shaft]]",
+        "length = 0.2",
+        "length = 0.0",
+        "shaft[0].length",
+        "the length must be positive, got 0",
+    );
+    expect(
+        "[[shaft]]",
+        "length = 0.2",
+        "length = -0.2",
+        "shaft[0].length",
+        "the length must be positive, got -0.2",
+    );
+    expect(
+        "[[shaft]]",
+        "od = 0.1",
+        "od = 0",
+        "shaft[0].od",
+        "the outer diameter must be positive, got 0",
+    );
+    expect(
+        "[[shaft]]",
+        "id = 0.02",
+        "id = -0.02",
+        "shaft[0].id",
+        "the inner diameter must not be negative",
+    );
+    expect(
+        "[[disks]]",
+        "m = 6.91",
+        "m = -1.0",
+        "disks[0].m",
+        "the mass must not be negative",
+    );
+    expect(
+        "[[materials]]",
+        "e = 2.0684e11",
+        "e = -1.0",
+        "materials[0].e",
+        "Young's modulus must not be negative",
+    );
 }
 
 #[test]
@@ -257,10 +367,25 @@ fn bad_speed_tables() {
     let text = BASE.replace("speeds_rpm = [4000, 5000, 6000]\n", "");
     let e = &errors(&text)[0];
     assert!(e.contains("bearings[0].kxy: `kxy` is a list, but the bearing has no `speeds_rpm` or `speeds_rad_s`"), "{e}");
-    let text = BASE.replace("speeds_rpm = [4000, 5000, 6000]\n", "speeds_rpm = [4000, 5000, 6000]\nspeeds_rad_s = [1, 2, 3]\n");
+    let text = BASE.replace(
+        "speeds_rpm = [4000, 5000, 6000]\n",
+        "speeds_rpm = [4000, 5000, 6000]\nspeeds_rad_s = [1, 2, 3]\n",
+    );
     assert!(errors(&text)[0].contains("give `speeds_rpm` or `speeds_rad_s`, not both"));
-    expect("[[bearings]]", "cxx = 2.0e5", "interpolation = \"cubic\"", "bearings[0].interpolation", "unknown value `cubic`; expected one of: pchip, linear");
-    expect("[[bearings]]", "cxx = 2.0e5", "interpolation = \"pchp\"", "bearings[0].interpolation", "did you mean `pchip`?");
+    expect(
+        "[[bearings]]",
+        "cxx = 2.0e5",
+        "interpolation = \"cubic\"",
+        "bearings[0].interpolation",
+        "unknown value `cubic`; expected one of: pchip, linear",
+    );
+    expect(
+        "[[bearings]]",
+        "cxx = 2.0e5",
+        "interpolation = \"pchp\"",
+        "bearings[0].interpolation",
+        "did you mean `pchip`?",
+    );
 }
 
 #[test]
@@ -270,15 +395,44 @@ fn bearing_tables_without_a_common_speed() {
         "n = 2\nspeeds_rpm = [7000, 8000]\nkxx = [1.0e8, 1.1e8]",
     );
     let e = &errors(&text)[0];
-    assert!(e.starts_with("s.toml: the bearing tables have no speed in common"), "{e}");
+    assert!(
+        e.starts_with("s.toml: the bearing tables have no speed in common"),
+        "{e}"
+    );
 }
 
 #[test]
 fn nan_and_inf() {
-    expect("[[shaft]]", "od = 0.1", "od = nan", "shaft[0].od", "the value `nan` is not a finite number");
-    expect("[[disks]]", "it = 0.025", "it = inf", "disks[0].it", "the value `inf` is not a finite number");
-    expect_at("[[bearings]]", "kxy = [1.0e6, 1.2e6, 1.4e6]", "kxy = [1.0e6, -inf, 1.4e6]", "-inf", "bearings[0].kxy[1]", "not a finite number");
-    expect_at("[[bearings]]", "speeds_rpm = [4000, 5000, 6000]", "speeds_rpm = [4000, nan, 6000]", "nan", "bearings[0].speeds_rpm[1]", "not a finite number");
+    expect(
+        "[[shaft]]",
+        "od = 0.1",
+        "od = nan",
+        "shaft[0].od",
+        "the value `nan` is not a finite number",
+    );
+    expect(
+        "[[disks]]",
+        "it = 0.025",
+        "it = inf",
+        "disks[0].it",
+        "the value `inf` is not a finite number",
+    );
+    expect_at(
+        "[[bearings]]",
+        "kxy = [1.0e6, 1.2e6, 1.4e6]",
+        "kxy = [1.0e6, -inf, 1.4e6]",
+        "-inf",
+        "bearings[0].kxy[1]",
+        "not a finite number",
+    );
+    expect_at(
+        "[[bearings]]",
+        "speeds_rpm = [4000, 5000, 6000]",
+        "speeds_rpm = [4000, nan, 6000]",
+        "nan",
+        "bearings[0].speeds_rpm[1]",
+        "not a finite number",
+    );
 }
 
 #[test]
@@ -288,7 +442,11 @@ fn several_errors_are_reported_together() {
         .replace("m = 6.91", "m = \"heavy\"");
     let errs = errors(&text);
     assert!(errs.len() >= 2, "{errs:?}");
-    assert!(errs.iter().any(|e| e.contains("disks[0].m: expected a number, found a string")), "{errs:?}");
+    assert!(
+        errs.iter()
+            .any(|e| e.contains("disks[0].m: expected a number, found a string")),
+        "{errs:?}"
+    );
 }
 
 #[test]
@@ -296,12 +454,21 @@ fn station_and_model_files_are_told_apart() {
     let mixed = format!("coordinates = [\"x\"]\n{BASE}");
     let e = &errors(&mixed)[0];
     assert!(e.starts_with("s.toml:1:15: coordinates: `coordinates` belongs to a model file, `[[shaft]]` to a station file"), "{e}");
-    let model = "coordinates = [\"x\"]\nkinetic = \"0.5 * m * dot(x).powi(2)\"\n[parameters]\nm = 1.0\n";
+    let model =
+        "coordinates = [\"x\"]\nkinetic = \"0.5 * m * dot(x).powi(2)\"\n[parameters]\nm = 1.0\n";
     assert_eq!(file_kind(model), FileKind::Model);
     let e = &errors(model)[0];
-    assert!(e.contains("this is a model file (it has `coordinates`), not a station file"), "{e}");
+    assert!(
+        e.contains("this is a model file (it has `coordinates`), not a station file"),
+        "{e}"
+    );
     let e = load_model("s.toml", BASE).unwrap_err().to_string();
-    assert!(e.starts_with("s.toml:8:1: shaft: `[[shaft]]` entries make a station file, `coordinates` a model file"), "{e}");
+    assert!(
+        e.starts_with(
+            "s.toml:8:1: shaft: `[[shaft]]` entries make a station file, `coordinates` a model file"
+        ),
+        "{e}"
+    );
     let e = &errors("name = \"empty\"\n")[0];
     assert_eq!(e, "s.toml: missing required key `shaft`");
 }

@@ -67,8 +67,9 @@ fn matrix(p: &Printed, dofs: &[String], vector: bool) -> Matrix {
 pub fn printed(model: &Loaded) -> Result<PrintedEquations> {
     model.equations().ok_or_else(|| {
         CliError::Unsupported(format!(
-            "{}: `equations` does not apply to a matrix file: it holds numeric matrices, not symbolic equations (try `matrices`)",
-            model.label
+            "{}: `equations` does not apply to {}: it holds numeric matrices, not symbolic equations (try `matrices`)",
+            model.label,
+            model.kind_phrase()
         ))
     })
 }

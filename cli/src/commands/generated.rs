@@ -31,9 +31,10 @@ fn field(name: &str) -> String {
 pub fn source(model: &Loaded) -> Result<String> {
     match &model.backend {
         Backend::Compiled(c) => Ok(c.model().generated_source().to_string()),
-        Backend::Matrix(_) => Err(CliError::Unsupported(format!(
-            "{}: `generated` does not apply to a matrix file: it holds numbers, not a declaration to generate code from",
-            model.label
+        Backend::Matrix(_) | Backend::Station(_) => Err(CliError::Unsupported(format!(
+            "{}: `generated` does not apply to {}: it holds numbers, not a declaration to generate code from",
+            model.label,
+            model.kind_phrase()
         ))),
         Backend::Derived(m) => {
             let d = m.derivation();

@@ -8,6 +8,7 @@ pub mod modal;
 pub mod models;
 pub mod params;
 pub mod report;
+pub mod station;
 pub mod time;
 pub mod unbalance;
 

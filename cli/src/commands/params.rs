@@ -22,6 +22,12 @@ pub fn run(model: &Loaded, json: bool) -> Result<String> {
             model.label
         )));
     }
+    if model.is_station() {
+        return Err(crate::error::CliError::Unsupported(format!(
+            "{}: a station file has no parameters: its numbers are the file's keys (edit the file)",
+            model.label
+        )));
+    }
     let params = model.params();
     if json {
         return Ok(output::json(&Json {

@@ -19,7 +19,7 @@ use crate::commands::time::{Initial, TimeJson, TimeSpec};
 use crate::commands::unbalance::{
     PEAK_HEADERS, PeakJson, UnbalanceJson, amplitude_text, default_plot_dofs, peak_rows, peak_table,
 };
-use crate::commands::{equations, matrices, modal, params, time, unbalance};
+use crate::commands::{equations, matrices, modal, params, station, time, unbalance};
 use crate::error::{CliError, Result};
 use crate::model::Loaded;
 use crate::output;
@@ -115,6 +115,83 @@ pub fn rotor_svg(model: &Loaded) -> Option<String> {
     }
     s.push_str("</svg>");
     Some(s)
+}
+
+/// The rotor's picture: a station rotor drawn to scale, or the sketch of the stations of a
+/// model with station positions (none without).
+fn rotor_plot(
+    model: &Loaded,
+) -> std::result::Result<Option<Plot>, rotorgen::analysis::AnalysisError> {
+    if let Some(r) = model.rotor() {
+        return Ok(Some(Plot {
+            file: "rotor.svg",
+            caption: "The rotor to scale: the shaft from its element diameters (core dark grey, layers light grey), disks (blue) as uniform disks of their mass and inertias, bearings (red) and seals (green) at their nodes".into(),
+            svg: station::drawing(r, &format!("{}: {} nodes", r.name(), r.node_count()))?,
+        }));
+    }
+    Ok(rotor_svg(model).map(|svg| Plot {
+        file: "rotor.svg",
+        caption: "The rotor: stations (blue) at their axial positions, bearings (red)".into(),
+        svg,
+    }))
+}
+
+/// The mode shapes `shown` of `modal`: along the shaft for a station rotor, else at the
+/// stations.
+fn mode_shapes_plot(
+    model: &Loaded,
+    modal: &ModalAnalysis,
+    shown: &[usize],
+) -> std::result::Result<String, rotorgen::analysis::AnalysisError> {
+    match model.rotor() {
+        Some(r) => station::mode_shapes(r, modal, shown),
+        None => plot::mode_shapes_svg(modal, &model.stations(), shown),
+    }
+}
+
+/// The speed (rpm) of the report's matrices: 0, or the sweep's start for a model defined on
+/// a limited range of speeds (coefficient tables).
+fn matrices_speed(model: &Loaded, start_rpm: f64) -> f64 {
+    if model.as_dyn().speed_limits().is_some() {
+        start_rpm
+    } else {
+        0.0
+    }
+}
+
+/// The paragraph for a model without symbolic equations.
+fn no_equations_note(model: &Loaded) -> &'static str {
+    if model.is_station() {
+        "M q'' + (C_b + Ω G) q' + K q = F(t). A station rotor is assembled numerically from its Timoshenko shaft elements, disks and bearings: no symbolic equations."
+    } else {
+        "M q'' + (C_b + Ω G) q' + K q = F(t). A matrix model holds numbers only: no symbolic equations."
+    }
+}
+
+/// The most DOFs whose matrices the page prints as tables.
+const MATRIX_TABLE_DOFS: usize = 60;
+
+/// The matrices at `rpm` as tables (for up to [`MATRIX_TABLE_DOFS`] DOFs; beyond, a pointer
+/// to `results.json`).
+fn matrices_html(m: &rotorgen::SystemMatrices, dofs: &[String], rpm: f64) -> String {
+    let mut html = format!("<h2>Matrices at {} rpm (SI units)</h2>\n", output::num(rpm));
+    if dofs.len() > MATRIX_TABLE_DOFS {
+        let _ = writeln!(
+            html,
+            "<p class=\"note\">M, C_b, G and K are {n} × {n}: they are in <code>results.json</code> (<code>matrices</code>), and <code>rotorgen matrices</code> prints them.</p>",
+            n = dofs.len()
+        );
+        return html;
+    }
+    for (label, mat) in [
+        ("M", &m.mass),
+        ("C_b", &m.damping),
+        ("G", &m.gyroscopic),
+        ("K", &m.stiffness),
+    ] {
+        let _ = write!(html, "<h3>{label}</h3>{}", matrix_html(mat, dofs));
+    }
+    html
 }
 
 fn table_html(class: &str, headers: &[&str], rows: &[Vec<String>]) -> String {
@@ -285,10 +362,11 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
     std::fs::create_dir_all(out).map_err(|e| CliError::io(out.display(), e))?;
     let progress = Progress::new(opts.progress, 8);
     let dofs = model.dofs();
-    let m0 = model.matrices_at(0.0)?;
     let eq = model.equations();
     let params = model.params();
     let spec = speeds_or_default(model, opts.speeds, SPEEDS)?;
+    let matrix_rpm = matrices_speed(model, spec.start_rpm);
+    let m0 = model.matrices_at(crate::commands::rpm_to_rad_s(matrix_rpm))?;
     let operating = match opts.operating_rpm {
         Some(o) => parse_operating(o)?,
         None => default_operating(&spec),
@@ -368,12 +446,9 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
     progress.stage("plots");
     let mut plots: Vec<Plot> = Vec::new();
     let mut notes: Vec<String> = Vec::new();
-    if let Some(svg) = rotor_svg(model) {
-        plots.push(Plot {
-            file: "rotor.svg",
-            caption: "The rotor: stations (blue) at their axial positions, bearings (red)".into(),
-            svg,
-        });
+    match rotor_plot(model) {
+        Ok(p) => plots.extend(p),
+        Err(e) => notes.push(format!("No rotor drawing: {e}.")),
     }
     plots.push(Plot {
         file: "campbell.svg",
@@ -389,13 +464,18 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
         svg: plot::log_dec_svg(&d).map_err(err)?,
     });
     let shown: Vec<usize> = (0..modal_results[0].modes.len().min(4)).collect();
-    match plot::mode_shapes_svg(&modal_results[0], &model.stations(), &shown) {
+    match mode_shapes_plot(model, &modal_results[0], &shown) {
         Ok(svg) if !shown.is_empty() => plots.push(Plot {
             file: "mode_shapes.svg",
             caption: format!(
-                "The first {} mode shapes at {} rpm",
+                "The first {} mode shapes at {} rpm{}",
                 shown.len(),
-                output::num(modal_speeds[0])
+                output::num(modal_speeds[0]),
+                if model.is_station() {
+                    ", along the shaft: between the nodes the elements' shape functions"
+                } else {
+                    ""
+                }
             ),
             svg,
         }),
@@ -578,19 +658,11 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
                 html.push_str("<p class=\"note\">R(t) above holds the declared generalized forces only; the unbalance forcing R(t) = Re(F e<sup>iΩt</sup>) is the set of rotating loads under <a href=\"#unbalance\">Unbalance response</a>.</p>\n");
             }
         }
-        None => html.push_str(
-            "<p id=\"equations\">M q'' + (C_b + Ω G) q' + K q = F(t). A matrix model holds numbers only: no symbolic equations.</p>\n",
-        ),
+        None => {
+            let _ = writeln!(html, "<p id=\"equations\">{}</p>", no_equations_note(model));
+        }
     }
-    html.push_str("<h2>Matrices at 0 rpm (SI units)</h2>\n");
-    for (label, mat) in [
-        ("M", &m0.mass),
-        ("C_b", &m0.damping),
-        ("G", &m0.gyroscopic),
-        ("K", &m0.stiffness),
-    ] {
-        let _ = write!(html, "<h3>{label}</h3>{}", matrix_html(mat, &dofs));
-    }
+    html.push_str(&matrices_html(&m0, &dofs, matrix_rpm));
     html.push_str("<h2 id=\"modes\">Modes</h2>\n");
     for m in &modal_json {
         let _ = writeln!(
@@ -704,7 +776,7 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
         "dofs": dofs,
         "parameters": params,
         "equations": if eq.is_some() { equations::symbolic(model)? } else { serde_json::Value::Null },
-        "matrices": serde_json::from_str::<serde_json::Value>(&matrices::run(model, 0.0, true)?)
+        "matrices": serde_json::from_str::<serde_json::Value>(&matrices::run(model, matrix_rpm, true)?)
             .unwrap_or_default(),
         "speeds": spec,
         "operating_range_rpm": operating,
