@@ -97,14 +97,59 @@ pub fn matrix_model(model: &Loaded, speed_rpm: f64) -> Result<rotorgen::analysis
     Ok(mm)
 }
 
-/// Writes the model as a matrix file.
+/// The speeds (rad/s) of a station rotor's bearing tables inside its speed limits, sorted,
+/// without duplicates.
+fn table_speeds(rotor: &rotorgen::rotor::Rotor) -> Vec<f64> {
+    let mut v: Vec<f64> = rotor
+        .spec()
+        .bearings
+        .iter()
+        .flat_map(|b| {
+            let rpm = b.speeds_rpm.iter().flatten().map(|&s| rpm_to_rad_s(s));
+            rpm.chain(b.speeds_rad_s.iter().flatten().copied())
+        })
+        .collect();
+    if let Some((lo, hi)) = rotorgen::DynMatrices::speed_limits(rotor) {
+        v.retain(|&s| s >= lo && s <= hi);
+    }
+    v.sort_by(f64::total_cmp);
+    v.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * b.abs().max(1.0));
+    v
+}
+
+/// A station rotor with bearing tables as a matrix model with a speed table: K and C_b at
+/// every speed of its tables inside its range, linear in between (the station file's own
+/// interpolation passes through the same points; between them a pchip table differs).
+fn station_table_model(
+    model: &Loaded,
+    rotor: &rotorgen::rotor::Rotor,
+    speed_rpm: f64,
+) -> Result<rotorgen::analysis::MatrixModel> {
+    let speeds = table_speeds(rotor);
+    let mut stiffness = Vec::with_capacity(speeds.len());
+    let mut damping = Vec::with_capacity(speeds.len());
+    for &s in &speeds {
+        let m = model.matrices_at(s)?;
+        stiffness.push(m.stiffness);
+        damping.push(m.damping);
+    }
+    matrix_model(model, speed_rpm)?
+        .with_speed_table(speeds, Some(stiffness), Some(damping))
+        .map_err(|e| model.analysis_error(e))
+}
+
+/// Writes the model as a matrix file: M, C_b, G, K at `speed_rpm`; for a station rotor with
+/// bearing tables, with a speed table at the tables' speeds.
 pub fn export(model: &Loaded, speed_rpm: f64, path: &std::path::Path) -> Result<()> {
-    let mm = matrix_model(model, speed_rpm)?;
+    let mm = match model.rotor() {
+        Some(r) if model.as_dyn().speed_dependent() => station_table_model(model, r, speed_rpm)?,
+        _ => matrix_model(model, speed_rpm)?,
+    };
     let text = mm.to_json_string().map_err(|e| model.analysis_error(e))?;
     let text = serde_json::from_str::<serde_json::Value>(&text)
         .map(|v| output::json_rows(&v))
         .unwrap_or(text);
-    if model.as_dyn().speed_dependent() {
+    if rotorgen::DynMatrices::speed_dependent(&mm) != model.as_dyn().speed_dependent() {
         return Err(CliError::Unsupported(format!(
             "{}: its matrices depend on the speed; a matrix file of one speed would not be the same model",
             model.label
