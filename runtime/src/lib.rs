@@ -32,10 +32,14 @@
 
 #![warn(missing_docs)]
 
+// The crate derives its own models (the shaft element); generated code names `::rotorgen`.
+extern crate self as rotorgen;
+
 pub mod analysis;
 mod bearing;
 mod error;
 pub mod file_model;
+pub mod massless;
 mod model;
 pub mod rotor;
 pub mod shaft;
