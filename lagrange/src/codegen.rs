@@ -505,9 +505,7 @@ fn validate_fn(d: &Derivation, opts: &Options) -> String {
                 .iter()
                 .filter_map(|(a, x)| match a {
                     Atom::Param(p) if *x == 1 => Some(opts.access(*p as usize, &d.names)),
-                    Atom::Param(p) => {
-                        Some(format!("{}.powi({x})", opts.access(*p as usize, &d.names)))
-                    }
+                    Atom::Param(p) => Some(format!("{}.powi({x})", opts.access(*p as usize, &d.names))),
                     _ => None,
                 })
                 .collect();
@@ -519,11 +517,9 @@ fn validate_fn(d: &Derivation, opts: &Options) -> String {
             str_lit(&d.names.display(u))
         );
     }
-    s.push_str(
-        "::core::result::Result::Ok(())
+    s.push_str("::core::result::Result::Ok(())
 }
-",
-    );
+");
     s
 }
 

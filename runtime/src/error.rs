@@ -87,9 +87,7 @@ pub enum ModelError {
         max: f64,
     },
     /// A speed lies outside one named coefficient table (a station rotor's bearing).
-    #[error(
-        "speed {speed} rad/s is outside the coefficient table of `{table}` [{min}, {max}] rad/s"
-    )]
+    #[error("speed {speed} rad/s is outside the coefficient table of `{table}` [{min}, {max}] rad/s")]
     SpeedOutsideNamedTable {
         /// The table's owner (a bearing's name).
         table: String,

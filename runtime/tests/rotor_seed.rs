@@ -60,12 +60,7 @@ fn assert_close(name: &str, a: &DMatrix<f64>, b: &DMatrix<f64>, tol: f64) {
     for i in 0..a.nrows() {
         for j in 0..a.ncols() {
             let d = (a[(i, j)] - b[(i, j)]).abs();
-            assert!(
-                d <= tol * scale,
-                "{name}[{i},{j}]: {} vs {}",
-                a[(i, j)],
-                b[(i, j)]
-            );
+            assert!(d <= tol * scale, "{name}[{i},{j}]: {} vs {}", a[(i, j)], b[(i, j)]);
         }
     }
 }
@@ -85,17 +80,11 @@ fn the_seed_station_file_has_three_nodes_and_two_massless_elements() {
     assert_eq!(names[8..12], ["x2", "y2", "theta_x2", "theta_y2"]);
     let st = rotor.stations();
     assert_eq!(st.len(), 3);
-    assert_eq!(
-        (&*st[1].name, st[1].x, st[1].y, st[1].position),
-        ("1", 4, 5, Some(0.4))
-    );
+    assert_eq!((&*st[1].name, st[1].x, st[1].y, st[1].position), ("1", 4, 5, Some(0.4)));
     assert_eq!(rotor.angular_dofs(), vec![2, 3, 6, 7, 10, 11]);
     let f = rotor.unbalance();
     assert_eq!(f.loads.len(), 1);
-    assert_eq!(
-        (f.loads[0].dof_a.as_str(), f.loads[0].dof_b.as_str()),
-        ("x1", "y1")
-    );
+    assert_eq!((f.loads[0].dof_a.as_str(), f.loads[0].dof_b.as_str()), ("x1", "y1"));
     assert_eq!(f.loads[0].magnitude, 1.0e-4);
 }
 
@@ -125,8 +114,8 @@ fn condensed_seed_has_the_eight_dof_eigenvalues() {
     let rotor = seed();
     let hand = common::EightDof::default();
     // The same rotor derived at run time from the model file (as `rotorgen eight-dof`).
-    let derived =
-        rotorgen::file_model::load_model_path(&example("models", "eight_dof.toml")).unwrap();
+    let derived = rotorgen::file_model::load_model_path(&example("models", "eight_dof.toml"))
+        .unwrap();
     for rpm in [0.0, 3000.0, 10_000.0, 20_000.0] {
         let spin = rpm_to_rad_s(rpm);
         let c = condense(&rotor.matrices_at(spin).unwrap());

@@ -23,11 +23,7 @@ pub struct Assembled {
 
 /// Adds each element `(n, matrices)` on nodes n and n + 1 (layers on the same n add) and each
 /// disk on its node: diag(m, m, it, it) in M, `G[θx, θy] = +ip`, `G[θy, θx] = −ip`.
-pub fn assemble(
-    nodes: usize,
-    elements: &[(usize, ElementMatrices)],
-    disks: &[DiskSpec],
-) -> Assembled {
+pub fn assemble(nodes: usize, elements: &[(usize, ElementMatrices)], disks: &[DiskSpec]) -> Assembled {
     let n = DOFS_PER_NODE * nodes;
     let mut mass = DMatrix::zeros(n, n);
     let mut gyroscopic = DMatrix::zeros(n, n);
@@ -59,12 +55,7 @@ pub fn assemble(
 }
 
 /// Adds a bearing's 2×2 stiffness and damping on (x, y) of `node`.
-pub fn add_bearing(
-    stiffness: &mut DMatrix<f64>,
-    damping: &mut DMatrix<f64>,
-    node: usize,
-    b: &Bearing,
-) {
+pub fn add_bearing(stiffness: &mut DMatrix<f64>, damping: &mut DMatrix<f64>, node: usize, b: &Bearing) {
     let (x, y) = (DOFS_PER_NODE * node, DOFS_PER_NODE * node + 1);
     stiffness[(x, x)] += b.kxx;
     stiffness[(x, y)] += b.kxy;

@@ -4,8 +4,8 @@
 use super::assemble::{Assembled, assemble};
 use super::error::{Place, RotorError, RotorErrorKind, Section};
 use super::spec::{
-    BearingSpec, Coefficient, DiskSpec, MaterialSpec, RotorSpec, ShaftSpec, ShearCoefficientSpec,
-    ShearFormula, UnbalanceSpec,
+    BearingSpec, Coefficient, DiskSpec, MaterialSpec, RotorSpec,
+    ShearCoefficientSpec, ShearFormula, ShaftSpec, UnbalanceSpec,
 };
 use super::table::CoefficientTable;
 use super::{BearingTables, Rotor, RotorBearing, TableCoefficient};
@@ -125,14 +125,8 @@ impl RotorSpec {
         }
         for (i, u) in self.unbalance.iter().enumerate() {
             check_node(Place::field(Section::Unbalance, i, "n"), u.n, last)?;
-            finite_field(
-                Place::field(Section::Unbalance, i, "magnitude"),
-                u.magnitude,
-            )?;
-            finite_field(
-                Place::field(Section::Unbalance, i, "phase_deg"),
-                u.phase_deg,
-            )?;
+            finite_field(Place::field(Section::Unbalance, i, "magnitude"), u.magnitude)?;
+            finite_field(Place::field(Section::Unbalance, i, "phase_deg"), u.phase_deg)?;
         }
         let bearings = self
             .bearings
@@ -264,10 +258,7 @@ fn non_negative(place: Place, what: &'static str, v: f64) -> Result<f64, RotorEr
     if v >= 0.0 {
         Ok(v)
     } else {
-        Err(RotorError::at(
-            place,
-            RotorErrorKind::Negative { what, value: v },
-        ))
+        Err(RotorError::at(place, RotorErrorKind::Negative { what, value: v }))
     }
 }
 
@@ -323,10 +314,7 @@ fn element(
     let od = positive(at("od"), "the outer diameter", s.od)?;
     let id = non_negative(at("id"), "the inner diameter", s.id)?;
     if id >= od {
-        return Err(RotorError::at(
-            at("id"),
-            RotorErrorKind::IdNotBelowOd { id, od },
-        ));
+        return Err(RotorError::at(at("id"), RotorErrorKind::IdNotBelowOd { id, od }));
     }
     let Some(k) = specs.iter().position(|m| m.name == s.material) else {
         let names: Vec<&str> = specs.iter().map(|m| m.name.as_str()).collect();
@@ -347,11 +335,9 @@ fn element(
     let shear_coefficient = match s.shear_coefficient {
         ShearCoefficientSpec::Formula(ShearFormula::Cowper) => ShearCoefficient::Cowper,
         ShearCoefficientSpec::Formula(ShearFormula::Hutchinson) => ShearCoefficient::Hutchinson,
-        ShearCoefficientSpec::Value(v) => ShearCoefficient::Value(positive(
-            at("shear_coefficient"),
-            "the shear coefficient",
-            v,
-        )?),
+        ShearCoefficientSpec::Value(v) => {
+            ShearCoefficient::Value(positive(at("shear_coefficient"), "the shear coefficient", v)?)
+        }
     };
     Ok(ShaftElement {
         length,
@@ -389,10 +375,7 @@ fn bearing(i: usize, b: &BearingSpec, last: usize) -> Result<RotorBearing, Rotor
             Coefficient::Constant(v) => constant[k] = finite_field(at(key), *v)?,
             Coefficient::Table(values) => {
                 let Some(speeds) = &speeds else {
-                    return Err(RotorError::at(
-                        at(key),
-                        RotorErrorKind::TableWithoutSpeeds(key),
-                    ));
+                    return Err(RotorError::at(at(key), RotorErrorKind::TableWithoutSpeeds(key)));
                 };
                 if values.len() != speeds.len() {
                     return Err(RotorError::at(
@@ -442,10 +425,7 @@ fn bearing_speeds(i: usize, b: &BearingSpec) -> Result<Option<Vec<f64>>, RotorEr
     };
     let at = Place::field(Section::Bearings, i, key);
     if speeds.len() < 2 {
-        return Err(RotorError::at(
-            at,
-            RotorErrorKind::TooFewSpeeds(speeds.len()),
-        ));
+        return Err(RotorError::at(at, RotorErrorKind::TooFewSpeeds(speeds.len())));
     }
     for (j, &s) in speeds.iter().enumerate() {
         finite_field(at, s)?;
@@ -483,9 +463,7 @@ fn common_limits(bearings: &[RotorBearing]) -> Result<Option<(f64, f64)>, RotorE
             .iter()
             .map(|(name, (a, b))| format!("{name}: {a:.6}..{b:.6} rad/s"))
             .collect();
-        return Err(RotorError::whole(RotorErrorKind::NoCommonSpeed(
-            list.join(", "),
-        )));
+        return Err(RotorError::whole(RotorErrorKind::NoCommonSpeed(list.join(", "))));
     }
     Ok(Some((lo, hi)))
 }

@@ -161,9 +161,7 @@ pub enum RotorErrorKind {
         hint: String,
     },
     /// Layers on the same node pair with different lengths.
-    #[error(
-        "the layers of element {n} must have the same length: {length} m here, {first} m in the first"
-    )]
+    #[error("the layers of element {n} must have the same length: {length} m here, {first} m in the first")]
     LayerLength {
         /// The element's first node.
         n: usize,

@@ -152,8 +152,7 @@ pub fn load_station_path(path: &Path) -> Result<Rotor, FileErrors> {
 pub fn load_station_file(file: &str, text: &str) -> Result<Rotor, FileErrors> {
     let src = Source { file, text };
     let (spec, spans) = read_spec(src)?;
-    spec.build()
-        .map_err(|e| FileErrors(vec![locate(src, &spans, &e)]))
+    spec.build().map_err(|e| FileErrors(vec![locate(src, &spans, &e)]))
 }
 
 /// Reads a station file into its [`RotorSpec`] without building it; also returns where each

@@ -30,11 +30,11 @@ pub use spec::{
 };
 pub use table::{CoefficientTable, Interpolation};
 
-use crate::Bearing;
 use crate::analysis::{Forcing, RotatingLoad, Station};
 use crate::error::ModelError;
 use crate::shaft::ShaftElement;
 use crate::state_space::{DynMatrices, SystemMatrices};
+use crate::Bearing;
 
 /// A validated station rotor with its shaft and disk matrices assembled.
 #[derive(Debug, Clone, PartialEq)]

@@ -275,7 +275,8 @@ impl BearingSpec {
     /// The eight coefficients in the order of [`Bearing::FIELDS`].
     pub fn coefficients(&self) -> [&Coefficient; 8] {
         [
-            &self.kxx, &self.kxy, &self.kyx, &self.kyy, &self.cxx, &self.cxy, &self.cyx, &self.cyy,
+            &self.kxx, &self.kxy, &self.kyx, &self.kyy, &self.cxx, &self.cxy, &self.cyx,
+            &self.cyy,
         ]
     }
 }

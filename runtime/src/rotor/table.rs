@@ -145,11 +145,7 @@ mod tests {
                 &[1.0e6, 1.2e6, 1.1e6, 1.1e6, 2.0e6],
                 SCIPY_PCHIP_1,
             ),
-            (
-                &[0.0, 100.0, 250.0, 300.0],
-                &[5.0, -1.0, -2.0, 7.0],
-                SCIPY_PCHIP_2,
-            ),
+            (&[0.0, 100.0, 250.0, 300.0], &[5.0, -1.0, -2.0, 7.0], SCIPY_PCHIP_2),
         ];
         for (x, y, reference) in cases {
             let t = CoefficientTable::new(x.to_vec(), y.to_vec(), Interpolation::Pchip);
@@ -172,11 +168,7 @@ mod tests {
 
     #[test]
     fn linear_interpolates_and_extends() {
-        let t = CoefficientTable::new(
-            vec![0.0, 2.0, 3.0],
-            vec![1.0, 5.0, 4.0],
-            Interpolation::Linear,
-        );
+        let t = CoefficientTable::new(vec![0.0, 2.0, 3.0], vec![1.0, 5.0, 4.0], Interpolation::Linear);
         assert_eq!(t.eval(1.0), 3.0);
         assert_eq!(t.eval(2.5), 4.5);
         assert_eq!(t.eval(4.0), 3.0);
