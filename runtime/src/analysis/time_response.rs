@@ -206,13 +206,18 @@ fn regular_system(
 ) -> Result<Augmented, AnalysisError> {
     let n = mats.ndof();
     let b = match force {
-        Some(f) => Some(
-            mats.mass
+        Some(f) => {
+            let sol = mats
+                .mass
                 .clone()
                 .lu()
                 .solve(f)
-                .ok_or(ModelError::SingularMass)?,
-        ),
+                .ok_or(ModelError::SingularMass)?;
+            // The forcing acts on the velocity half of the state [q; q̇].
+            let mut b = DMatrix::zeros(2 * n, 2);
+            b.view_mut((n, 0), (n, 2)).copy_from(&sol);
+            Some(b)
+        }
         None => None,
     };
     let pick = |offset: usize| DMatrix::from_fn(n, 2 * n + 2, |i, j| f64::from(j == offset + i));
