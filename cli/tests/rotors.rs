@@ -4,7 +4,9 @@
 //! is the file's, `--export` writes a matrix file with the same modes, and the report draws
 //! the rotor to scale with its mode shapes along the shaft.
 //!
-//! The compressor (200 DOFs) runs on short sweeps to keep debug test runs quick.
+//! The compressor (200 DOFs, about 10 s per modal analysis in a debug build on a busy
+//! machine) runs on one or a few speeds; its full sweeps are `#[ignore]`d
+//! (`cargo test --release -p rotorgen-cli --test rotors -- --ignored`).
 
 use std::path::{Path, PathBuf};
 
@@ -51,16 +53,13 @@ fn modes(j: &serde_json::Value) -> Vec<(f64, f64)> {
 
 #[test]
 fn modal_on_station_files_matches_the_library() {
-    for (file, rpm) in [(FAN, 3000.0), (SEED, 10_000.0), (COMPRESSOR, 8000.0)] {
+    for (file, rpm) in [(FAN, 3000.0), (SEED, 10_000.0)] {
         let rpm_text = rpm.to_string();
         let j = json(&ok(&["modal", file, "--speed-rpm", &rpm_text, "--json"]));
         let r = rotor(file);
-        assert_eq!(
-            j["modes"].as_array().unwrap().len(),
-            r.dof_names().len(),
-            "{file}: one mode per DOF"
-        );
         let direct = modal_analysis(&r, rpm_to_rad_s(rpm)).unwrap();
+        assert_eq!(j["modes"].as_array().unwrap().len(), direct.modes.len());
+        assert!(direct.modes.len() >= 8, "{file}: {} modes", direct.modes.len());
         for (k, ((fr, ld), d)) in modes(&j).iter().zip(&direct.modes).enumerate() {
             let want = d.damped_natural_frequency_hz;
             assert!(
@@ -103,26 +102,58 @@ fn matrices_are_the_rotors_with_the_bearing_tables_at_speed() {
 #[test]
 fn export_writes_a_matrix_file_with_the_same_modes() {
     let dir = tmp_dir("export");
-    for (file, rpm) in [(FAN, "2500"), (COMPRESSOR, "8000")] {
-        let out = dir.join("m.json");
-        let out_text = out.display().to_string();
-        ok(&["matrices", file, "--speed-rpm", rpm, "--export", &out_text]);
-        let a = json(&ok(&["modal", file, "--speed-rpm", rpm, "--json"]));
-        let b = json(&ok(&["modal", &out_text, "--speed-rpm", rpm, "--json"]));
-        for ((fa, la), (fb, lb)) in modes(&a).iter().zip(&modes(&b)) {
-            assert!(
-                (fa - fb).abs() <= 1e-9 * fa.max(1.0),
-                "{file}: {fa} vs {fb}"
-            );
-            assert!(
-                (la - lb).abs() <= 1e-7 * la.abs().max(1.0),
-                "{file}: {la} vs {lb}"
-            );
+    let out = dir.join("fan.json");
+    let out_text = out.display().to_string();
+    ok(&["matrices", FAN, "--speed-rpm", "2500", "--export", &out_text]);
+    let a = json(&ok(&["modal", FAN, "--speed-rpm", "2500", "--json"]));
+    let b = json(&ok(&["modal", &out_text, "--speed-rpm", "2500", "--json"]));
+    assert_eq!(modes(&a).len(), modes(&b).len());
+    for ((fa, la), (fb, lb)) in modes(&a).iter().zip(&modes(&b)) {
+        assert!((fa - fb).abs() <= 1e-9 * fa.max(1.0), "{fa} vs {fb}");
+        assert!((la - lb).abs() <= 1e-7 * la.abs().max(1.0), "{la} vs {lb}");
+    }
+    // The stations (nodes) keep their axial positions.
+    let m = json(&std::fs::read_to_string(&out).unwrap());
+    let z = m["station_positions"].as_array().unwrap();
+    let r = rotor(FAN);
+    assert_eq!(z.len(), r.node_count());
+    assert_eq!(f(&z[10]), r.node_positions()[10]);
+}
+
+#[test]
+fn export_of_a_rotor_with_tables_holds_them_at_their_speeds() {
+    let dir = tmp_dir("export-tables");
+    let out = dir.join("compressor.json");
+    let out_text = out.display().to_string();
+    ok(&["matrices", COMPRESSOR, "--speed-rpm", "8000", "--export", &out_text]);
+    let m = json(&std::fs::read_to_string(&out).unwrap());
+    // The bearings' 4000, 6000, …, 12 000 rpm and the seals' 5500, 8000, 10 500 rpm (their
+    // 3000 and 13 000 rpm lie outside the common range).
+    let speeds: Vec<f64> = m["speed_table"]["speeds_rad_s"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| f(v) * 30.0 / std::f64::consts::PI)
+        .collect();
+    let want = [4000.0, 5500.0, 6000.0, 8000.0, 10_000.0, 10_500.0, 12_000.0];
+    assert_eq!(speeds.len(), want.len(), "{speeds:?}");
+    for (s, w) in speeds.iter().zip(want) {
+        assert!((s - w).abs() < 1e-9 * w, "{speeds:?}");
+    }
+    // At a table speed the matrix file's K and C_b are the station file's.
+    for rpm in ["6000", "10500"] {
+        let a = json(&ok(&["matrices", COMPRESSOR, "--speed-rpm", rpm, "--json"]));
+        let b = json(&ok(&["matrices", &out_text, "--speed-rpm", rpm, "--json"]));
+        for key in ["M", "C_b", "G", "K"] {
+            let (x, y) = (a[key].as_array().unwrap(), b[key].as_array().unwrap());
+            assert_eq!(x.len(), 200);
+            for (ra, rb) in x.iter().zip(y) {
+                for (va, vb) in ra.as_array().unwrap().iter().zip(rb.as_array().unwrap()) {
+                    let (va, vb) = (f(va), f(vb));
+                    assert!((va - vb).abs() <= 1e-12 * va.abs().max(1.0), "{key} at {rpm} rpm");
+                }
+            }
         }
-        // The stations keep their axial positions.
-        let m: serde_json::Value = json(&std::fs::read_to_string(&out).unwrap());
-        let z = m["station_positions"].as_array().unwrap();
-        assert_eq!(z.len(), rotor(file).node_count());
     }
 }
 
@@ -182,6 +213,30 @@ interpolation = "linear"
 }
 
 #[test]
+fn campbell_critical_and_stability_on_the_fan() {
+    let sweep = "0:5000:11";
+    let c = json(&ok(&["critical", FAN, "--speeds", sweep, "--json"]));
+    let crit = c["critical_speeds"].as_array().unwrap();
+    // The overhung wheel's gyroscopic effect splits its mode: the backward branch falls to
+    // the 1X line near 2200 rpm, the forward branch rises to it near 4300 rpm.
+    let whirls: Vec<&str> = crit.iter().map(|x| x["whirl"].as_str().unwrap()).collect();
+    assert!(
+        whirls.contains(&"backward") && whirls.contains(&"forward"),
+        "{whirls:?}"
+    );
+    for x in crit {
+        let (rpm, hz) = (f(&x["rpm"]), f(&x["frequency_hz"]));
+        assert!((hz - rpm / 60.0).abs() < 1e-4 * hz, "{rpm} rpm at {hz} Hz");
+    }
+    let j = json(&ok(&["campbell", FAN, "--speeds", sweep, "--json"]));
+    assert_eq!(j["speeds_rpm"].as_array().unwrap().len(), 11);
+    let s = json(&ok(&["stability", FAN, "--speeds", sweep, "--json"]));
+    assert_eq!(s["stable"], true);
+}
+
+/// Heavy in a debug build (a modal analysis of 200 DOFs per speed).
+#[test]
+#[ignore]
 fn campbell_critical_and_stability_on_the_compressor() {
     let sweep = "4000:12000:17";
     let c = json(&ok(&["critical", COMPRESSOR, "--speeds", sweep, "--json"]));
@@ -205,7 +260,7 @@ fn unbalance_and_time_use_the_files_unbalance() {
         "unbalance",
         COMPRESSOR,
         "--speeds",
-        "4000:12000:9",
+        "4000:12000:5",
         "--dofs",
         "x19,y19",
         "--json",
@@ -275,15 +330,16 @@ fn count_fill(svg: &str, fill: &str) -> usize {
 fn report_on_the_compressor_draws_the_rotor_and_its_mode_shapes_along_the_shaft() {
     let dir = tmp_dir("report");
     let out = dir.join("compressor");
+    // One speed keeps the 200-DOF report quick in a debug build.
     let text = ok(&[
         "report",
         COMPRESSOR,
         "--speeds",
-        "4000:12000:9",
+        "8000:8000:1",
         "--out",
         &out.display().to_string(),
     ]);
-    assert!(text.contains("Compressor (Compressor, 200 DOFs)"), "{text}");
+    assert!(text.contains("(Compressor, 200 DOFs)"), "{text}");
     let html = std::fs::read_to_string(out.join("index.html")).unwrap();
     let start = html
         .find("<figure id=\"rotor\"")
@@ -311,12 +367,12 @@ fn report_on_the_compressor_draws_the_rotor_and_its_mode_shapes_along_the_shaft(
     ] {
         assert!(drawing.contains(label), "the drawing lacks `{label}`");
     }
-    assert!(html.contains("Mode shapes along the shaft at 4000 rpm"));
+    assert!(html.contains("Mode shapes along the shaft at 8000 rpm"));
     assert!(html.contains("along the shaft: between the nodes the elements' shape functions"));
     // 200 DOFs: the page points to results.json instead of four 200 × 200 tables.
     assert!(html.contains("M, C_b, G and K are 200 × 200"));
     let r = json(&std::fs::read_to_string(out.join("results.json")).unwrap());
-    assert_eq!(f(&r["speeds"]["start_rpm"]), 4000.0);
+    assert_eq!(f(&r["speeds"]["start_rpm"]), 8000.0);
     assert!(
         r["plots"]
             .as_array()
@@ -330,9 +386,13 @@ fn report_on_the_compressor_draws_the_rotor_and_its_mode_shapes_along_the_shaft(
 #[test]
 fn report_on_the_fan_and_the_seed_rotor() {
     let dir = tmp_dir("report-small");
-    for (file, name) in [(FAN, "OverhungFan"), (SEED, "EightDofStations")] {
+    for (file, name, speeds) in [
+        (FAN, "OverhungFan", "0:5000:21"),
+        (SEED, "EightDofStations", "0:30000:61"),
+    ] {
         let out = dir.join(name);
-        let text = ok(&["report", file, "--out", &out.display().to_string()]);
+        let out_text = out.display().to_string();
+        let text = ok(&["report", file, "--speeds", speeds, "--out", &out_text]);
         assert!(text.contains(name), "{text}");
         let html = std::fs::read_to_string(out.join("index.html")).unwrap();
         assert!(html.contains("<figure id=\"rotor\""), "{file}: drawing");

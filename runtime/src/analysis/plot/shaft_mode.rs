@@ -62,6 +62,13 @@ pub fn shaft_mode_curves(
     interpolate: &ElementInterpolation<'_>,
 ) -> Result<ShaftModeCurves, AnalysisError> {
     g.validate()?;
+    let needed = g.nodes.iter().filter_map(|n| n.dofs).flatten().max();
+    if let Some(top) = needed.filter(|&top| top >= mode.shape.len()) {
+        return Err(AnalysisError::InvalidInput(format!(
+            "the geometry names DOF {top}, the mode shape has {} entries",
+            mode.shape.len()
+        )));
+    }
     let q = normalized(mode, g);
     let dofs = |n: usize| {
         g.nodes[n].dofs.ok_or_else(|| {
