@@ -203,3 +203,20 @@ fn direct_form_checks() {
     let errs = derive_model(&spec).unwrap_err();
     assert!(errs.iter().any(|e| e.kind == ErrorKind::MixedForms));
 }
+
+#[test]
+fn angles_are_declared_coordinates_and_gyroscopic_pairs() {
+    // Names make no angle: `x`, `y` of the oscillator are lengths until declared.
+    assert!(derive_model(&oscillator(T, V)).unwrap().angles.is_empty());
+    let mut spec = oscillator(T, V);
+    spec.angles = vec![Decl::new("y", Loc(7)), Decl::new("y", Loc(8))];
+    assert_eq!(derive_model(&spec).unwrap().angles, vec![1]);
+    spec.angles.push(Decl::new("theta", Loc(9)));
+    let (loc, kind) = only_error(&spec);
+    assert_eq!(loc, Some(Loc(9)));
+    assert!(matches!(kind, ErrorKind::NotDeclaredCoordinate { name } if name == "theta"));
+    // The seed rotor declares no `angles`: its tilts are angles through its gyroscopic pair.
+    let seed = seed::eight_dof_spec();
+    assert!(seed.angles.is_empty());
+    assert_eq!(derive_model(&seed).unwrap().angles, vec![4, 5]);
+}
