@@ -121,6 +121,34 @@ fn equations_text_latex_json() {
 }
 
 #[test]
+fn element_prints_the_derived_timoshenko_matrices() {
+    let text = ok(&["element"]);
+    assert!(text.contains("theta_x = -dy/dz"), "{text}");
+    assert!(text.contains("K = 6*ei/(l^2*(1 + phi)^2) *"), "{text}");
+    assert!(text.contains("G = rho_ip/(10*(1 + phi)^2) *"), "{text}");
+    assert!(text.contains("13*l*rho_a/(35*(1 + phi)^2)"), "{text}");
+    let latex = ok(&["element", "--latex"]);
+    assert!(latex.starts_with("M = \\begin{pmatrix}"), "{latex}");
+    assert!(latex.contains("\\left(1 + \\phi\\right)^{2}"), "{latex}");
+    let j = json(&ok(&["element", "--json"]));
+    assert_eq!(j["dofs"][2], "theta_x0");
+    assert_eq!(j["parameters"][5], "phi");
+    for m in ["M", "G", "K"] {
+        assert_eq!(j[m]["entries"].as_array().unwrap().len(), 32, "{m}");
+    }
+    // K[x0, x0] = 12 EI (1 + Φ)/(L³ (1 + Φ)²), in canonical form.
+    let k00 = &j["K"]["entries"][0];
+    assert_eq!(
+        (k00["row"].as_str(), k00["col"].as_str()),
+        (Some("x0"), Some("x0"))
+    );
+    assert_eq!(
+        k00["text"],
+        "12*l^-3*ei*phi*1/(1 + phi)^2 + 12*l^-3*ei*1/(1 + phi)^2"
+    );
+}
+
+#[test]
 fn generated_for_builtin_and_file() {
     assert!(
         ok(&["generated", "eight-dof"]).contains("impl ::rotorgen::LinearModel<8> for EightDof")

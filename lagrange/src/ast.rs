@@ -13,7 +13,10 @@
 //! - `+ - * /`, unary `-`, parentheses;
 //! - `dot(q)` and `ddot(q)`: the velocity and acceleration of coordinate `q`;
 //! - `x.powi(n)` or `powi(x, n)` with an integer `n`;
-//! - `sin(u)`, `cos(u)` or `u.sin()`, `u.cos()`.
+//! - `sin(u)`, `cos(u)` or `u.sin()`, `u.cos()`;
+//! - `integrate(f, z, lo, hi)` and `diff(f, z)` along a declared integration variable `z`.
+//!
+//! A divisor may be a product or a sum of parameters and numbers (see [`crate::Expr::recip`]).
 
 /// An opaque source location, assigned by the front end that built the tree.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Default)]

@@ -68,7 +68,10 @@ fn derivative_checked(e: &Expr, base: &impl Fn(&Atom) -> Option<Option<Expr>>) -
                     let (u, outer) = match atom {
                         Atom::Sin(u) => (u, Expr::cos(u)),
                         Atom::Cos(u) => (u, -&Expr::sin(u)),
-                        Atom::Recip(u) => (u, Expr::term(Monomial::power(atom.clone(), 2), -Rational::one())),
+                        Atom::Recip(u) => (
+                            u,
+                            Expr::term(Monomial::power(atom.clone(), 2), -Rational::one()),
+                        ),
                         _ => continue,
                     };
                     let du = derivative_checked(u, base)?;

@@ -124,7 +124,14 @@ pub fn generate(d: &Derivation, opts: &Options) -> Result<String, CodegenError> 
     let _ = writeln!(out, "impl {} {{\n{fills}}}", opts.type_name);
     let spin = d.has_spin.then_some(names.spin.as_str());
     let validate = validate_fn(d, opts);
-    out.push_str(&model_info(names, spin, Some(&d.constraints), true, &validate, opts));
+    out.push_str(&model_info(
+        names,
+        spin,
+        Some(&d.constraints),
+        true,
+        &validate,
+        opts,
+    ));
     out.push_str(&inherent(names, &PrintedEquations::new(d), opts));
     Ok(out)
 }
@@ -504,7 +511,9 @@ fn validate_fn(d: &Derivation, opts: &Options) -> String {
                 .iter()
                 .filter_map(|(a, x)| match a {
                     Atom::Param(p) if *x == 1 => Some(opts.access(*p as usize, &d.names)),
-                    Atom::Param(p) => Some(format!("{}.powi({x})", opts.access(*p as usize, &d.names))),
+                    Atom::Param(p) => {
+                        Some(format!("{}.powi({x})", opts.access(*p as usize, &d.names)))
+                    }
                     _ => None,
                 })
                 .collect();
@@ -516,9 +525,11 @@ fn validate_fn(d: &Derivation, opts: &Options) -> String {
             str_lit(&d.names.display(u))
         );
     }
-    s.push_str("::core::result::Result::Ok(())
+    s.push_str(
+        "::core::result::Result::Ok(())
 }
-");
+",
+    );
     s
 }
 
@@ -941,7 +952,11 @@ mat"
         let mut d = derivation();
         d.stiffness = SparseMatrix::from_entries(
             2,
-            vec![(0, 0, series.clone()), (1, 1, &series * &series), (0, 1, &r * &r)],
+            vec![
+                (0, 0, series.clone()),
+                (1, 1, &series * &series),
+                (0, 1, &r * &r),
+            ],
         );
         let code = generate(&d, &Options::new("Beam", &d.names)).unwrap();
         let k = function(&code, "__rotorgen_fill_stiffness");

@@ -792,13 +792,19 @@ mod tests {
         // 1/(2 + 2φ) = ½ · 1/(1 + φ); 1/(−3/2 − 3/2 φ) = −⅔ · 1/(1 + φ)
         let one_phi = &Expr::one() + &p(0);
         let atom = recip_atom(&one_phi);
-        assert_eq!(one_phi.scale(&Rational::int(2)).recip().unwrap(), atom.scale(&Rational::new(1, 2)));
+        assert_eq!(
+            one_phi.scale(&Rational::int(2)).recip().unwrap(),
+            atom.scale(&Rational::new(1, 2))
+        );
         let neg = one_phi.scale(&Rational::new(-3, 2));
         assert_eq!(neg.recip().unwrap(), atom.scale(&Rational::new(-2, 3)));
         // 1/(4a + 6b) = ½ · 1/(2a + 3b): coprime integer coefficients.
         let s = &(&Expr::int(4) * &p(1)) + &(&Expr::int(6) * &p(2));
         let inner = &(&Expr::int(2) * &p(1)) + &(&Expr::int(3) * &p(2));
-        assert_eq!(s.recip().unwrap(), recip_atom(&inner).scale(&Rational::new(1, 2)));
+        assert_eq!(
+            s.recip().unwrap(),
+            recip_atom(&inner).scale(&Rational::new(1, 2))
+        );
     }
 
     #[test]
@@ -818,7 +824,9 @@ mod tests {
         let r = one_phi.recip().unwrap();
         assert_eq!(r.recip().unwrap(), one_phi);
         // (3 / (a (1 + φ)²))⁻¹ = a (1 + φ)² / 3, expanded.
-        let e = r.pow_u(2).mul_monomial(&Monomial::power(Atom::Param(1), -1), &Rational::int(3));
+        let e = r
+            .pow_u(2)
+            .mul_monomial(&Monomial::power(Atom::Param(1), -1), &Rational::int(3));
         let expect = (&p(1) * &one_phi.pow_u(2)).scale(&Rational::new(1, 3));
         assert_eq!(e.recip().unwrap(), expect);
         // Equal denominators are one atom: r · r = r², one factor.

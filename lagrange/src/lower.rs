@@ -429,10 +429,20 @@ mod tests {
         // diff(f, z): the derivative along an integration variable.
         let mut with_z = table();
         with_z.add_variable("z", Loc(0)).unwrap();
-        let z2 = Ast::binary(BinOp::Mul, sym("m"), Ast::call("powi", vec![sym("z"), num("3")], Loc(0)), Loc(0));
-        let d = with_z.lower(&Ast::call("diff", vec![z2, sym("z")], Loc(0))).unwrap();
+        let z2 = Ast::binary(
+            BinOp::Mul,
+            sym("m"),
+            Ast::call("powi", vec![sym("z"), num("3")], Loc(0)),
+            Loc(0),
+        );
+        let d = with_z
+            .lower(&Ast::call("diff", vec![z2, sym("z")], Loc(0)))
+            .unwrap();
         let z = Expr::atom(Atom::Var(0));
-        assert_eq!(d, &Expr::int(3) * &(&Expr::atom(Atom::Param(0)) * &(&z * &z)));
+        assert_eq!(
+            d,
+            &Expr::int(3) * &(&Expr::atom(Atom::Param(0)) * &(&z * &z))
+        );
         let bad = Ast::call("diff", vec![sym("x"), sym("m")], Loc(5));
         assert!(matches!(
             with_z.lower(&bad).unwrap_err().kind,

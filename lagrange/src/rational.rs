@@ -385,8 +385,14 @@ mod tests {
         let g = Rational::new(4, 3).gcd(&Rational::new(6, 5));
         assert_eq!(g, Rational::new(2, 15));
         assert!((Rational::new(4, 3).checked_div(&g).unwrap()).is_integer());
-        assert_eq!(Rational::new(-6, 1).gcd(&Rational::int(4)), Rational::int(2));
-        assert_eq!(Rational::zero().gcd(&Rational::new(3, 7)), Rational::new(3, 7));
+        assert_eq!(
+            Rational::new(-6, 1).gcd(&Rational::int(4)),
+            Rational::int(2)
+        );
+        assert_eq!(
+            Rational::zero().gcd(&Rational::new(3, 7)),
+            Rational::new(3, 7)
+        );
         assert_eq!(Rational::zero().gcd(&Rational::zero()), Rational::zero());
     }
 

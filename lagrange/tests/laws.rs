@@ -45,6 +45,17 @@ fn small_expr() -> impl Strategy<Value = Expr> {
     })
 }
 
+/// A polynomial of parameters (possibly with negative powers) with at least two terms.
+fn param_sum() -> impl Strategy<Value = Expr> {
+    let term = (0u32..3, -2i32..3, 1i64..5, any::<bool>()).prop_map(|(i, e, c, neg)| {
+        let m = rotorgen_lagrange::Monomial::power(Atom::Param(i), e);
+        Expr::term(m, Rational::int(if neg { -c } else { c }))
+    });
+    proptest::collection::vec(term, 2..5)
+        .prop_map(|ts| ts.iter().fold(Expr::zero(), |a, t| &a + t))
+        .prop_filter("a sum", |e| e.len() >= 2)
+}
+
 fn value(a: &Atom) -> f64 {
     match a {
         Atom::Coord(i) => 0.3 + 0.17 * f64::from(*i),
@@ -54,7 +65,7 @@ fn value(a: &Atom) -> f64 {
         Atom::Spin => 0.7,
         Atom::Time => 0.45,
         Atom::Var(_) => 0.8,
-        Atom::Sin(_) | Atom::Cos(_) => f64::NAN,
+        Atom::Sin(_) | Atom::Cos(_) | Atom::Recip(_) => f64::NAN,
     }
 }
 
@@ -162,5 +173,17 @@ proptest! {
             let scale = 1.0 + f.eval(&at(eps)).abs();
             prop_assert!(err <= 1e3 * eps.powi(4) * scale, "err {}", err);
         }
+    }
+
+    #[test]
+    fn reciprocal_of_a_sum_is_its_inverse_and_scale_invariant(p in param_sum(), n in 1i64..7, d in 1i64..5) {
+        let r = p.recip().unwrap();
+        prop_assert!(close(r.eval(&value) * p.eval(&value), 1.0));
+        // 1/(c p) = (1/c)(1/p): the rational content is pulled out, the atom is shared.
+        let c = Rational::new(n.into(), d.into());
+        let inv_c = c.recip().unwrap();
+        prop_assert_eq!(p.scale(&c).recip().unwrap(), r.scale(&inv_c));
+        prop_assert_eq!(p.scale(&-c).recip().unwrap(), r.scale(&-inv_c));
+        prop_assert_eq!(r.recip().unwrap(), p);
     }
 }

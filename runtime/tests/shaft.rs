@@ -15,12 +15,20 @@ fn symmetric(upper: [[f64; 4]; 4]) -> M4 {
 
 /// Translational mass, ρAL/(840(1+Φ)²) × … (Friswell Eq. 5.96, Nelson 1980).
 fn translational_mass(rho_a: f64, l: f64, p: f64) -> M4 {
-    let (a, b) = (312.0 + 588.0 * p + 280.0 * p * p, (44.0 + 77.0 * p + 35.0 * p * p) * l);
+    let (a, b) = (
+        312.0 + 588.0 * p + 280.0 * p * p,
+        (44.0 + 77.0 * p + 35.0 * p * p) * l,
+    );
     let c = 108.0 + 252.0 * p + 140.0 * p * p;
     let d = (26.0 + 63.0 * p + 35.0 * p * p) * l;
     let e = (8.0 + 14.0 * p + 7.0 * p * p) * l * l;
     let f = (6.0 + 14.0 * p + 7.0 * p * p) * l * l;
-    let upper = [[a, b, c, -d], [0.0, e, d, -f], [0.0, 0.0, a, -b], [0.0, 0.0, 0.0, e]];
+    let upper = [
+        [a, b, c, -d],
+        [0.0, e, d, -f],
+        [0.0, 0.0, a, -b],
+        [0.0, 0.0, 0.0, e],
+    ];
     symmetric(upper) * (rho_a * l / (840.0 * (1.0 + p).powi(2)))
 }
 
@@ -29,14 +37,24 @@ fn rotary_mass(rho_i: f64, l: f64, p: f64) -> M4 {
     let b = (3.0 - 15.0 * p) * l;
     let e = (4.0 + 5.0 * p + 10.0 * p * p) * l * l;
     let f = (-1.0 - 5.0 * p + 5.0 * p * p) * l * l;
-    let upper = [[36.0, b, -36.0, b], [0.0, e, -b, f], [0.0, 0.0, 36.0, -b], [0.0, 0.0, 0.0, e]];
+    let upper = [
+        [36.0, b, -36.0, b],
+        [0.0, e, -b, f],
+        [0.0, 0.0, 36.0, -b],
+        [0.0, 0.0, 0.0, e],
+    ];
     symmetric(upper) * (rho_i / (30.0 * l * (1.0 + p).powi(2)))
 }
 
 /// Bending and shear stiffness, EI/(L³(1+Φ)) × ….
 fn stiffness4(ei: f64, l: f64, p: f64) -> M4 {
     let (b, e, f) = (6.0 * l, (4.0 + p) * l * l, (2.0 - p) * l * l);
-    let upper = [[12.0, b, -12.0, b], [0.0, e, -b, f], [0.0, 0.0, 12.0, -b], [0.0, 0.0, 0.0, e]];
+    let upper = [
+        [12.0, b, -12.0, b],
+        [0.0, e, -b, f],
+        [0.0, 0.0, 12.0, -b],
+        [0.0, 0.0, 0.0, e],
+    ];
     symmetric(upper) * (ei / (l.powi(3) * (1.0 + p)))
 }
 
@@ -116,7 +134,10 @@ fn relative_error(got: &M8, expect: &M8) -> f64 {
 
 fn assert_close(label: &str, got: &M8, expect: &M8, tol: f64) {
     let err = relative_error(got, expect);
-    assert!(err <= tol, "{label}: relative error {err:e}\ngot {got}\nexpected {expect}");
+    assert!(
+        err <= tol,
+        "{label}: relative error {err:e}\ngot {got}\nexpected {expect}"
+    );
 }
 
 fn cases() -> Vec<ShaftElement> {
@@ -141,7 +162,8 @@ fn derived_element_equals_the_closed_forms_of_the_literature() {
     for el in cases() {
         let (a, i, l, p) = (el.area(), el.second_moment(), el.length, el.phi());
         let m = el.matrices().unwrap();
-        let mass = both_planes(&(translational_mass(el.rho * a, l, p) + rotary_mass(el.rho * i, l, p)));
+        let mass =
+            both_planes(&(translational_mass(el.rho * a, l, p) + rotary_mass(el.rho * i, l, p)));
         let k = both_planes(&stiffness4(el.e * i, l, p));
         let g = gyroscopic8(2.0 * el.rho * i, l, p);
         let label = format!("L = {l}, od = {}, id = {}, Φ = {p}", el.od, el.id);
@@ -208,7 +230,12 @@ fn switches_drop_rotary_inertia_and_gyroscopic_terms() {
     let mut no_rotary = el;
     no_rotary.rotary_inertia = false;
     let m = no_rotary.matrices().unwrap();
-    assert_close("M without ρI", &m.mass, &both_planes(&translational_mass(el.rho * a, l, p)), 1e-14);
+    assert_close(
+        "M without ρI",
+        &m.mass,
+        &both_planes(&translational_mass(el.rho * a, l, p)),
+        1e-14,
+    );
     assert_eq!(m.gyroscopic, full.gyroscopic);
     assert_eq!(m.stiffness, full.stiffness);
     let mut no_gyro = el;
@@ -238,15 +265,21 @@ fn shear_coefficients_of_cowper_and_hutchinson() {
     // Section properties.
     let hollow = steel(1.0, 0.1, 0.06);
     let pi = std::f64::consts::PI;
-    let (a, i) = (pi * (0.01 - 0.0036) / 4.0, pi * (1e-4 - 0.06f64.powi(4)) / 64.0);
+    let (a, i) = (
+        pi * (0.01 - 0.0036) / 4.0,
+        pi * (1e-4 - 0.06f64.powi(4)) / 64.0,
+    );
     assert!((hollow.area() - a).abs() <= 1e-15 * a);
     assert!((hollow.second_moment() - i).abs() <= 1e-15 * i);
 }
 
+/// A change that makes an element invalid.
+type Spoil = fn(&mut ShaftElement);
+
 #[test]
 fn bad_geometry_is_a_typed_error() {
     let ok = steel(0.2, 0.05, 0.01);
-    let cases: [(fn(&mut ShaftElement), &str); 7] = [
+    let cases: [(Spoil, &str); 7] = [
         (|e| e.length = 0.0, "length"),
         (|e| e.length = f64::NAN, "length"),
         (|e| e.od = -0.05, "od"),
@@ -260,7 +293,9 @@ fn bad_geometry_is_a_typed_error() {
         spoil(&mut el);
         let err = el.matrices().unwrap_err();
         let matches = match &err {
-            ShaftError::NonFinite { name, .. } | ShaftError::NotPositive { name, .. } => *name == what,
+            ShaftError::NonFinite { name, .. } | ShaftError::NotPositive { name, .. } => {
+                *name == what
+            }
             ShaftError::BadDiameters { .. } => what == "diameters",
             _ => false,
         };
@@ -268,7 +303,10 @@ fn bad_geometry_is_a_typed_error() {
     }
     let mut el = ok;
     el.shear_coefficient = ShearCoefficient::Value(-1.0);
-    assert!(matches!(el.matrices(), Err(ShaftError::BadShearCoefficient { .. })));
+    assert!(matches!(
+        el.matrices(),
+        Err(ShaftError::BadShearCoefficient { .. })
+    ));
     el.shear = false; // κ is not used without shear
     assert!(el.matrices().is_ok());
 }

@@ -24,7 +24,13 @@ fn series_springs_divide_by_a_sum_exactly() {
     let eq = SeriesSprings::equations();
     assert_eq!(eq.stiffness.entries, &[(0, 0, "k1*k2*1/(k1 + k2)")]);
     assert_eq!(eq.stiffness.text, "[ k1*k2/(k1 + k2) ]");
-    assert!(eq.stiffness.latex.contains(r"\frac{k_{1} k_{2}}{\left(k_{1} + k_{2}\right)}"), "{}", eq.stiffness.latex);
+    assert!(
+        eq.stiffness
+            .latex
+            .contains(r"\frac{k_{1} k_{2}}{\left(k_{1} + k_{2}\right)}"),
+        "{}",
+        eq.stiffness.latex
+    );
     assert!(s.validate().is_ok());
 }
 

@@ -165,7 +165,11 @@ impl Names {
         if let Atom::Recip(u) = a {
             // Printed below the fraction bar (see `split_fraction_with`).
             let base = format!("\\left({}\\right)", self.latex(u));
-            return if e == 1 { base } else { format!("{base}^{{{e}}}") };
+            return if e == 1 {
+                base
+            } else {
+                format!("{base}^{{{e}}}")
+            };
         }
         if e == 1 {
             return self.atom_latex(a);

@@ -27,8 +27,16 @@ impl ShaftElement {
         ShaftElementModel {
             l: self.length,
             rho_a: self.rho * a,
-            rho_i: if self.rotary_inertia { self.rho * i } else { 0.0 },
-            rho_ip: if self.gyroscopic { 2.0 * self.rho * i } else { 0.0 },
+            rho_i: if self.rotary_inertia {
+                self.rho * i
+            } else {
+                0.0
+            },
+            rho_ip: if self.gyroscopic {
+                2.0 * self.rho * i
+            } else {
+                0.0
+            },
             ei: self.e * i,
             phi: self.phi(),
         }
@@ -42,7 +50,10 @@ impl ShaftElement {
         let model = self.model();
         let phi = model.phi;
         if !phi.is_finite() {
-            return Err(ShaftError::NonFinite { name: "phi", value: phi });
+            return Err(ShaftError::NonFinite {
+                name: "phi",
+                value: phi,
+            });
         }
         Ok(ElementMatrices {
             mass: model.mass(),
