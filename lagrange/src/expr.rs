@@ -455,14 +455,14 @@ impl Expr {
             return None;
         }
         let mut polys = Vec::new();
-        let mut inv = Vec::with_capacity(m.factors().len());
+        let mut inv: SmallVec<[(Atom, i32); 4]> = SmallVec::with_capacity(m.factors().len());
         for (a, e) in m.factors() {
             match a {
                 Atom::Recip(p) if *e > 0 => polys.push(p.pow_u(e.unsigned_abs())),
                 _ => inv.push((a.clone(), -e)),
             }
         }
-        let mut out = Expr::term(Monomial(inv.into_iter().collect()), c.recip()?);
+        let mut out = Expr::term(Monomial(inv), c.recip()?);
         for p in &polys {
             out = out.mul(p);
         }

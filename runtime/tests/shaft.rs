@@ -4,7 +4,8 @@
 //! Euler–Bernoulli consistent matrices for Φ = 0.
 
 use rotorgen::nalgebra::{SMatrix, SMatrix as Mat};
-use rotorgen::shaft::{ShaftElement, ShaftError, ShearCoefficient};
+use rotorgen::shaft::{ShaftElement, ShaftElementModel, ShaftError, ShearCoefficient};
+use rotorgen::{ModelError, ModelInfo};
 
 type M4 = SMatrix<f64, 4, 4>;
 type M8 = Mat<f64, 8, 8>;
@@ -331,4 +332,31 @@ fn interpolation_reproduces_the_nodes_and_a_rigid_tilt() {
     let qc = tilt.map(|v| num_complex::Complex64::new(v, -v));
     let (xc, _) = el.interpolate_complex(&qc, 0.5);
     assert!((xc.re - (a + 0.5 * b * l)).abs() < 1e-15 && (xc.im + xc.re).abs() < 1e-15);
+}
+
+#[test]
+fn the_derived_model_validates_its_own_parameters() {
+    let mut el = steel(0.2, 0.05, 0.0);
+    el.shear = false;
+    el.rotary_inertia = false;
+    el.gyroscopic = false;
+    // Φ = 0, ρI = 0 and 2ρI = 0 are regular values; L is a divisor.
+    let mut model = el.model();
+    assert_eq!((model.phi, model.rho_i, model.rho_ip), (0.0, 0.0, 0.0));
+    assert_eq!(model.validate(), Ok(()));
+    let info = |key: &str| *model.params().iter().find(|p| p.key == key).unwrap();
+    assert!(info("l").nonzero && info("l").positive);
+    assert!(!info("phi").positive && !info("rho_i").positive && !info("rho_ip").positive);
+    // Φ = −1 makes the denominator 1 + Φ zero: a typed error, not a NaN.
+    model.phi = -1.0;
+    assert_eq!(
+        model.validate(),
+        Err(ModelError::ZeroDenominator {
+            denominator: "1 + phi".into()
+        })
+    );
+    assert_eq!(
+        ShaftElementModel::DOF_NAMES,
+        rotorgen::shaft::ELEMENT_DOF_NAMES
+    );
 }

@@ -141,8 +141,10 @@ impl Context<'_> {
     }
 }
 
-/// Parameters on the diagonal of M must be positive; those with negative powers in any
-/// matrix, nonzero.
+/// Parameters that multiply every term of a diagonal entry of M (masses, inertias) must be
+/// positive; those with negative powers in any matrix, nonzero. A parameter in only some
+/// terms of a diagonal entry (a shear parameter Φ in `ρAL(13/35 + 7Φ/10 + …)/(1+Φ)²`, a
+/// rotary inertia next to a translational one) may be zero.
 fn constraints<'m>(
     count: usize,
     mass: &SparseMatrix,
@@ -153,11 +155,13 @@ fn constraints<'m>(
         if i != j {
             continue;
         }
-        for (mono, _) in e.terms() {
-            for (a, _) in mono.factors() {
-                if let Atom::Param(p) = a {
-                    out[*p as usize].positive = true;
-                }
+        let Some((first, _)) = e.terms().first() else {
+            continue;
+        };
+        for (a, _) in first.factors() {
+            let Atom::Param(p) = a else { continue };
+            if e.terms().iter().all(|(m, _)| m.exponent(a) != 0) {
+                out[*p as usize].positive = true;
             }
         }
     }
@@ -173,4 +177,31 @@ fn constraints<'m>(
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::parse::parse_expr;
+    use crate::{Decl, Loc, ModelSpec, derive_model};
+
+    #[test]
+    fn only_parameters_in_every_term_of_a_diagonal_mass_must_be_positive() {
+        // M = [[(m + j) l², 0], [0, m]]: l and m multiply whole diagonal entries, j does not.
+        let spec = ModelSpec {
+            name: "Two".into(),
+            coordinates: vec![Decl::new("x", Loc(0)), Decl::new("y", Loc(0))],
+            params: ["m", "j", "l", "k"].map(|p| Decl::new(p, Loc(0))).to_vec(),
+            kinetic: vec![
+                parse_expr("0.5 * (m + j) * l * l * dot(x).powi(2) + 0.5 * m * dot(y).powi(2)")
+                    .unwrap(),
+            ],
+            potential: vec![parse_expr("0.5 * k / l * (x * x + y * y)").unwrap()],
+            ..ModelSpec::default()
+        };
+        let d = derive_model(&spec).unwrap();
+        let positive: Vec<bool> = d.constraints.iter().map(|c| c.positive).collect();
+        assert_eq!(positive, [true, false, true, false]);
+        let nonzero: Vec<bool> = d.constraints.iter().map(|c| c.nonzero).collect();
+        assert_eq!(nonzero, [false, false, true, false]);
+    }
 }
