@@ -360,3 +360,26 @@ fn the_derived_model_validates_its_own_parameters() {
         rotorgen::shaft::ELEMENT_DOF_NAMES
     );
 }
+
+#[test]
+fn shear_coefficient_names_parse() {
+    assert_eq!(
+        "cowper".parse::<ShearCoefficient>(),
+        Ok(ShearCoefficient::Cowper)
+    );
+    assert_eq!(
+        "Hutchinson".parse::<ShearCoefficient>(),
+        Ok(ShearCoefficient::Hutchinson)
+    );
+    assert_eq!(
+        "0.85".parse::<ShearCoefficient>(),
+        Ok(ShearCoefficient::Value(0.85))
+    );
+    assert!(matches!(
+        "timoshenko".parse::<ShearCoefficient>(),
+        Err(ShaftError::UnknownShearCoefficient { .. })
+    ));
+    assert_eq!(ShearCoefficient::default(), ShearCoefficient::Cowper);
+    let g = ShaftElement::shear_modulus(211e9, 0.3);
+    assert!((g - 211e9 / 2.6).abs() <= 1e-15 * g);
+}

@@ -5,14 +5,35 @@ use std::f64::consts::PI;
 use super::error::ShaftError;
 
 /// The shear coefficient κ of the hollow circular section.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum ShearCoefficient {
-    /// Cowper (1966): κ = 6(1+ν)(1+r²)² / ((7+6ν)(1+r²)² + (20+12ν)r²), r = id/od.
+    /// Cowper (1966), the default: κ = 6(1+ν)(1+r²)² / ((7+6ν)(1+r²)² + (20+12ν)r²), r = id/od.
+    #[default]
     Cowper,
-    /// Hutchinson (2001): κ = 6(1+ν)(1+r²)² / ((1+r²)²(7+12ν+4ν²) + 4r²(5+6ν+2ν²)).
+    /// Hutchinson (2001): κ = 6(1+ν)(1+r²)² / ((1+r²)²(7+12ν+4ν²) + 4r²(5+6ν+2ν²)), the form
+    /// the issue specifies and ROSS 3.1's 8-DOF `ShaftElement` uses (Hutchinson's paper has
+    /// (1+ν)² in the numerator).
     Hutchinson,
     /// κ given directly.
     Value(f64),
+}
+
+impl std::str::FromStr for ShearCoefficient {
+    type Err = ShaftError;
+
+    /// `"cowper"`, `"hutchinson"` (any case) or a number (κ itself).
+    fn from_str(s: &str) -> Result<Self, ShaftError> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "cowper" => Ok(ShearCoefficient::Cowper),
+            "hutchinson" => Ok(ShearCoefficient::Hutchinson),
+            other => other
+                .parse::<f64>()
+                .map(ShearCoefficient::Value)
+                .map_err(|_| ShaftError::UnknownShearCoefficient {
+                    given: s.to_string(),
+                }),
+        }
+    }
 }
 
 /// A uniform hollow circular shaft element (SI units), node 0 at z = 0 and node 1 at z = L.
@@ -49,6 +70,11 @@ impl ShaftElement {
     /// The diametral second moment of area I = π(od⁴ − id⁴)/64.
     pub fn second_moment(&self) -> f64 {
         PI * (self.od.powi(4) - self.id.powi(4)) / 64.0
+    }
+
+    /// The shear modulus G = E/(2(1+ν)) of a material given by E and Poisson's ratio ν.
+    pub fn shear_modulus(e: f64, poisson: f64) -> f64 {
+        e / (2.0 * (1.0 + poisson))
     }
 
     /// Poisson's ratio ν = E/(2G) − 1 (negative for a mass-only sleeve material with G = E).

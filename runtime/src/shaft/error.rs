@@ -36,7 +36,10 @@ pub enum ShaftError {
         /// The Poisson's ratio it was computed from.
         poisson: f64,
     },
-    /// Placeholder while the engine-derived matrices are not wired in.
-    #[error("the shaft element's matrices are not derived yet")]
-    NotYetDerived,
+    /// A shear coefficient that is neither `cowper`, `hutchinson` nor a number.
+    #[error("unknown shear coefficient `{given}`: expected \"cowper\", \"hutchinson\" or a number")]
+    UnknownShearCoefficient {
+        /// What was given.
+        given: String,
+    },
 }
