@@ -48,14 +48,8 @@ const CB: [f64; 2] = [30.0, 50.0];
 /// supports: the real root, then the complex root with Im > 0. Made with mpmath
 /// (`mp.polyroots([m*cb, m*(k+kb), k*cb, k*kb])` at 40 digits), rounded to the nearest f64.
 const ROOTS: [(f64, (f64, f64)); 2] = [
-    (
-        -64.31534936745653,
-        (-1.175658649605068, 15.728700937050224),
-    ),
-    (
-        -54.07464803777577,
-        (-0.9626759811121139, 17.17441484445027),
-    ),
+    (-64.31534936745653, (-1.175658649605068, 15.728700937050224)),
+    (-54.07464803777577, (-0.9626759811121139, 17.17441484445027)),
 ];
 
 /// The Jeffcott disk (x, y) on a shaft of stiffness k whose end (xb, yb) sits on a massless

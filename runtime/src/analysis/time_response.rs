@@ -228,14 +228,15 @@ fn regular_system(
     spin: f64,
 ) -> Result<Augmented, AnalysisError> {
     let n = mats.ndof();
+    // The input: M⁻¹R in the velocity rows.
     let b = match force {
-        Some(f) => Some(
-            mats.mass
-                .clone()
-                .lu()
-                .solve(f)
-                .ok_or(ModelError::SingularMass)?,
-        ),
+        Some(f) => {
+            let minv_f = mats.mass.clone().lu().solve(f);
+            let minv_f = minv_f.ok_or(ModelError::SingularMass)?;
+            let mut b = DMatrix::zeros(2 * n, f.ncols());
+            b.view_mut((n, 0), (n, f.ncols())).copy_from(&minv_f);
+            Some(b)
+        }
         None => None,
     };
     let pick = |offset: usize| DMatrix::from_fn(n, 2 * n + 2, |i, j| f64::from(j == offset + i));
