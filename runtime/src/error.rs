@@ -33,8 +33,10 @@ pub enum ModelError {
         /// The model's keys, comma separated.
         known: String,
     },
-    /// The mass matrix cannot be inverted.
-    #[error("the mass matrix is singular (a coordinate has no inertia)")]
+    /// The mass matrix cannot be inverted. The analyses report it only when that is not
+    /// because of massless coordinates (zero rows and columns of M, see [`crate::massless`]),
+    /// which they handle; [`state_matrix`](crate::state_matrix) reports it for those too.
+    #[error("the mass matrix is singular")]
     SingularMass,
     /// A massless coordinate (zero row and column of M, no damping) that its static equations
     /// do not determine: the stiffness block of the condensed coordinates is singular.
