@@ -228,17 +228,13 @@ fn regular_system(
     spin: f64,
 ) -> Result<Augmented, AnalysisError> {
     let n = mats.ndof();
+    // The input: M⁻¹R in the velocity rows.
     let b = match force {
         Some(f) => {
-            let sol = mats
-                .mass
-                .clone()
-                .lu()
-                .solve(f)
-                .ok_or(ModelError::SingularMass)?;
-            // The forcing acts on the velocity half of the state [q; q̇].
-            let mut b = DMatrix::zeros(2 * n, 2);
-            b.view_mut((n, 0), (n, 2)).copy_from(&sol);
+            let minv_f = mats.mass.clone().lu().solve(f);
+            let minv_f = minv_f.ok_or(ModelError::SingularMass)?;
+            let mut b = DMatrix::zeros(2 * n, f.ncols());
+            b.view_mut((n, 0), (n, f.ncols())).copy_from(&minv_f);
             Some(b)
         }
         None => None,
