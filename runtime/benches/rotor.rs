@@ -1,5 +1,7 @@
 //! Station rotors: loading and assembling a 56-node, 91-element rotor (issue 9: < 1 ms),
-//! assembly alone (< 50 µs), and the per-speed matrices, against the baselines they replace:
+//! assembly alone (the global node-block M, G, K from the element matrices and disks: < 50 µs),
+//! the element matrices, the whole build from a parsed spec, and the dense matrices at a speed,
+//! against the baselines they replace:
 //! the hand-typed Euler–Bernoulli beam chain of the benches (`common::beam_model`, same 224
 //! DOFs) and reading the same rotor's matrices as a JSON matrix model.
 //!
@@ -12,7 +14,7 @@ mod common;
 
 use rotorgen::DynMatrices;
 use rotorgen::analysis::MatrixModel;
-use rotorgen::rotor::{load_station_file, read_station_spec};
+use rotorgen::rotor::{assemble, load_station_file, read_station_spec};
 
 fn station(c: &mut Criterion) {
     let text = common::station_rotor_56();
@@ -34,7 +36,14 @@ fn station(c: &mut Criterion) {
     c.bench_function("station_56_nodes_load_and_assemble", |b| {
         b.iter(|| load_station_file("bench.toml", black_box(&text)).unwrap())
     });
+    let elements = rotor.element_matrices().unwrap();
     c.bench_function("station_56_nodes_assemble", |b| {
+        b.iter(|| assemble(56, black_box(&elements), &spec.disks))
+    });
+    c.bench_function("station_56_nodes_element_matrices", |b| {
+        b.iter(|| black_box(&rotor).element_matrices().unwrap())
+    });
+    c.bench_function("station_56_nodes_build_from_spec", |b| {
         b.iter(|| black_box(&spec).build().unwrap())
     });
     c.bench_function("station_56_nodes_matrices_at", |b| {

@@ -53,6 +53,22 @@ impl Bearing {
         ]
     }
 
+    /// The bearing with the coefficients `c`, in the order of [`Bearing::FIELDS`] (the inverse
+    /// of [`to_array`](Bearing::to_array)).
+    pub fn from_array(c: [f64; 8]) -> Self {
+        let [kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy] = c;
+        Bearing {
+            kxx,
+            kxy,
+            kyx,
+            kyy,
+            cxx,
+            cxy,
+            cyx,
+            cyy,
+        }
+    }
+
     /// A mutable reference to the coefficient named `name` (one of [`Bearing::FIELDS`]).
     pub fn field_mut(&mut self, name: &str) -> Option<&mut f64> {
         Some(match name {

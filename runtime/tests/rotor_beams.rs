@@ -311,7 +311,11 @@ fn a_tube_plus_a_mass_only_sleeve_is_one_element_with_summed_properties() {
         .build()
         .unwrap();
     let (a, b) = (layered.shaft_matrices(), single.shaft_matrices());
-    for (name, x, y) in [("M", a.0, b.0), ("G", a.1, b.1), ("K", a.2, b.2)] {
+    for (name, x, y) in [
+        ("M", &a.mass, &b.mass),
+        ("G", &a.gyroscopic, &b.gyroscopic),
+        ("K", &a.stiffness, &b.stiffness),
+    ] {
         let scale = y.amax();
         assert!(scale > 0.0);
         let diff = (x - y).amax();
@@ -327,6 +331,7 @@ fn a_tube_plus_a_mass_only_sleeve_is_one_element_with_summed_properties() {
         .shaft(ShaftSpec::new(1, 0.2, od_t, id_t, "steel").euler_bernoulli())
         .build()
         .unwrap();
-    assert!((bare.shaft_matrices().0 - a.0).amax() > 0.1);
-    assert_eq!(bare.shaft_matrices().2, a.2);
+    let bare = bare.shaft_matrices();
+    assert!((&bare.mass - &a.mass).amax() > 0.1);
+    assert_eq!(bare.stiffness, a.stiffness);
 }

@@ -133,7 +133,7 @@ fn bearing_tables_interpolate_at_the_node() {
     assert!((at(4500.0).kxy - 1.1e6).abs() < 1e-6);
     assert_eq!(at(4500.0).cxx, 2.0e5);
     let m = rotor.matrices_at(rpm_to_rad_s(4500.0)).unwrap();
-    let (_, _, k) = rotor.shaft_matrices();
+    let k = rotor.shaft_matrices().stiffness;
     assert!((m.stiffness[(0, 1)] - k[(0, 1)] - 1.1e6).abs() < 1e-6);
     assert_eq!(m.damping[(0, 0)], 2.0e5);
     assert!((m.stiffness[(8, 8)] - k[(8, 8)] - 1.0e8).abs() < 1e-6);
@@ -471,4 +471,26 @@ fn station_and_model_files_are_told_apart() {
     );
     let e = &errors("name = \"empty\"\n")[0];
     assert_eq!(e, "s.toml: missing required key `shaft`");
+}
+
+#[test]
+fn the_spec_is_the_serde_form_of_the_file() {
+    let spec = rotorgen::rotor::read_station_spec("s.toml", BASE).unwrap();
+    assert_eq!(spec.shaft[2].od, 0.14);
+    assert_eq!(
+        spec.bearings[0].speeds_rpm,
+        Some(vec![4000.0, 5000.0, 6000.0])
+    );
+    let json = serde_json::to_value(&spec).unwrap();
+    // The serde form uses the file's keys.
+    assert_eq!(
+        json["bearings"][0]["kxy"],
+        serde_json::json!([1.0e6, 1.2e6, 1.4e6])
+    );
+    assert_eq!(json["shaft"][0]["shear_coefficient"], "cowper");
+    assert_eq!(json["bearings"][0]["interpolation"], "pchip");
+    let back: rotorgen::rotor::RotorSpec = serde_json::from_value(json).unwrap();
+    assert_eq!(back, spec);
+    let rotor = load_station_file("s.toml", BASE).unwrap();
+    assert_eq!(back.build().unwrap(), rotor);
 }

@@ -93,13 +93,21 @@ pub use params::{ParamRow, ParamValue, apply_param_file, read_param_file, render
 
 /// Reads a model file from disk and derives it.
 pub fn load_model_path(path: &std::path::Path) -> Result<DerivedModel, FileErrors> {
-    let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| FileError {
-        file: file.clone(),
-        line: 0,
-        column: 0,
-        key: None,
-        kind: FileErrorKind::Io(e.to_string()),
-    })?;
+    let (file, text) = read_text(path)?;
     load_model(&file, &text)
+}
+
+/// The name errors give a file (its path, displayed) and its text.
+pub fn read_text(path: &std::path::Path) -> Result<(String, String), FileError> {
+    let file = path.display().to_string();
+    match std::fs::read_to_string(path) {
+        Ok(text) => Ok((file, text)),
+        Err(e) => Err(FileError {
+            file,
+            line: 0,
+            column: 0,
+            key: None,
+            kind: FileErrorKind::Io(e.to_string()),
+        }),
+    }
 }

@@ -1,7 +1,7 @@
 //! The typed builder of station rotors and the validation of a [`RotorSpec`] into a
 //! [`Rotor`].
 
-use super::assemble::{Assembled, assemble};
+use super::assemble::assemble;
 use super::error::{Place, RotorError, RotorErrorKind, Section};
 use super::spec::{
     BearingSpec, Coefficient, DiskSpec, MaterialSpec, RotorSpec, ShaftSpec, ShearCoefficientSpec,
@@ -11,7 +11,7 @@ use super::table::CoefficientTable;
 use super::{BearingTables, Rotor, RotorBearing, TableCoefficient};
 use crate::Bearing;
 use crate::file_model::closest;
-use crate::shaft::{ShaftElement, ShearCoefficient};
+use crate::shaft::{ElementMatrices, ShaftElement, ShearCoefficient};
 
 /// Builds a [`Rotor`] entry by entry; [`RotorBuilder::build`] validates it.
 ///
@@ -141,34 +141,15 @@ impl RotorSpec {
             .map(|(i, b)| bearing(i, b, last))
             .collect::<Result<Vec<_>, _>>()?;
         let limits = common_limits(&bearings)?;
-        let matrices = self
-            .shaft
-            .iter()
-            .zip(&elements)
-            .enumerate()
-            .map(|(i, (s, e))| {
-                e.matrices().map(|m| (s.n, m)).map_err(|err| {
-                    RotorError::at(
-                        Place::entry(Section::Shaft, i),
-                        RotorErrorKind::Element(err.to_string()),
-                    )
-                })
-            })
-            .collect::<Result<Vec<_>, _>>()?;
-        let Assembled {
-            mass,
-            gyroscopic,
-            stiffness,
-        } = assemble(z.len(), &matrices, &self.disks);
+        let matrices = element_matrices(&self.shaft, &elements)?;
+        let assembled = assemble(z.len(), &matrices, &self.disks);
         Ok(Rotor {
             spec: self.clone(),
             z,
             elements,
             bearings,
             limits,
-            mass,
-            gyroscopic,
-            stiffness,
+            assembled,
         })
     }
 
@@ -237,6 +218,27 @@ impl RotorSpec {
         }
         Ok(z)
     }
+}
+
+/// The matrices of the validated `elements` of the entries `shaft`, `(n, matrices)` in
+/// declaration order (what [`assemble`] takes).
+pub(super) fn element_matrices(
+    shaft: &[ShaftSpec],
+    elements: &[ShaftElement],
+) -> Result<Vec<(usize, ElementMatrices)>, RotorError> {
+    shaft
+        .iter()
+        .zip(elements)
+        .enumerate()
+        .map(|(i, (s, e))| {
+            e.matrices().map(|m| (s.n, m)).map_err(|err| {
+                RotorError::at(
+                    Place::entry(Section::Shaft, i),
+                    RotorErrorKind::Element(err.to_string()),
+                )
+            })
+        })
+        .collect()
 }
 
 fn finite_field(place: Place, v: f64) -> Result<f64, RotorError> {

@@ -61,9 +61,8 @@ use super::spec::{
     ShearFormula, UnbalanceSpec,
 };
 use super::table::Interpolation;
-use crate::Bearing;
 use crate::file_model::walk::{Source, Table, Value, type_name};
-use crate::file_model::{FileError, FileErrorKind, FileErrors, closest};
+use crate::file_model::{FileError, FileErrorKind, FileErrors, closest, read_text};
 
 /// The top-level keys of a station file.
 pub const STATION_KEYS: [&str; 8] = [
@@ -136,14 +135,7 @@ pub fn file_kind(text: &str) -> FileKind {
 
 /// Reads a station file from disk and builds its rotor.
 pub fn load_station_path(path: &Path) -> Result<Rotor, FileErrors> {
-    let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| FileError {
-        file: file.clone(),
-        line: 0,
-        column: 0,
-        key: None,
-        kind: FileErrorKind::Io(e.to_string()),
-    })?;
+    let (file, text) = read_text(path)?;
     load_station_file(&file, &text)
 }
 
@@ -456,36 +448,30 @@ fn disk(e: &mut Entry<'_, '_, '_>) -> Result<DiskSpec, FileError> {
     })
 }
 
+/// A coefficient: a number, or a list of numbers (one per speed).
+fn coefficient(v: Value<'_, '_>) -> Result<Coefficient, FileError> {
+    if v.is_number() {
+        v.as_number().map(Coefficient::Constant)
+    } else {
+        numbers(v).map(Coefficient::Table)
+    }
+}
+
 fn bearing(e: &mut Entry<'_, '_, '_>) -> Result<BearingSpec, FileError> {
+    let mut c = |key| Ok::<_, FileError>(e.value(key, coefficient)?.unwrap_or_default());
     let mut b = BearingSpec {
-        n: e.node()?,
-        name: e.string("name")?,
+        kxx: c("kxx")?,
+        kxy: c("kxy")?,
+        kyx: c("kyx")?,
+        kyy: c("kyy")?,
+        cxx: c("cxx")?,
+        cxy: c("cxy")?,
+        cyx: c("cyx")?,
+        cyy: c("cyy")?,
         ..BearingSpec::default()
     };
-    let mut coefficients = [const { Coefficient::Constant(0.0) }; 8];
-    for (key, c) in Bearing::FIELDS.iter().zip(&mut coefficients) {
-        if let Some(v) = e.value(key, |v| {
-            if v.is_number() {
-                v.as_number().map(Coefficient::Constant)
-            } else {
-                numbers(v).map(Coefficient::Table)
-            }
-        })? {
-            *c = v;
-        }
-    }
-    let [kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy] = coefficients;
-    b = BearingSpec {
-        kxx,
-        kxy,
-        kyx,
-        kyy,
-        cxx,
-        cxy,
-        cyx,
-        cyy,
-        ..b
-    };
+    b.n = e.node()?;
+    b.name = e.string("name")?;
     b.speeds_rpm = e.value("speeds_rpm", numbers)?;
     b.speeds_rad_s = e.value("speeds_rad_s", numbers)?;
     if let Some(kind) = e.value("interpolation", |v| choice(v, &["pchip", "linear"]))? {

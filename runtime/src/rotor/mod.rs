@@ -20,7 +20,7 @@ mod table;
 
 use nalgebra::DMatrix;
 
-pub use assemble::{Assembled, DOFS_PER_NODE, add_bearing, assemble};
+pub use assemble::{Assembled, DOFS_PER_NODE, NodeBlocks, add_bearing, assemble};
 pub use builder::RotorBuilder;
 pub use error::{Place, RotorError, RotorErrorKind, Section};
 pub use file::{FileKind, file_kind, load_station_file, load_station_path, read_station_spec};
@@ -44,9 +44,7 @@ pub struct Rotor {
     elements: Vec<ShaftElement>,
     bearings: Vec<RotorBearing>,
     limits: Option<(f64, f64)>,
-    mass: DMatrix<f64>,
-    gyroscopic: DMatrix<f64>,
-    stiffness: DMatrix<f64>,
+    assembled: Assembled,
 }
 
 /// A bearing as the rotor evaluates it.
@@ -95,17 +93,7 @@ impl RotorBearing {
                 c[tc.index] = tc.table.eval(spin);
             }
         }
-        let [kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy] = c;
-        Ok(Bearing {
-            kxx,
-            kxy,
-            kyx,
-            kyy,
-            cxx,
-            cxy,
-            cyx,
-            cyy,
-        })
+        Ok(Bearing::from_array(c))
     }
 }
 
@@ -152,9 +140,29 @@ impl Rotor {
             .collect()
     }
 
-    /// The shaft and disk matrices M, G and K (no bearings).
-    pub fn shaft_matrices(&self) -> (&DMatrix<f64>, &DMatrix<f64>, &DMatrix<f64>) {
-        (&self.mass, &self.gyroscopic, &self.stiffness)
+    /// The shaft and disk matrices M, G and K (no bearings), as node blocks.
+    pub fn assembled(&self) -> &Assembled {
+        &self.assembled
+    }
+
+    /// The shaft and disk matrices M, G and K, dense, with C_b = 0 (no bearings).
+    pub fn shaft_matrices(&self) -> SystemMatrices {
+        let a = &self.assembled;
+        let n = DOFS_PER_NODE * self.node_count();
+        SystemMatrices {
+            mass: a.mass.to_dense(),
+            damping: DMatrix::zeros(n, n),
+            gyroscopic: a.gyroscopic.to_dense(),
+            stiffness: a.stiffness.to_dense(),
+        }
+    }
+
+    /// The 8×8 matrices of every shaft element, `(n, matrices)` in declaration order: what
+    /// [`assemble`] takes.
+    pub fn element_matrices(
+        &self,
+    ) -> Result<Vec<(usize, crate::shaft::ElementMatrices)>, RotorError> {
+        builder::element_matrices(&self.spec.shaft, &self.elements)
     }
 
     /// The coefficients of bearing `i` at `spin` (rad/s).
@@ -203,18 +211,11 @@ impl DynMatrices for Rotor {
                 value: spin,
             });
         }
-        let n = self.mass.nrows();
-        let mut stiffness = self.stiffness.clone();
-        let mut damping = DMatrix::zeros(n, n);
+        let mut mats = self.shaft_matrices();
         for b in &self.bearings {
-            add_bearing(&mut stiffness, &mut damping, b.n, &b.at(spin)?);
+            add_bearing(&mut mats.stiffness, &mut mats.damping, b.n, &b.at(spin)?);
         }
-        Ok(SystemMatrices {
-            mass: self.mass.clone(),
-            damping,
-            gyroscopic: self.gyroscopic.clone(),
-            stiffness,
-        })
+        Ok(mats)
     }
 
     fn speed_dependent(&self) -> bool {
