@@ -447,6 +447,8 @@ fn several_errors_are_reported_together() {
             .any(|e| e.contains("disks[0].m: expected a number, found a string")),
         "{errs:?}"
     );
+    // The keys after a bad value are not reported as unknown.
+    assert!(!errs.iter().any(|e| e.contains("disks[0].it")), "{errs:?}");
 }
 
 #[test]

@@ -281,7 +281,14 @@ impl Reader {
                 };
                 match read(&mut entry) {
                     Ok(t) => out.push(t),
-                    Err(e) => self.errors.push(e),
+                    Err(e) => {
+                        self.errors.push(e);
+                        // Keys after the failed one were not read: only truly unknown keys
+                        // are reported.
+                        for key in known {
+                            let _ = table.with(key, |_| Ok(()));
+                        }
+                    }
                 }
                 if let Err(e) = table.finish(known) {
                     self.errors.push(e);
