@@ -133,7 +133,7 @@ fn check_station(text: &str) {
     match rotorgen::rotor::load_station_file("fuzz.toml", text) {
         Ok(rotor) => {
             // A rotor that loads is analysed without panicking, whatever its numbers.
-            let spin = rotor.speed_limits().map_or(100.0, |(lo, _)| lo);
+            let spin = rotorgen::DynMatrices::speed_limits(&rotor).map_or(100.0, |(lo, _)| lo);
             let _ = rotorgen::analysis::modal_analysis(&rotor, spin);
             let _ = rotorgen::analysis::unbalance_response(&rotor, &rotor.unbalance(), &[spin]);
             let _ = rotorgen::DynMatrices::matrices_at(&rotor, -1.0);
