@@ -36,6 +36,12 @@ fn station(c: &mut Criterion) {
     c.bench_function("station_56_nodes_load_and_assemble", |b| {
         b.iter(|| load_station_file("bench.toml", black_box(&text)).unwrap())
     });
+    c.bench_function("station_56_nodes_toml_parse_only", |b| {
+        b.iter(|| toml::de::DeTable::parse(black_box(&text)).unwrap())
+    });
+    c.bench_function("station_56_nodes_read_spec", |b| {
+        b.iter(|| read_station_spec("bench.toml", black_box(&text)).unwrap())
+    });
     let elements = rotor.element_matrices().unwrap();
     c.bench_function("station_56_nodes_assemble", |b| {
         b.iter(|| assemble(56, black_box(&elements), &spec.disks))
