@@ -238,4 +238,8 @@ impl DynMatrices for Rotor {
     fn speed_limits(&self) -> Option<(f64, f64)> {
         self.limits
     }
+
+    fn angular_dofs(&self) -> Vec<usize> {
+        Rotor::angular_dofs(self)
+    }
 }
