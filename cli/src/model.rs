@@ -129,7 +129,7 @@ pub struct Loaded {
 impl Loaded {
     /// The run-time model carrying the parameter metadata, unbalance and stations (none for
     /// a matrix file).
-    fn meta(&self) -> Option<&DerivedModel> {
+    pub(crate) fn meta(&self) -> Option<&DerivedModel> {
         match &self.backend {
             Backend::Derived(m) => Some(m),
             Backend::Compiled(c) => Some(&c.meta),

@@ -17,14 +17,15 @@ use crate::commands::campbell::{
 use crate::commands::modal::{ModalJson, whirl_name};
 use crate::commands::time::{Initial, TimeJson, TimeSpec};
 use crate::commands::unbalance::{
-    PEAK_HEADERS, PeakJson, UnbalanceJson, amplitude_text, default_plot_dofs, peak_rows, peak_table,
+    Operating, PEAK_HEADERS, PeakJson, UnbalanceJson, amplitude_text, default_plot_dofs, peak_rows,
+    peak_table,
 };
 use crate::commands::{equations, matrices, modal, params, time, unbalance};
 use crate::error::{CliError, Result};
 use crate::model::Loaded;
 use crate::output;
 use crate::svg::{Series, esc, line_plot};
-use crate::sweep::{default_operating, parse_operating, speeds_or_default};
+use crate::sweep::speeds_or_default;
 
 /// Options of the report.
 #[derive(Debug, Clone, Default)]
@@ -153,7 +154,7 @@ table{border-collapse:collapse;margin:1em 0;font-size:13px}td,th{border:1px soli
 th{background:#eef}.params td{text-align:left}.params td:nth-child(2){text-align:right}\
 pre{background:#f6f6f6;padding:1em;overflow-x:auto;font-size:12px}h1{color:#2a6fb0}h2{border-bottom:1px solid #ddd;padding-bottom:.2em;margin-top:2em}\
 figure{margin:1em 0}figure svg{max-width:100%;height:auto;border:1px solid #eee}figcaption{font-size:13px;color:#555}\
-.summary{background:#f3f7fc;border-left:4px solid #2a6fb0;padding:.5em 1em}.summary li{margin:.2em 0}.note{color:#777;font-size:13px}";
+.summary{background:#f3f7fc;border-left:4px solid #2a6fb0;padding:.5em 1em}.summary li{margin:.2em 0}.note{color:#777;font-size:13px}.warning{color:#b00000}";
 
 /// One plot of the report.
 struct Plot {
@@ -250,13 +251,20 @@ fn peak_line(p: &PeakJson) -> String {
     let sm = p
         .separation_margin
         .as_ref()
-        .map(|s| {
-            format!(
-                ", SM {:.1} % (required {:.1} %, {})",
+        .map(|s| match p.separation_margin_required {
+            _ if p.above_stability_onset => format!(
+                ", SM {:.1} %: no verdict, above the stability onset (no steady response)",
+                s.actual_percent
+            ),
+            None => format!(
+                ", SM {:.1} % (none required: critically damped)",
+                s.actual_percent
+            ),
+            Some(r) => format!(
+                ", SM {:.1} % (required {r:.1} %, {})",
                 s.actual_percent,
-                s.required_percent,
                 if s.meets { "meets" } else { "does NOT meet" }
-            )
+            ),
         })
         .unwrap_or_default();
     format!(
@@ -289,10 +297,7 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
     let eq = model.equations();
     let params = model.params();
     let spec = speeds_or_default(model, opts.speeds, SPEEDS)?;
-    let operating = match opts.operating_rpm {
-        Some(o) => parse_operating(o)?,
-        None => default_operating(&spec),
-    };
+    let operating = Operating::from_flag(opts.operating_rpm, &spec)?;
     let err = |e| model.analysis_error(e);
 
     // Modes at a few speeds.
@@ -328,7 +333,13 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
         Some(_) => {
             let centers: Vec<f64> = crit.iter().map(|c| c.speed_rpm).collect();
             let speeds = crate::sweep::refine_around(&spec, &centers, 0.04, 121);
-            Some(unbalance::compute(model, &speeds, &[], operating)?)
+            Some(unbalance::compute(
+                model,
+                &speeds,
+                &[],
+                operating,
+                stab.onset_rpm,
+            )?)
         }
         None => None,
     };
@@ -403,18 +414,30 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
         Err(e) => notes.push(format!("No mode-shape plot: {e}.")),
     }
     let mut plot_dofs: Vec<String> = Vec::new();
+    let unstable = stab
+        .onset_rpm
+        .map(|n| {
+            format!(
+                "; shaded: above the stability onset at {} rpm, where an unstable rotor has no steady response",
+                output::num(n)
+            )
+        })
+        .unwrap_or_default();
     if let Some(u) = &unb {
         plot_dofs = default_plot_dofs(model, &u.response);
         let refs: Vec<&str> = plot_dofs.iter().map(String::as_str).collect();
         plots.push(Plot {
             file: "bode.svg",
-            caption: format!("Unbalance response (Bode) of {}", plot_dofs.join(", ")),
+            caption: format!(
+                "Unbalance response (Bode) of {}{unstable}",
+                plot_dofs.join(", ")
+            ),
             svg: plot::bode_svg(&u.response, &refs).map_err(err)?,
         });
         if let Some(first) = refs.first() {
             plots.push(Plot {
                 file: "polar.svg",
-                caption: format!("Unbalance response of {first} (polar)"),
+                caption: format!("Unbalance response of {first} (polar){unstable}"),
                 svg: plot::polar_svg(&u.response, first).map_err(err)?,
             });
         }
@@ -435,9 +458,17 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
             plots.push(Plot {
                 file: "orbit.svg",
                 caption: format!(
-                    "Orbit of station {} at {} rpm",
+                    "Orbit of station {} at {} rpm{}",
                     st.name,
-                    output::num(u.response.speeds_rpm[k])
+                    output::num(u.response.speeds_rpm[k]),
+                    if stab
+                        .onset_rpm
+                        .is_some_and(|n| u.response.speeds_rpm[k] >= n)
+                    {
+                        ": above the stability onset, not a steady orbit"
+                    } else {
+                        ""
+                    }
                 ),
                 svg: plot::orbit_svg(&u.response, &model.stations(), &st.name, k).map_err(err)?,
             });
@@ -523,10 +554,21 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
         critical_line(&camp.critical_speeds)
     ));
     summary.push(stability_line(&stab));
+    if unb.is_some() {
+        summary.push(format!("separation margins against {}", operating.text()));
+    }
     match (&unb, peak) {
         (Some(_), Some(p)) => summary.push(format!("peak unbalance response: {}", peak_line(p))),
         (Some(_), None) => summary.push("unbalance response: no peak inside the range".into()),
         (None, _) => summary.push("unbalance response: the model declares no unbalance".into()),
+    }
+    if let Some(u) = &unb {
+        summary.extend(
+            unbalance::peak_notes(&u.json)
+                .into_iter()
+                .skip(1)
+                .map(|n| format!("unbalance response: {n}")),
+        );
     }
 
     let mut html = format!(
@@ -664,15 +706,20 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
             ],
             &rows,
         ));
+        if let Some(n) = &u.json.stability_note {
+            let _ = writeln!(html, "<p class=\"warning\"><strong>{}</strong></p>", esc(n));
+        }
         let _ = writeln!(
             html,
-            "<p>Peaks with the API 684 amplification factor and the separation margin from the operating range {} to {} rpm (API 617 requirement):</p>",
-            output::num(operating.0),
-            output::num(operating.1)
+            "<p>Peaks with the API 684 amplification factor and the separation margin from {} (API 617 requirement):</p>",
+            esc(&operating.text())
         );
         let mut s = String::new();
         let rows = peak_rows(&u.json.peaks, "no");
         s.push_str(&table_html("peaks", &PEAK_HEADERS, &rows));
+        for n in unbalance::peak_notes(&u.json).iter().skip(1) {
+            let _ = writeln!(s, "<p class=\"note\">{}</p>", esc(n));
+        }
         html.push_str(&s);
         for f in ["bode.svg", "polar.svg", "orbit.svg"] {
             if let Some(p) = find(f) {
@@ -707,7 +754,8 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
         "matrices": serde_json::from_str::<serde_json::Value>(&matrices::run(model, 0.0, true)?)
             .unwrap_or_default(),
         "speeds": spec,
-        "operating_range_rpm": operating,
+        "operating_range_rpm": operating.rpm,
+        "operating_range_is_default": operating.is_default,
         "modal": modal_json,
         "campbell": camp,
         "critical_speeds": critical_json(&crit),

@@ -46,12 +46,26 @@ pub struct PeakJson {
     pub amplitude: f64,
     /// Phase there (degrees).
     pub phase_deg: f64,
-    /// Half-power speeds N1, N2 (rpm), or null when the sweep ends first.
+    /// Half-power speeds N1, N2 (rpm), or null when the response does not fall to
+    /// peak/√2 on one side.
     pub half_power_rpm: Option<(f64, f64)>,
     /// AF = Nc/(N2 − N1), or null.
     pub amplification_factor: Option<f64>,
-    /// Against the operating range: `side`, `actual_percent`, `required_percent`, `meets`.
+    /// Why the AF is null (or null).
+    pub amplification_factor_note: Option<String>,
+    /// AF < 2.5 or no half-power points: no separation margin required (API 684/617).
+    pub critically_damped: bool,
+    /// An undamped resonance met exactly: unbounded response (amplitude null).
+    pub resonance: bool,
+    /// At or above the stability onset: no steady response, no margin verdict.
+    pub above_stability_onset: bool,
+    /// Against the operating range: `side`, `actual_percent`, `required_percent`, `meets`,
+    /// `required`.
     pub separation_margin: Option<SeparationMargin>,
+    /// The required margin (%), null when none is required or no verdict applies.
+    pub separation_margin_required: Option<f64>,
+    /// Why.
+    pub separation_margin_reason: Option<String>,
 }
 
 /// The result of `unbalance`.
@@ -67,6 +81,17 @@ pub struct UnbalanceJson {
     pub forcing: Forcing,
     /// The operating range of the separation margins (rpm).
     pub operating_range_rpm: (f64, f64),
+    /// True when the operating range is the default (the top quarter of the sweep), not
+    /// `--operating-rpm`.
+    pub operating_range_is_default: bool,
+    /// Sweep speeds (rpm) at which the dynamic stiffness is singular (undamped resonances
+    /// met exactly): left out of `speeds_rpm` and `dofs`.
+    pub resonance_speeds_rpm: Vec<f64>,
+    /// The stability onset (rpm) if the rotor is unstable somewhere in the sweep: above it
+    /// there is no steady unbalance response.
+    pub stability_onset_rpm: Option<f64>,
+    /// That statement for a person, or null.
+    pub stability_note: Option<String>,
     /// Per DOF.
     pub dofs: Vec<DofJson>,
     /// Peaks of the listed DOFs, by DOF then speed.
@@ -85,21 +110,72 @@ pub struct Unbalance {
     pub json: UnbalanceJson,
 }
 
+/// The operating range of the separation margins (rpm) and whether it is the default.
+#[derive(Debug, Clone, Copy)]
+pub struct Operating {
+    /// `(N_min, N_mcs)` (rpm).
+    pub rpm: (f64, f64),
+    /// Not given by `--operating-rpm`: the top quarter of the sweep.
+    pub is_default: bool,
+}
+
+impl Operating {
+    /// `--operating-rpm`, or the default of `spec`.
+    pub fn from_flag(flag: Option<&str>, spec: &SpeedSpec) -> Result<Self> {
+        Ok(match flag {
+            Some(o) => Operating {
+                rpm: parse_operating(o)?,
+                is_default: false,
+            },
+            None => Operating {
+                rpm: default_operating(spec),
+                is_default: true,
+            },
+        })
+    }
+
+    /// "the operating range A to B rpm (default: ...)" for a person.
+    pub fn text(&self) -> String {
+        format!(
+            "the operating range {} to {} rpm{}",
+            output::num(self.rpm.0),
+            output::num(self.rpm.1),
+            if self.is_default {
+                " (an assumption: the default, the top quarter of the sweep; give --operating-rpm MIN:MAX)"
+            } else {
+                " (--operating-rpm)"
+            }
+        )
+    }
+}
+
+/// The statement next to every unbalance result of a rotor unstable from `onset_rpm`.
+pub fn stability_note(onset_rpm: f64) -> String {
+    format!(
+        "UNSTABLE from {} rpm (the stability onset): above it there is no steady unbalance response; the values there are the particular solution only and get no margin verdict",
+        output::num(onset_rpm)
+    )
+}
+
 /// Computes the response at `speeds_rpm` (increasing) and the peaks of `dofs` (all when
-/// empty).
+/// empty), against `operating`, with no verdict above `onset_rpm`.
 pub fn compute(
     model: &Loaded,
     speeds_rpm: &[f64],
     dofs: &[String],
-    operating_rpm: (f64, f64),
+    operating: Operating,
+    onset_rpm: Option<f64>,
 ) -> Result<Unbalance> {
     let forcing = require_forcing(model)?;
     let err = |e| model.analysis_error(e);
     let speeds: Vec<f64> = speeds_rpm.iter().map(|&s| rpm_to_rad_s(s)).collect();
-    let response = unbalance_response(model.as_dyn(), &forcing, &speeds).map_err(err)?;
+    let mut response = unbalance_response(model.as_dyn(), &forcing, &speeds).map_err(err)?;
+    response.stability_onset_rad_s = onset_rpm.map(rpm_to_rad_s);
+    let (lo, hi) = operating.rpm;
     let options = PeakOptions {
         dofs: (!dofs.is_empty()).then(|| dofs.to_vec()),
-        operating_range_rad_s: Some((rpm_to_rad_s(operating_rpm.0), rpm_to_rad_s(operating_rpm.1))),
+        operating_range_rad_s: Some((rpm_to_rad_s(lo), rpm_to_rad_s(hi))),
+        stability_onset_rad_s: response.stability_onset_rad_s,
         ..PeakOptions::default()
     };
     let peaks = find_peaks(model.as_dyn(), &forcing, &response, &options).map_err(err)?;
@@ -108,7 +184,11 @@ pub fn compute(
         speeds_rpm: response.speeds_rpm.clone(),
         speeds_rad_s: response.speeds_rad_s.clone(),
         forcing: forcing.clone(),
-        operating_range_rpm: operating_rpm,
+        operating_range_rpm: operating.rpm,
+        operating_range_is_default: operating.is_default,
+        resonance_speeds_rpm: response.resonance_speeds_rpm.clone(),
+        stability_onset_rpm: onset_rpm,
+        stability_note: onset_rpm.map(stability_note),
         dofs: response
             .dofs
             .iter()
@@ -119,19 +199,7 @@ pub fn compute(
                 phase_deg: d.phase_deg.clone(),
             })
             .collect(),
-        peaks: peaks
-            .iter()
-            .map(|p| PeakJson {
-                dof: p.dof.clone(),
-                rpm: p.speed_rpm,
-                rad_s: p.speed_rad_s,
-                amplitude: p.amplitude,
-                phase_deg: p.phase_deg,
-                half_power_rpm: p.half_power_rpm,
-                amplification_factor: p.amplification_factor,
-                separation_margin: p.separation_margin,
-            })
-            .collect(),
+        peaks: peaks.iter().map(peak_json).collect(),
     };
     Ok(Unbalance {
         forcing,
@@ -141,11 +209,41 @@ pub fn compute(
     })
 }
 
-/// The speeds of `spec` refined around the model's 1X critical speeds (±4 %, 121 more
-/// points each), so that sharp peaks show in the plots.
-pub fn refined(model: &Loaded, spec: &SpeedSpec) -> Result<Vec<f64>> {
-    let d = crate::commands::campbell::diagram(model, spec)?;
-    let c = crate::commands::campbell::criticals(model, &d, &[1.0])?;
+fn peak_json(p: &ResponsePeak) -> PeakJson {
+    PeakJson {
+        dof: p.dof.clone(),
+        rpm: p.speed_rpm,
+        rad_s: p.speed_rad_s,
+        amplitude: p.amplitude,
+        phase_deg: p.phase_deg,
+        half_power_rpm: p.half_power_rpm,
+        amplification_factor: p.amplification_factor,
+        amplification_factor_note: p.amplification_factor_note.clone(),
+        critically_damped: p.critically_damped,
+        resonance: p.resonance,
+        above_stability_onset: p.above_stability_onset,
+        separation_margin: p.separation_margin,
+        separation_margin_required: p.separation_margin_required,
+        separation_margin_reason: p.separation_margin_reason.clone(),
+    }
+}
+
+/// The stability onset (rpm) over `d`, if the rotor is unstable somewhere in it.
+pub fn onset_rpm(
+    model: &Loaded,
+    d: &mut rotorgen::analysis::CampbellDiagram,
+) -> Result<Option<f64>> {
+    Ok(crate::commands::campbell::stability(model, d)?.onset_rpm)
+}
+
+/// The speeds of `spec` refined around the 1X critical speeds of diagram `d` (±4 %, 121
+/// more points each), so that sharp peaks show in the plots.
+pub fn refined(
+    model: &Loaded,
+    spec: &SpeedSpec,
+    d: &rotorgen::analysis::CampbellDiagram,
+) -> Result<Vec<f64>> {
+    let c = crate::commands::campbell::criticals(model, d, &[1.0])?;
     let centers: Vec<f64> = c.iter().map(|c| c.speed_rpm).collect();
     Ok(crate::sweep::refine_around(spec, &centers, 0.04, 121))
 }
@@ -194,24 +292,76 @@ pub const PEAK_HEADERS: [&str; 8] = [
 ];
 
 /// One row per peak, in [`PEAK_HEADERS`] order; `fails` is the text of an unmet margin.
+/// A critically damped peak requires no margin ("none"); above the stability onset there is
+/// no verdict ("unstable").
 pub fn peak_rows(peaks: &[PeakJson], fails: &str) -> Vec<Vec<String>> {
     peaks
         .iter()
         .map(|p| {
             let sm = p.separation_margin.as_ref();
+            let required = match (sm, p.separation_margin_required) {
+                (None, _) => "-".to_string(),
+                _ if p.above_stability_onset => "-".to_string(),
+                (Some(_), Some(r)) => format!("{r:.1}"),
+                (Some(_), None) => "none".to_string(),
+            };
+            let meets = match sm {
+                None => "-".to_string(),
+                Some(_) if p.above_stability_onset => "unstable".to_string(),
+                Some(s) if s.meets => "yes".to_string(),
+                Some(_) => fails.to_string(),
+            };
             vec![
                 p.dof.clone(),
                 output::num(p.rpm),
-                amplitude_text(&p.dof, p.amplitude),
-                format!("{:.1}", p.phase_deg),
-                p.amplification_factor
-                    .map_or("-".into(), |a| format!("{a:.2}")),
+                if p.resonance {
+                    "unbounded".to_string()
+                } else {
+                    amplitude_text(&p.dof, p.amplitude)
+                },
+                if p.phase_deg.is_finite() {
+                    format!("{:.1}", p.phase_deg)
+                } else {
+                    "-".to_string()
+                },
+                match (p.amplification_factor, p.resonance, p.critically_damped) {
+                    (Some(a), _, _) => format!("{a:.2}"),
+                    (None, true, _) => "∞".to_string(),
+                    (None, false, true) => "- (crit. damped)".to_string(),
+                    (None, false, false) => "-".to_string(),
+                },
                 sm.map_or("-".into(), |s| format!("{:.1}", s.actual_percent)),
-                sm.map_or("-".into(), |s| format!("{:.1}", s.required_percent)),
-                sm.map_or("-".into(), |s| if s.meets { "yes" } else { fails }.into()),
+                required,
+                meets,
             ]
         })
         .collect()
+}
+
+/// The notes under a peak table: the AF/SM rule, and the unstable range.
+pub fn peak_notes(j: &UnbalanceJson) -> Vec<String> {
+    let mut notes = vec![format!(
+        "separation margins against {}; AF < 2.5 or no half-power points: critically damped, no margin required; otherwise min(16, 17(1 − 1/(AF − 1.5))) % below and min(26, 10 + 17(1 − 1/(AF − 1.5))) % above the range (API 617)",
+        Operating {
+            rpm: j.operating_range_rpm,
+            is_default: j.operating_range_is_default
+        }
+        .text()
+    )];
+    if !j.resonance_speeds_rpm.is_empty() {
+        notes.push(format!(
+            "resonance at {} rpm: the dynamic stiffness is singular there (an undamped mode met exactly), the response is unbounded; those speeds are left out of the sweep",
+            j.resonance_speeds_rpm
+                .iter()
+                .map(|&r| output::num(r))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+    }
+    if let Some(n) = &j.stability_note {
+        notes.push(n.clone());
+    }
+    notes
 }
 
 /// The peaks as a terminal table (an unmet margin in capitals).
@@ -233,15 +383,14 @@ pub fn run(
         None => Vec::new(),
     };
     let spec = speeds_or_default(model, speeds, DEFAULT_COUNT)?;
-    let operating = match operating {
-        Some(o) => parse_operating(o)?,
-        None => default_operating(&spec),
-    };
+    let operating = Operating::from_flag(operating, &spec)?;
+    let mut d = crate::commands::campbell::diagram(model, &spec)?;
     let speeds_rpm = match speeds {
         Some(_) => spec.rpm(),
-        None => refined(model, &spec)?,
+        None => refined(model, &spec, &d)?,
     };
-    let u = compute(model, &speeds_rpm, &dofs, operating)?;
+    let onset = onset_rpm(model, &mut d)?;
+    let u = compute(model, &speeds_rpm, &dofs, operating, onset)?;
     if let Some(path) = svg {
         let plot_dofs = if dofs.is_empty() {
             default_plot_dofs(model, &u.response)
@@ -257,7 +406,7 @@ pub fn run(
     }
     let j = &u.json;
     let mut out = format!(
-        "{}: unbalance response, {} speeds from {} to {} rpm{}; separation margins against the operating range {} to {} rpm\n\n",
+        "{}: unbalance response, {} speeds from {} to {} rpm{}; separation margins against {}\n",
         model.label,
         j.speeds_rpm.len(),
         spec.start_rpm,
@@ -267,9 +416,12 @@ pub fn run(
         } else {
             ""
         },
-        output::num(operating.0),
-        output::num(operating.1)
+        operating.text()
     );
+    if let Some(n) = &j.stability_note {
+        out.push_str(&format!("{n}\n"));
+    }
+    out.push('\n');
     let rows: Vec<Vec<String>> = j
         .dofs
         .iter()
@@ -293,6 +445,9 @@ pub fn run(
         out.push_str("(none inside the sweep)\n");
     } else {
         out.push_str(&peak_table(&j.peaks));
+    }
+    for n in peak_notes(j) {
+        out.push_str(&format!("note: {n}\n"));
     }
     if let Some(p) = svg {
         out.push_str(&format!("\nwrote {}\n", p.display()));

@@ -1,4 +1,13 @@
 //! Dense complex linear solves `D x = b` (LU with partial pivoting, never an explicit inverse).
+//!
+//! # Singularity test
+//! Each row `i` is first divided by its reference size `r_i`: the largest magnitude of the
+//! terms that were summed into that row before they could cancel (for a dynamic stiffness
+//! `K − Ω²M + iΩ(C_b + ΩG)`, `max_j |K_ij| + Ω²|M_ij| + |Ω C_b,ij| + Ω²|G_ij|`; at least the
+//! largest |entry| of the row). The matrix is singular when a pivot of the row-equilibrated
+//! LU is at most [`PIVOT_TOLERANCE`] × n: a row that cancelled to rounding (an undamped
+//! resonance met exactly, `k − mΩ² ≈ 0`) is caught, while a well-conditioned system whose
+//! rows differ in scale (`diag(1e16, 1e16, 1, 1)`) is not.
 
 use faer::Mat;
 use faer::linalg::solvers::Solve;
@@ -9,14 +18,20 @@ use super::error::above;
 /// Above this size faer's blocked LU is used; below it a plain in-place LU on a reused buffer.
 const SMALL: usize = 32;
 
+/// A pivot of the row-equilibrated matrix at most this × n (times the matrix size) counts
+/// as zero: a few units of rounding of the row's reference size.
+pub(crate) const PIVOT_TOLERANCE: f64 = 16.0 * f64::EPSILON;
+
 /// A reusable solver for one size.
 pub(crate) struct ComplexSolver {
     n: usize,
     lu: Vec<Complex64>,
     perm: Vec<usize>,
+    reference: Vec<f64>,
 }
 
-/// The matrix is singular (a zero pivot, or pivots below `1e-15 × max |entry|`).
+/// The matrix is singular: a zero or non-finite row, or a pivot of the row-equilibrated LU
+/// at most `n ×` [`PIVOT_TOLERANCE`] (see the module doc).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) struct Singular;
 
@@ -26,27 +41,59 @@ impl ComplexSolver {
             n,
             lu: vec![Complex64::default(); n * n],
             perm: (0..n).collect(),
+            reference: vec![0.0; n],
         }
     }
 
+    #[cfg(test)]
     /// The row-major matrix buffer to fill before [`solve`](Self::solve).
     pub(crate) fn matrix_mut(&mut self) -> &mut [Complex64] {
         &mut self.lu
+    }
+
+    /// The matrix buffer and the per-row reference sizes (see the module doc), both to fill
+    /// before [`solve`](Self::solve); a reference left at 0 means the row's largest entry.
+    pub(crate) fn matrix_and_reference_mut(&mut self) -> (&mut [Complex64], &mut [f64]) {
+        (&mut self.lu, &mut self.reference)
+    }
+
+    /// Divides each row of the matrix and of `b` by its reference size; resets the
+    /// references to 0 for the next fill.
+    fn equilibrate(&mut self, b: &mut [Complex64]) -> Result<(), Singular> {
+        let n = self.n;
+        for ((row, r), bi) in self
+            .lu
+            .chunks_exact_mut(n.max(1))
+            .zip(self.reference.iter_mut())
+            .zip(b.iter_mut())
+        {
+            let biggest = row
+                .iter()
+                .map(|v| v.re.abs().max(v.im.abs()))
+                .fold(0.0, f64::max);
+            let scale = r.max(biggest);
+            *r = 0.0;
+            if !(scale > 0.0 && scale.is_finite()) {
+                return Err(Singular);
+            }
+            let inv = 1.0 / scale;
+            for v in row.iter_mut() {
+                *v *= inv;
+            }
+            *bi *= inv;
+        }
+        Ok(())
     }
 
     /// Solves in place: on entry `b` is the right-hand side, on exit the solution. The matrix
     /// buffer is overwritten by its factors.
     pub(crate) fn solve(&mut self, b: &mut [Complex64]) -> Result<(), Singular> {
         let n = self.n;
-        let scale = self
-            .lu
-            .iter()
-            .map(|v| v.re.abs().max(v.im.abs()))
-            .fold(0.0, f64::max);
-        if !(scale > 0.0 && scale.is_finite()) {
-            return Err(Singular);
+        if let Err(e) = self.equilibrate(b) {
+            self.reference.iter_mut().for_each(|r| *r = 0.0);
+            return Err(e);
         }
-        let tiny = 1e-15 * scale;
+        let tiny = PIVOT_TOLERANCE * n as f64;
         if n > SMALL {
             let a = Mat::<Complex64>::from_fn(n, n, |i, j| self.lu[i * n + j]);
             let lu = a.partial_piv_lu();

@@ -23,6 +23,7 @@ mod eigen;
 pub mod error;
 pub mod examples;
 mod linsolve;
+pub mod margin;
 pub mod matrix_model;
 pub mod modal;
 pub mod peaks;
@@ -40,8 +41,8 @@ pub use campbell::{CampbellDiagram, ModeTrack, TrackPoint, campbell};
 pub use critical::{CriticalSpeed, critical_speeds};
 pub use examples::{eight_dof_example, jeffcott_example, rigid_disk_example};
 pub use peaks::{
-    PeakOptions, RangeSide, ResponsePeak, SeparationMargin, find_peaks, required_separation_margin,
-    separation_margin,
+    CRITICALLY_DAMPED_AF, PeakOptions, RangeSide, ResponsePeak, SeparationMargin, find_peaks,
+    required_separation_margin, separation_margin,
 };
 pub use stability::{StabilityOnset, stability_onset};
 pub use time_response::{

@@ -8,7 +8,7 @@ use super::eigen::{PencilRef, eigenpairs};
 use super::error::{AnalysisError, above, finite};
 use super::speeds::rad_s_to_rpm;
 use super::stations::Station;
-use super::whirl::{Whirl, classify};
+use super::whirl::{Whirl, circular_basis, classify};
 use crate::error::ModelError;
 use crate::state_space::{DynMatrices, SystemMatrices, check_finite};
 
@@ -150,7 +150,8 @@ pub fn modal_from_matrices(
         spin,
         k: &mats.stiffness,
     };
-    let pairs = eigenpairs(&a, &pencil, spin)?;
+    let mut pairs = eigenpairs(&a, &pencil, spin)?;
+    circular_basis(&mut pairs.oscillatory, stations);
     let max_real_part = pairs
         .real
         .iter()

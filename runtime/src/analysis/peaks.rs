@@ -3,21 +3,28 @@
 //! # Conventions (API 684 / API 617)
 //! - **Amplification factor** `AF = N_c / (N_2 − N_1)`, where `N_c` is the peak speed and
 //!   `N_1 < N_c < N_2` the speeds at which the amplitude has fallen to `peak/√2` (half power)
-//!   on either side. Undefined (`null`) when the sweep ends before the response falls that far.
-//! - **Separation margin**, given an operating range `[N_min, N_mcs]` (minimum operating and
-//!   maximum continuous speed): for a peak below the range, `SM = 100 (N_min − N_c)/N_min` %;
-//!   above it, `SM = 100 (N_c − N_mcs)/N_mcs` %; inside it, the negative of the smaller of
-//!   `100 (N_c − N_min)/N_min` and `100 (N_mcs − N_c)/N_mcs`.
-//! - **Required margin** (API 617): none when `AF < 2.5`; 5 % below / 15 % above for
-//!   `2.5 ≤ AF ≤ 3.55`; for `AF > 3.55`, `100 − (84 + 6/(AF − 3))` % below and
-//!   `(126 − 6/(AF − 3)) − 100` % above. With an undefined AF the 3.55+ rule is applied with
-//!   AF = ∞ (16 % below, 26 % above), the conservative limit.
+//!   on either side. Where the sweep ends first, the exact response is evaluated beyond it
+//!   (down to the lowest admissible speed, up to 3 × the last speed). When one side rises
+//!   into a higher peak before it falls that far (two close modes), the other side's
+//!   half-width is used twice: `AF = N_c / (2 |N − N_c|)` (one-sided, noted). Undefined
+//!   (`null`) otherwise, when the response does not fall that far on a side: the peak is then
+//!   critically damped (a broad hump).
+//! - **Separation margin**: see [`margin`](super::margin) (API 617: none required for
+//!   AF < 2.5 or without half-power points; otherwise `min(16, 17(1 − 1/(AF − 1.5)))` %
+//!   below and `min(26, 10 + 17(1 − 1/(AF − 1.5)))` % above the operating range).
+//! - A peak at or above the stability onset (if given) is flagged: an unstable rotor has no
+//!   steady unbalance response, so no margin verdict is given (`meets` is false).
 
 use num_complex::Complex64;
 use serde::Serialize;
 
 use super::error::AnalysisError;
 use super::linsolve::ComplexSolver;
+use super::margin::margin_reason;
+pub use super::margin::{
+    CRITICALLY_DAMPED_AF, RangeSide, SeparationMargin, required_separation_margin,
+    separation_margin,
+};
 use super::roots::brent;
 use super::speeds::rad_s_to_rpm;
 use super::unbalance::{Forcing, ResponseEvaluator, UnbalanceResponse};
@@ -26,7 +33,7 @@ use crate::state_space::DynMatrices;
 /// Options of [`find_peaks`].
 ///
 /// JSON fields: `dofs` (coordinate names to scan; null for all), `operating_range_rad_s`
-/// (`[min, max]` or null), `min_relative_height`.
+/// (`[min, max]` or null), `min_relative_height`, `stability_onset_rad_s` (or null).
 #[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct PeakOptions {
     /// Coordinates whose amplitude is scanned; `None` for all.
@@ -35,6 +42,10 @@ pub struct PeakOptions {
     pub operating_range_rad_s: Option<(f64, f64)>,
     /// Peaks lower than this fraction of the channel's largest amplitude are ignored.
     pub min_relative_height: f64,
+    /// The speed (rad/s) from which the rotor is unstable, if it is in the sweep: peaks at
+    /// or above it get no margin verdict.
+    #[serde(default)]
+    pub stability_onset_rad_s: Option<f64>,
 }
 
 impl Default for PeakOptions {
@@ -43,41 +54,18 @@ impl Default for PeakOptions {
             dofs: None,
             operating_range_rad_s: None,
             min_relative_height: 1e-3,
+            stability_onset_rad_s: None,
         }
     }
 }
 
-/// Which side of the operating range a peak lies on. JSON: `"below"`, `"inside"`, `"above"`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum RangeSide {
-    /// Below the minimum operating speed.
-    Below,
-    /// Inside the operating range.
-    Inside,
-    /// Above the maximum continuous speed.
-    Above,
-}
-
-/// Separation margin of a peak from the operating range (percent).
-/// JSON fields: `side`, `actual_percent`, `required_percent`, `meets`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct SeparationMargin {
-    /// Where the peak lies.
-    pub side: RangeSide,
-    /// Actual margin (%), negative inside the range.
-    pub actual_percent: f64,
-    /// Margin API 617 requires for this AF (%).
-    pub required_percent: f64,
-    /// `actual ≥ required`.
-    pub meets: bool,
-}
-
 /// One response peak.
 ///
-/// JSON fields: `dof`, `speed_rad_s`, `speed_rpm`, `amplitude`, `phase_deg`,
-/// `half_power_rpm` (`[N1, N2]` or null), `amplification_factor` (or null),
-/// `separation_margin` (or null).
+/// JSON fields: `dof`, `speed_rad_s`, `speed_rpm`, `amplitude` (null when unbounded),
+/// `phase_deg`, `half_power_rpm` (`[N1, N2]` or null), `amplification_factor` (or null),
+/// `amplification_factor_note` (why it is null, or null), `critically_damped`, `resonance`,
+/// `above_stability_onset`, `separation_margin` (or null), `separation_margin_required`
+/// (% or null when none is required or no verdict applies), `separation_margin_reason`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ResponsePeak {
     /// Coordinate.
@@ -86,75 +74,50 @@ pub struct ResponsePeak {
     pub speed_rad_s: f64,
     /// Peak speed (rpm).
     pub speed_rpm: f64,
-    /// Peak amplitude.
+    /// Peak amplitude (infinite at an undamped resonance met exactly).
     pub amplitude: f64,
-    /// Phase at the peak (degrees).
+    /// Phase at the peak (degrees; NaN at an undamped resonance).
     pub phase_deg: f64,
     /// Half-power speeds (rpm).
     pub half_power_rpm: Option<(f64, f64)>,
     /// AF = N_c/(N_2 − N_1).
     pub amplification_factor: Option<f64>,
+    /// Why the AF is undefined.
+    pub amplification_factor_note: Option<String>,
+    /// AF < 2.5 or no half-power points (API 684: critically damped).
+    pub critically_damped: bool,
+    /// The peak is a speed of the sweep where the dynamic stiffness is singular (unbounded
+    /// response of an undamped rotor).
+    pub resonance: bool,
+    /// At or above the stability onset given in [`PeakOptions`].
+    pub above_stability_onset: bool,
     /// Against the operating range, if one was given.
     pub separation_margin: Option<SeparationMargin>,
+    /// The required margin (%), or `None` when none is required or none applies.
+    pub separation_margin_required: Option<f64>,
+    /// Why a margin is (or is not) required; `None` without an operating range.
+    pub separation_margin_reason: Option<String>,
 }
 
-/// API 617's required separation margin (%) for a peak on `side` with amplification factor
-/// `af` (`None` = undefined, treated as infinite).
-pub fn required_separation_margin(af: Option<f64>, side: RangeSide) -> f64 {
-    let af = af.unwrap_or(f64::INFINITY);
-    if af < 2.5 {
-        return 0.0;
-    }
-    match side {
-        RangeSide::Below if af <= 3.55 => 5.0,
-        RangeSide::Below => 100.0 - (84.0 + 6.0 / (af - 3.0)),
-        RangeSide::Above | RangeSide::Inside if af <= 3.55 => 15.0,
-        RangeSide::Above | RangeSide::Inside => 126.0 - 6.0 / (af - 3.0) - 100.0,
-    }
-}
-
-/// The separation margin of a peak at `nc` from `[nmin, nmcs]` with amplification factor `af`.
-pub fn separation_margin(nc: f64, (nmin, nmcs): (f64, f64), af: Option<f64>) -> SeparationMargin {
-    let (side, actual) = if nc < nmin {
-        (RangeSide::Below, 100.0 * (nmin - nc) / nmin)
-    } else if nc > nmcs {
-        (RangeSide::Above, 100.0 * (nc - nmcs) / nmcs)
-    } else {
-        (
-            RangeSide::Inside,
-            -(100.0 * (nc - nmin) / nmin).min(100.0 * (nmcs - nc) / nmcs),
-        )
-    };
-    let required = match side {
-        RangeSide::Inside => {
-            // Compare against the nearer bound's rule.
-            let below = (nc - nmin) / nmin <= (nmcs - nc) / nmcs;
-            required_separation_margin(
-                af,
-                if below {
-                    RangeSide::Below
-                } else {
-                    RangeSide::Above
-                },
-            )
-        }
-        s => required_separation_margin(af, s),
-    };
-    SeparationMargin {
-        side,
-        actual_percent: actual,
-        required_percent: required,
-        meets: actual >= required,
-    }
+/// Where the walk from a peak outward ends.
+enum Side {
+    /// The first speed at which the amplitude is below the half-power level.
+    Below(f64),
+    /// The response rises above the peak first.
+    Higher,
+    /// No speed searched is below the level.
+    NotReached,
 }
 
 /// Finds the peaks of the amplitude of each coordinate in `response` (computed by
 /// [`unbalance_response`](super::unbalance_response) for `model` and `forcing`).
 ///
 /// Each interior local maximum of the sweep is refined by golden-section search on the exact
-/// response between its neighbours; the half-power speeds are found by walking the sweep
-/// outward to the first amplitude below `peak/√2` and refining the crossing with Brent's
-/// method, to 1e-9 relative. Peaks are sorted by coordinate order, then speed.
+/// response between its neighbours; the half-power speeds are found by walking outward (the
+/// sweep, then exact evaluations beyond it) to the first amplitude below `peak/√2` and
+/// refining the crossing with Brent's method, to 1e-9 relative. A local maximum next to a
+/// resonance speed of the response (singular dynamic stiffness) is that resonance: an
+/// unbounded peak with AF = ∞. Peaks are sorted by coordinate order, then speed.
 pub fn find_peaks<M: DynMatrices + ?Sized>(
     model: &M,
     forcing: &Forcing,
@@ -171,22 +134,9 @@ pub fn find_peaks<M: DynMatrices + ?Sized>(
     let eval = ResponseEvaluator::new(model, forcing)?;
     let mut solver = ComplexSolver::new(eval.n());
     let names = model.dof_names();
-    let selected: Vec<usize> = match &options.dofs {
-        None => (0..names.len()).collect(),
-        Some(list) => list
-            .iter()
-            .map(|d| {
-                names
-                    .iter()
-                    .position(|n| n == d)
-                    .ok_or_else(|| AnalysisError::UnknownDof {
-                        name: d.clone(),
-                        known: names.join(", "),
-                    })
-            })
-            .collect::<Result<_, _>>()?,
-    };
+    let selected = selected_dofs(&names, options.dofs.as_deref())?;
     let speeds = &response.speeds_rad_s;
+    let limits = model.speed_limits();
     let mut out = Vec::new();
     for &dof in &selected {
         let amp = &response.dofs[dof].amplitude;
@@ -201,47 +151,243 @@ pub fn find_peaks<M: DynMatrices + ?Sized>(
             {
                 continue;
             }
-            let mut at =
-                |s: f64| -> Result<Complex64, AnalysisError> { Ok(eval.at(s, &mut solver)?[dof]) };
-            let (nc, q) = golden_max(&mut at, speeds[i - 1], speeds[i + 1])?;
-            let peak = q.norm().max(amp[i]);
-            let level = peak / std::f64::consts::SQRT_2;
-            let lower = (0..i).rev().find(|&k| amp[k] < level);
-            let upper = (i + 1..amp.len()).find(|&k| amp[k] < level);
-            let mut crossing = |k: usize, inner: f64| -> Result<f64, AnalysisError> {
-                let (a, b) = (speeds[k], inner);
-                let mut g = |s: f64| -> Result<f64, AnalysisError> {
-                    Ok(eval.at(s, &mut solver)?[dof].norm() - level)
-                };
-                let (ga, gb) = (g(a)?, g(b)?);
-                if ga.signum() == gb.signum() {
-                    return Ok(a);
-                }
-                brent(g, a, b, ga, gb, 1e-9 * b.abs().max(a.abs()))
+            let resonance = response
+                .resonance_speeds_rad_s
+                .iter()
+                .copied()
+                .find(|&r| r > speeds[i - 1] && r < speeds[i + 1]);
+            let mut probe = Probe {
+                eval: &eval,
+                solver: &mut solver,
+                dof,
             };
-            let n1 = lower.map(|k| crossing(k, nc)).transpose()?;
-            let n2 = upper.map(|k| crossing(k, nc)).transpose()?;
-            let (half_power, af) = match (n1, n2) {
-                (Some(a), Some(b)) if b > a => {
-                    (Some((rad_s_to_rpm(a), rad_s_to_rpm(b))), Some(nc / (b - a)))
-                }
-                _ => (None, None),
+            let refined = match resonance {
+                Some(r) => Refined::unbounded(r),
+                None => probe.refine(speeds, amp, i, limits)?,
             };
-            out.push(ResponsePeak {
-                dof: names[dof].clone(),
-                speed_rad_s: nc,
-                speed_rpm: rad_s_to_rpm(nc),
-                amplitude: peak,
-                phase_deg: q.arg().to_degrees(),
-                half_power_rpm: half_power,
-                amplification_factor: af,
-                separation_margin: options
-                    .operating_range_rad_s
-                    .map(|r| separation_margin(nc, r, af)),
-            });
+            out.push(verdict(&names[dof], refined, options));
         }
     }
     Ok(out)
+}
+
+fn selected_dofs(names: &[String], dofs: Option<&[String]>) -> Result<Vec<usize>, AnalysisError> {
+    match dofs {
+        None => Ok((0..names.len()).collect()),
+        Some(list) => list
+            .iter()
+            .map(|d| {
+                names
+                    .iter()
+                    .position(|n| n == d)
+                    .ok_or_else(|| AnalysisError::UnknownDof {
+                        name: d.clone(),
+                        known: names.join(", "),
+                    })
+            })
+            .collect(),
+    }
+}
+
+/// A refined peak before its verdict.
+struct Refined {
+    nc: f64,
+    amplitude: f64,
+    phase_deg: f64,
+    half_power: Option<(f64, f64)>,
+    af: Option<f64>,
+    note: Option<String>,
+    resonance: bool,
+}
+
+impl Refined {
+    fn unbounded(nc: f64) -> Self {
+        Refined {
+            nc,
+            amplitude: f64::INFINITY,
+            phase_deg: f64::NAN,
+            half_power: None,
+            af: Some(f64::INFINITY),
+            note: Some("unbounded response: the dynamic stiffness is singular here (an undamped resonance)".into()),
+            resonance: true,
+        }
+    }
+}
+
+/// The exact response of one coordinate.
+struct Probe<'a, 'b, M: ?Sized> {
+    eval: &'a ResponseEvaluator<'a, M>,
+    solver: &'b mut ComplexSolver,
+    dof: usize,
+}
+
+impl<M: DynMatrices + ?Sized> Probe<'_, '_, M> {
+    /// The complex amplitude at `s`; infinite where the dynamic stiffness is singular.
+    fn at(&mut self, s: f64) -> Result<Complex64, AnalysisError> {
+        match self.eval.at(s, self.solver) {
+            Ok(q) => Ok(q[self.dof]),
+            Err(AnalysisError::SingularDynamicStiffness { .. }) => {
+                Ok(Complex64::new(f64::INFINITY, 0.0))
+            }
+            Err(e) => Err(e),
+        }
+    }
+
+    /// Refines the local maximum at sweep index `i` and its half-power speeds.
+    fn refine(
+        &mut self,
+        speeds: &[f64],
+        amp: &[f64],
+        i: usize,
+        limits: Option<(f64, f64)>,
+    ) -> Result<Refined, AnalysisError> {
+        let (nc, q) = golden_max(&mut |s| self.at(s), speeds[i - 1], speeds[i + 1])?;
+        if !q.norm().is_finite() {
+            return Ok(Refined::unbounded(nc));
+        }
+        let peak = q.norm().max(amp[i]);
+        let level = peak / std::f64::consts::SQRT_2;
+        let last = speeds[speeds.len() - 1];
+        let low = limits.map_or(0.0, |l| l.0.max(0.0));
+        let high = limits.map_or(3.0 * last, |l| l.1.min(3.0 * last));
+        let down: Vec<(f64, f64)> = (0..i).rev().map(|k| (speeds[k], amp[k])).collect();
+        let up: Vec<(f64, f64)> = (i + 1..speeds.len()).map(|k| (speeds[k], amp[k])).collect();
+        let lower = self.walk(&down, (speeds[0], low), level, peak)?;
+        let upper = self.walk(&up, (last, high), level, peak)?;
+        let mut cross = |s: f64| -> Result<f64, AnalysisError> {
+            let (a, b) = if s < nc { (s, nc) } else { (nc, s) };
+            let mut g = |x: f64| -> Result<f64, AnalysisError> { Ok(self.at(x)?.norm() - level) };
+            let (ga, gb) = (g(a)?, g(b)?);
+            if ga.signum() == gb.signum() {
+                return Ok(s);
+            }
+            brent(g, a, b, ga, gb, 1e-9 * b.abs().max(a.abs()))
+        };
+        let (half_power, af, note) = match (lower, upper) {
+            (Side::Below(a), Side::Below(b)) => {
+                let (n1, n2) = (cross(a)?, cross(b)?);
+                if n2 > n1 {
+                    let hp = (rad_s_to_rpm(n1), rad_s_to_rpm(n2));
+                    (Some(hp), Some(nc / (n2 - n1)), None)
+                } else {
+                    (
+                        None,
+                        None,
+                        Some("the half-power speeds coincide".to_string()),
+                    )
+                }
+            }
+            // One side rises into a higher peak (two close modes): the half-power width
+            // of the side that falls, doubled.
+            (Side::Below(a), Side::Higher) | (Side::Higher, Side::Below(a)) => {
+                let half = (cross(a)? - nc).abs();
+                let side = if a < nc { "below" } else { "above" };
+                let note = format!(
+                    "one-sided: on the other side the response rises into a higher peak, so AF = N_c/(2 |N − N_c|) from the half-power speed {side} the peak"
+                );
+                (None, (half > 0.0).then(|| nc / (2.0 * half)), Some(note))
+            }
+            (l, u) => (None, None, Some(no_half_power_note(&l, &u))),
+        };
+        Ok(Refined {
+            nc,
+            amplitude: peak,
+            phase_deg: q.arg().to_degrees(),
+            half_power,
+            af,
+            note,
+            resonance: false,
+        })
+    }
+
+    /// Walks the sweep samples `(speed, amplitude)`, ordered away from the peak, and then,
+    /// if needed, 16 exact evaluations from the sweep's end `bounds.0` to `bounds.1`.
+    fn walk(
+        &mut self,
+        samples: &[(f64, f64)],
+        bounds: (f64, f64),
+        level: f64,
+        peak: f64,
+    ) -> Result<Side, AnalysisError> {
+        for &(s, a) in samples {
+            if a > peak {
+                return Ok(Side::Higher);
+            }
+            if a < level {
+                return Ok(Side::Below(s));
+            }
+        }
+        let (end, limit) = bounds;
+        if (limit - end).abs() > 0.0 && limit.is_finite() {
+            for j in 1..=16 {
+                let s = end + (limit - end) * j as f64 / 16.0;
+                let a = self.at(s)?.norm();
+                if a > peak {
+                    return Ok(Side::Higher);
+                }
+                if a < level {
+                    return Ok(Side::Below(s));
+                }
+            }
+        }
+        Ok(Side::NotReached)
+    }
+}
+
+fn no_half_power_note(lower: &Side, upper: &Side) -> String {
+    let side = |s: &Side, name: &str| match s {
+        Side::Below(_) => None,
+        Side::Higher => Some(format!(
+            "{name} the peak the response rises above it before falling to peak/√2"
+        )),
+        Side::NotReached => Some(format!(
+            "{name} the peak the response does not fall to peak/√2 in the speeds searched"
+        )),
+    };
+    let parts: Vec<String> = [side(lower, "below"), side(upper, "above")]
+        .into_iter()
+        .flatten()
+        .collect();
+    format!("no half-power point: {}", parts.join("; "))
+}
+
+/// The peak with its API 617 verdict.
+fn verdict(dof: &str, r: Refined, options: &PeakOptions) -> ResponsePeak {
+    let above_onset = options
+        .stability_onset_rad_s
+        .is_some_and(|onset| r.nc >= onset);
+    let critically_damped = !r.resonance && r.af.is_none_or(|a| a < CRITICALLY_DAMPED_AF);
+    let mut sm = options
+        .operating_range_rad_s
+        .map(|range| separation_margin(r.nc, range, r.af));
+    let mut reason = sm.as_ref().map(|m| margin_reason(r.af, m));
+    let mut required = sm
+        .as_ref()
+        .and_then(|m| m.required.then_some(m.required_percent));
+    if above_onset && let Some(m) = sm.as_mut() {
+        m.meets = false;
+        required = None;
+        reason = Some(
+            "above the stability onset: an unstable rotor has no steady unbalance response, no margin verdict"
+                .into(),
+        );
+    }
+    ResponsePeak {
+        dof: dof.to_string(),
+        speed_rad_s: r.nc,
+        speed_rpm: rad_s_to_rpm(r.nc),
+        amplitude: r.amplitude,
+        phase_deg: r.phase_deg,
+        half_power_rpm: r.half_power,
+        amplification_factor: r.af.filter(|a| a.is_finite()),
+        amplification_factor_note: r.note,
+        critically_damped,
+        resonance: r.resonance,
+        above_stability_onset: above_onset,
+        separation_margin: sm,
+        separation_margin_required: required,
+        separation_margin_reason: reason,
+    }
 }
 
 /// Golden-section search for the maximum of |f| on [a, b]; returns (argmax, f there).

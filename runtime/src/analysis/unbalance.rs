@@ -250,8 +250,12 @@ pub struct StationResponse {
 /// Steady-state response over a speed sweep.
 ///
 /// JSON fields: `speeds_rad_s`, `speeds_rpm`, `dofs` (see [`DofResponse`]), `stations` (see
-/// [`StationResponse`]). The complex amplitudes (`complex`, per speed then per coordinate)
-/// are not serialized.
+/// [`StationResponse`]), `resonance_speeds_rad_s`, `resonance_speeds_rpm`. The complex
+/// amplitudes (`complex`, per speed then per coordinate) are not serialized.
+///
+/// A speed of the sweep at which the dynamic stiffness is singular (an undamped resonance
+/// met exactly: the response is unbounded) is listed among the resonance speeds and left out
+/// of `speeds_*`, `dofs`, `stations` and `complex`, which hold the other speeds.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct UnbalanceResponse {
     /// Speeds (rad/s).
@@ -265,6 +269,14 @@ pub struct UnbalanceResponse {
     /// The complex amplitudes Q, `complex[speed][dof]`.
     #[serde(skip)]
     pub complex: Vec<Vec<Complex64>>,
+    /// Sweep speeds (rad/s) at which the dynamic stiffness is singular: resonances of an
+    /// undamped rotor, where the response is unbounded.
+    pub resonance_speeds_rad_s: Vec<f64>,
+    /// The same (rpm).
+    pub resonance_speeds_rpm: Vec<f64>,
+    /// The speed (rad/s) from which the rotor is unstable, if the caller set it (the plots
+    /// then shade the response above it: an unstable rotor has no steady response).
+    pub stability_onset_rad_s: Option<f64>,
 }
 
 /// Solves `(K − Ω²M + iΩ(C_b + ΩG)) Q = F` at one speed.
@@ -291,17 +303,29 @@ pub(crate) fn solve_at(
             });
         }
     }
-    let w2 = spin * spin;
-    let d = solver.matrix_mut();
-    for i in 0..n {
-        for j in 0..n {
-            d[i * n + j] = Complex64::new(
-                mats.stiffness[(i, j)] - w2 * mats.mass[(i, j)],
-                spin * mats.damping[(i, j)] + w2 * mats.gyroscopic[(i, j)],
-            );
-        }
-    }
     let mut q = force.to_vec();
+    if q.iter().all(|f| *f == Complex64::default()) {
+        // No load (a speed-squared load at rest): the steady response is zero, even where
+        // the dynamic stiffness is singular (a free-free rotor at 0 rpm).
+        return Ok(q);
+    }
+    let w2 = spin * spin;
+    let (d, reference) = solver.matrix_and_reference_mut();
+    for i in 0..n {
+        let mut size = 0.0f64;
+        for j in 0..n {
+            let (k, m, c, g) = (
+                mats.stiffness[(i, j)],
+                mats.mass[(i, j)],
+                mats.damping[(i, j)],
+                mats.gyroscopic[(i, j)],
+            );
+            d[i * n + j] = Complex64::new(k - w2 * m, spin * c + w2 * g);
+            // The terms before they cancel: the reference of the singularity test.
+            size = size.max((k.abs() + w2 * m.abs()).max((spin * c).abs() + w2 * g.abs()));
+        }
+        reference[i] = size;
+    }
     solver
         .solve(&mut q)
         .map_err(|_| AnalysisError::SingularDynamicStiffness { speed: spin })?;
@@ -372,16 +396,21 @@ pub fn unbalance_response<M: DynMatrices + ?Sized>(
     check_speeds(speeds)?;
     let eval = ResponseEvaluator::new(model, forcing)?;
     let mut solver = ComplexSolver::new(eval.n());
-    let complex: Vec<Vec<Complex64>> = speeds
-        .iter()
-        .map(|&s| eval.at(s, &mut solver))
-        .collect::<Result<_, _>>()?;
-    Ok(assemble(
-        model.dof_names(),
-        &model.stations(),
-        speeds,
-        complex,
-    ))
+    let (mut solved, mut complex, mut resonances) = (Vec::new(), Vec::new(), Vec::new());
+    for &s in speeds {
+        match eval.at(s, &mut solver) {
+            Ok(q) => {
+                solved.push(s);
+                complex.push(q);
+            }
+            Err(AnalysisError::SingularDynamicStiffness { speed }) => resonances.push(speed),
+            Err(e) => return Err(e),
+        }
+    }
+    let mut r = assemble(model.dof_names(), &model.stations(), &solved, complex);
+    r.resonance_speeds_rpm = resonances.iter().map(|&s| rad_s_to_rpm(s)).collect();
+    r.resonance_speeds_rad_s = resonances;
+    Ok(r)
 }
 
 fn assemble(
@@ -415,5 +444,8 @@ fn assemble(
         dofs,
         stations,
         complex,
+        resonance_speeds_rad_s: Vec::new(),
+        resonance_speeds_rpm: Vec::new(),
+        stability_onset_rad_s: None,
     }
 }

@@ -1,4 +1,18 @@
 //! Whirl direction of a mode or an orbit at the x–y stations.
+//!
+//! # The band
+//! A station's whirl ratio `(forward − backward)/(forward + backward)` is the signed ratio of
+//! its orbit's minor to major axis. Within ±[`PLANAR_TOLERANCE`] (= 0.1: a minor axis under a
+//! tenth of the major) the orbit counts as planar, a line, not as forward or backward. A mode
+//! is `mixed` when one of its stations whirls forward and another backward beyond the band;
+//! otherwise its direction is that of its amplitude-weighted ratio, with the same band.
+//!
+//! # Repeated eigenvalues
+//! An isotropic rotor at rest has each frequency twice and any combination of the two
+//! eigenvectors is a mode; the solver returns an arbitrary pair (often two planar ones).
+//! [`circular_basis`] replaces such a pair by the combinations that whirl most forward and
+//! most backward (the circular modes the rotor continues into once it spins), backward first,
+//! so labels and order agree with those at the next speed.
 
 use num_complex::Complex64;
 use serde::Serialize;
@@ -6,8 +20,10 @@ use std::sync::Arc;
 
 use super::stations::Station;
 
-/// Below this |whirl ratio| a station's orbit counts as planar (a line).
-pub const PLANAR_TOLERANCE: f64 = 1e-3;
+/// Below this |whirl ratio| (minor/major axis) an orbit counts as planar (see the module doc).
+pub const PLANAR_TOLERANCE: f64 = 0.1;
+/// Two eigenvalues closer than this × their modulus are one repeated eigenvalue.
+pub const REPEATED_TOLERANCE: f64 = 1e-8;
 /// Stations whose orbit is smaller than this fraction of the shape's largest component do not
 /// vote on the mode's whirl direction (a mode of other coordinates only has direction `none`).
 pub const STILL_TOLERANCE: f64 = 1e-6;
@@ -55,7 +71,8 @@ pub struct StationWhirl {
 /// JSON fields: `direction`, `ratio`, `stations`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Whirl {
-    /// Forward/backward/planar when every moving station agrees, mixed otherwise.
+    /// Mixed when moving stations whirl forward and backward beyond the band, otherwise the
+    /// direction of `ratio` (planar within ±[`PLANAR_TOLERANCE`]).
     pub direction: WhirlDirection,
     /// Amplitude-weighted ratio over the stations: `(Σ forward − Σ backward)/(Σ forward + Σ backward)`.
     pub ratio: f64,
@@ -93,8 +110,8 @@ pub fn classify(shape: &[Complex64], stations: &[Station]) -> Whirl {
         .map(|v| v.norm_sqr())
         .fold(0.0, f64::max)
         .sqrt();
-    let mut overall: Option<WhirlDirection> = None;
     let (mut sf, mut sb) = (0.0, 0.0);
+    let (mut any_forward, mut any_backward, mut any_moving) = (false, false, false);
     let per_station = stations
         .iter()
         .map(|s| {
@@ -110,11 +127,9 @@ pub fn classify(shape: &[Complex64], stations: &[Station]) -> Whirl {
             if moving {
                 sf += f;
                 sb += b;
-                overall = Some(match overall {
-                    None => direction,
-                    Some(d) if d == direction => d,
-                    Some(_) => WhirlDirection::Mixed,
-                });
+                any_moving = true;
+                any_forward |= direction == WhirlDirection::Forward;
+                any_backward |= direction == WhirlDirection::Backward;
             }
             StationWhirl {
                 station: s.name.clone(),
@@ -130,9 +145,113 @@ pub fn classify(shape: &[Complex64], stations: &[Station]) -> Whirl {
     } else {
         0.0
     };
+    let direction = if !any_moving {
+        WhirlDirection::None
+    } else if any_forward && any_backward {
+        WhirlDirection::Mixed
+    } else {
+        direction_of_ratio(ratio)
+    };
     Whirl {
-        direction: overall.unwrap_or(WhirlDirection::None),
+        direction,
         ratio,
         stations: per_station,
     }
+}
+
+/// Replaces each pair of (nearly) equal eigenvalues' eigenvectors (relative distance below
+/// [`REPEATED_TOLERANCE`]) by the most backward and most forward combinations of their span
+/// at `stations`, backward first (see the module doc). Nothing changes without stations or
+/// when the pair does not move the stations independently.
+pub(crate) fn circular_basis(pairs: &mut [(Complex64, Vec<Complex64>)], stations: &[Station]) {
+    if stations.is_empty() {
+        return;
+    }
+    let mut used = vec![false; pairs.len()];
+    for i in 0..pairs.len() {
+        if used[i] {
+            continue;
+        }
+        let partner = (i + 1..pairs.len()).find(|&j| {
+            !used[j]
+                && (pairs[i].0 - pairs[j].0).norm()
+                    <= REPEATED_TOLERANCE * pairs[i].0.norm().max(pairs[j].0.norm())
+        });
+        let Some(j) = partner else { continue };
+        if let Some((back, fwd)) = circular_pair(&pairs[i].1, &pairs[j].1, stations) {
+            used[i] = true;
+            used[j] = true;
+            // Backward first: it gets the eigenvalue of lower frequency.
+            let (lo, hi) = if pairs[i].0.im <= pairs[j].0.im {
+                (i, j)
+            } else {
+                (j, i)
+            };
+            pairs[lo].1 = back;
+            pairs[hi].1 = fwd;
+        }
+    }
+}
+
+/// The combinations `c1 u1 + c2 u2` extremal in Σ|forward|² − Σ|backward|² over
+/// Σ|forward|² + Σ|backward|² at the stations: a 2 × 2 Hermitian pencil `H c = μ S c`.
+fn circular_pair(
+    u1: &[Complex64],
+    u2: &[Complex64],
+    stations: &[Station],
+) -> Option<(Vec<Complex64>, Vec<Complex64>)> {
+    let i = Complex64::new(0.0, 1.0);
+    let (mut h, mut s) = (
+        [[Complex64::default(); 2]; 2],
+        [[Complex64::default(); 2]; 2],
+    );
+    for st in stations {
+        let f = [
+            (u1[st.x] + i * u1[st.y]) * 0.5,
+            (u2[st.x] + i * u2[st.y]) * 0.5,
+        ];
+        let b = [
+            (u1[st.x] - i * u1[st.y]) * 0.5,
+            (u2[st.x] - i * u2[st.y]) * 0.5,
+        ];
+        for r in 0..2 {
+            for c in 0..2 {
+                let ff = f[r].conj() * f[c];
+                let bb = b[r].conj() * b[c];
+                h[r][c] += ff - bb;
+                s[r][c] += ff + bb;
+            }
+        }
+    }
+    // det(H − μS) = aμ² + bμ + c = 0, real roots for Hermitian H, S > 0.
+    let (h11, h22, h12) = (h[0][0].re, h[1][1].re, h[0][1]);
+    let (s11, s22, s12) = (s[0][0].re, s[1][1].re, s[0][1]);
+    let a = s11 * s22 - s12.norm_sqr();
+    if !(a > 1e-12 * s11 * s22) {
+        return None;
+    }
+    let b = -(h11 * s22 + h22 * s11) + 2.0 * (h12 * s12.conj()).re;
+    let c = h11 * h22 - h12.norm_sqr();
+    let disc = (b * b - 4.0 * a * c).max(0.0).sqrt();
+    let vector = |mu: f64| {
+        let (a11, a22, a12) = (h11 - mu * s11, h22 - mu * s22, h12 - mu * s12);
+        // A null vector of [[a11, a12], [conj(a12), a22]] from its larger row.
+        let c = if a11.abs() >= a22.abs() {
+            [-a12, Complex64::new(a11, 0.0)]
+        } else {
+            [Complex64::new(a22, 0.0), -a12.conj()]
+        };
+        let v: Vec<Complex64> = u1
+            .iter()
+            .zip(u2)
+            .map(|(p, q)| c[0] * p + c[1] * q)
+            .collect();
+        v
+    };
+    let (back, fwd) = (
+        vector((-b - disc) / (2.0 * a)),
+        vector((-b + disc) / (2.0 * a)),
+    );
+    let moves = |v: &[Complex64]| v.iter().any(|z| z.norm_sqr() > 0.0);
+    (moves(&back) && moves(&fwd)).then_some((back, fwd))
 }

@@ -37,8 +37,41 @@ fn unit_label(dofs: &[&str]) -> &'static str {
     }
 }
 
+/// The title of a plot of `response`, with the unstable range when there is one.
+fn titled(name: &str, response: &UnbalanceResponse) -> String {
+    match unstable_from_rpm(response) {
+        Some(n) => format!("{name}: unstable above {n:.0} rpm, no steady response there"),
+        None => name.to_string(),
+    }
+}
+
+/// The stability onset (rpm) if it lies inside the sweep.
+fn unstable_from_rpm(response: &UnbalanceResponse) -> Option<f64> {
+    let onset = crate::analysis::rad_s_to_rpm(response.stability_onset_rad_s?);
+    let last = *response.speeds_rpm.last()?;
+    (onset <= last).then_some(onset)
+}
+
+/// Shades the speeds above the stability onset (if any) from `y0` to `y1`.
+fn shade_unstable(
+    chart: &mut SpeedChart<'_, '_>,
+    response: &UnbalanceResponse,
+    (x1, y0, y1): (f64, f64, f64),
+) -> Result<(), AnalysisError> {
+    if let Some(n) = unstable_from_rpm(response) {
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [(n, y0), (x1, y1)],
+                RGBColor(205, 40, 40).mix(0.12).filled(),
+            )))
+            .map_err(plot_err)?;
+    }
+    Ok(())
+}
+
 /// Bode plot: amplitude (µm or µrad) and phase (degrees) versus speed (rpm) of the coordinates
-/// `dofs`, in two panels.
+/// `dofs`, in two panels. Speeds above the response's stability onset, if set, are shaded
+/// and the title says that there is no steady response there.
 pub fn bode_svg(response: &UnbalanceResponse, dofs: &[&str]) -> Result<String, AnalysisError> {
     if dofs.is_empty() {
         return Err(AnalysisError::InvalidInput(
@@ -54,7 +87,7 @@ pub fn bode_svg(response: &UnbalanceResponse, dofs: &[&str]) -> Result<String, A
         let root = SVGBackend::with_string(&mut svg, (SIZE.0, SIZE.1 + 160)).into_drawing_area();
         root.fill(&WHITE).map_err(plot_err)?;
         let root = root
-            .titled("Unbalance response (Bode)", (FONT, 26))
+            .titled(&titled("Unbalance response (Bode)", response), (FONT, 24))
             .map_err(plot_err)?;
         let (top, bottom) = root.split_vertically((SIZE.1 + 160 - 40) * 55 / 100);
         let rpm = &response.speeds_rpm;
@@ -77,6 +110,7 @@ pub fn bode_svg(response: &UnbalanceResponse, dofs: &[&str]) -> Result<String, A
             "Rotor speed (rpm)",
             format!("Amplitude ({unit}, 0-peak)"),
         )?;
+        shade_unstable(&mut chart, response, (x1, 0.0, y1))?;
         for (k, &i) in idx.iter().enumerate() {
             let color = palette(k);
             let d = &response.dofs[i];
@@ -111,6 +145,7 @@ pub fn bode_svg(response: &UnbalanceResponse, dofs: &[&str]) -> Result<String, A
             .light_line_style(RGBColor(235, 235, 235))
             .draw()
             .map_err(plot_err)?;
+        shade_unstable(&mut chart, response, (x1, -180.0, 180.0))?;
         for (k, &i) in idx.iter().enumerate() {
             let color = palette(k);
             let d = &response.dofs[i];
@@ -157,7 +192,10 @@ pub fn polar_svg(response: &UnbalanceResponse, dof: &str) -> Result<String, Anal
         let root = SVGBackend::with_string(&mut svg, (side + 60, side)).into_drawing_area();
         root.fill(&WHITE).map_err(plot_err)?;
         let mut chart = ChartBuilder::on(&root)
-            .caption(format!("Polar plot of {dof}"), (FONT, 26))
+            .caption(
+                titled(&format!("Polar plot of {dof}"), response),
+                (FONT, 22),
+            )
             .margin(16)
             .margin_right(40)
             .x_label_area_size(52)

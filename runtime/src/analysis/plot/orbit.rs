@@ -58,11 +58,20 @@ pub fn orbit_svg(
         root.fill(&WHITE).map_err(plot_err)?;
         let mut chart = ChartBuilder::on(&root)
             .caption(
-                format!(
-                    "Orbit at station {station}, {:.0} rpm ({sense} whirl)",
-                    response.speeds_rpm[speed_index]
-                ),
-                (FONT, 24),
+                {
+                    let rpm = response.speeds_rpm[speed_index];
+                    let unstable = response
+                        .stability_onset_rad_s
+                        .is_some_and(|o| response.speeds_rad_s[speed_index] >= o);
+                    if unstable {
+                        format!(
+                            "Orbit at {station}, {rpm:.0} rpm: above the stability onset, no steady orbit"
+                        )
+                    } else {
+                        format!("Orbit at station {station}, {rpm:.0} rpm ({sense} whirl)")
+                    }
+                },
+                (FONT, 22),
             )
             .margin(16)
             .margin_right(40)
