@@ -93,9 +93,11 @@ fn campbell_tracks_and_svg() {
             assert_eq!(m[key].as_array().unwrap().len(), 61, "{key}");
         }
     }
-    // Track 0 starts as the 62 Hz forward mode.
+    // Track 0 starts as the 62 Hz mode, nearly planar on the anisotropic bearings (whirl
+    // ratio 0.02, inside the ±0.1 planar band).
     assert!((f(&modes[0]["frequency_hz"][0]) - 61.98).abs() < 0.01);
-    assert_eq!(modes[0]["whirl"][0], "forward");
+    assert_eq!(modes[0]["whirl"][0], "planar");
+    assert!(f(&modes[0]["whirl_ratio"][0]).abs() < 0.1);
     let s = std::fs::read_to_string(&svg).unwrap();
     assert!(s.starts_with("<svg") && s.contains("Campbell diagram"));
     let text = ok(&["campbell", "eight-dof", "--speeds", "0:30000:31"]);
@@ -125,10 +127,13 @@ fn critical_speeds_match_the_analysis() {
         assert!((f(&a["rpm"]) - b.speed_rpm).abs() < 1e-6 * b.speed_rpm);
         assert_eq!(a["order"], 1.0);
     }
-    // The first forward critical speed: the 62 Hz mode meets 1X at 3719 rpm.
+    // The first critical speed: the 62 Hz mode (nearly planar: whirl ratio 0.02) meets 1X
+    // at 3719 rpm; the first forward one is the 257 Hz mode at 15 435 rpm.
+    assert!((f(&c[0]["rpm"]) - 3719.0).abs() < 1.0, "{}", c[0]);
+    assert_eq!(c[0]["whirl"], "planar");
     let first_forward = c.iter().find(|x| x["whirl"] == "forward").unwrap();
     assert!(
-        (f(&first_forward["rpm"]) - 3719.0).abs() < 1.0,
+        (f(&first_forward["rpm"]) - 15_435.0).abs() < 5.0,
         "{first_forward}"
     );
     let j = json(&ok(&[
@@ -475,7 +480,7 @@ fn report_runs_every_analysis() {
     let summary = ok(&["report", "eight-dof", "--out", out.to_str().unwrap()]);
     for s in [
         "modes at 0 rpm",
-        "1X critical speeds: 3719 rpm (forward)",
+        "1X critical speeds: 3719 rpm (planar)",
         "stable over 0 to 30000 rpm",
         "peak unbalance response",
         "AF",

@@ -96,7 +96,7 @@ fn report_renders_in_headless_chromium() {
             "`{id}` draws nothing"
         );
     }
-    assert!(dom.contains("1X critical speeds: 3719 rpm (forward)"));
+    assert!(dom.contains("1X critical speeds: 3719 rpm (planar)"));
     assert!(dom.contains("stable over 0 to 30000 rpm"));
     assert!(dom.contains("Equations of motion") && dom.contains("3*ei/l^3"));
     assert!(!dom.contains("http://") || dom.contains("http://www.w3.org/2000/svg"));

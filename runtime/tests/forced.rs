@@ -213,13 +213,13 @@ fn api_617_separation_margin_rules() {
 /// u/m above the peak, never below peak/√2 = 0.96 u/m: no upper half-power point.
 #[test]
 fn a_peak_without_half_power_points_is_critically_damped_and_needs_no_margin() {
-    let (m, k, u) = (2.0, 800.0, 1e-3);
+    let (m, k, u): (f64, f64, f64) = (2.0, 800.0, 1e-3);
     let c = 0.4 * 2.0 * (k * m).sqrt();
     let model = jeffcott(m, k, c);
     let forcing = Forcing::new(vec![RotatingLoad::unbalance("x", "y", u, 0.0)]);
     let speeds = SpeedRange::new(5.0, 40.0, 141).speeds().unwrap();
     let r = unbalance_response(&model, &forcing, &speeds).unwrap();
-    let wpeak = 20.0 / (1.0f64 - 2.0 * 0.16).sqrt();
+    let wpeak = 20.0f64 / (1.0f64 - 2.0 * 0.16).sqrt();
     let options = PeakOptions {
         dofs: Some(vec!["x".into()]),
         // Just above the peak: a margin of a few percent, far below 26 %.

@@ -274,11 +274,15 @@ fn eigen_solver_failure_and_singular_dynamic_stiffness_are_typed_errors() {
         modal_analysis(&model, 0.0),
         Err(AnalysisError::EigenSolver { .. })
     ));
-    // Undamped Jeffcott exactly at resonance: K − Ω²M = 0.
+    // Undamped Jeffcott exactly at resonance: K − Ω²M = 0. A sweep lists the speed as a
+    // resonance; the steady state there (a time response's start) is a typed error.
     let model = common::jeffcott(1.0, 100.0, 0.0);
     let forcing = Forcing::new(vec![RotatingLoad::unbalance("x", "y", 1e-3, 0.0)]);
+    let r = unbalance_response(&model, &forcing, &[10.0]).unwrap();
+    assert_eq!(r.resonance_speeds_rad_s, vec![10.0]);
+    assert!(r.speeds_rad_s.is_empty());
     assert_eq!(
-        unbalance_response(&model, &forcing, &[10.0]).unwrap_err(),
+        steady_state_initial_conditions(&model, &forcing, 10.0).unwrap_err(),
         AnalysisError::SingularDynamicStiffness { speed: 10.0 }
     );
 }
