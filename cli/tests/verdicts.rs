@@ -93,12 +93,13 @@ fn the_operating_range_is_stated_and_flagged_when_it_is_the_default() {
     assert!(!text.contains("an assumption"), "{text}");
 }
 
-/// chain:10 goes unstable at about 1638 rpm: no peak above that gets a "meets".
+/// chain:3 goes unstable at about 1345 rpm (the chain:10, at 1638 rpm, is the same
+/// case but slow in a debug build): no peak above that gets a "meets".
 #[test]
 fn an_unstable_rotor_has_no_margin_verdict_above_the_onset() {
-    let j = json(&ok(&["unbalance", "chain:10", "--json"]));
+    let j = json(&ok(&["unbalance", "chain:3", "--json"]));
     let onset = f(&j["stability_onset_rpm"]);
-    assert!((onset - 1638.0).abs() < 5.0, "onset {onset}");
+    assert!((onset - 1345.0).abs() < 2.0, "onset {onset}");
     assert!(j["stability_note"].as_str().unwrap().contains("no steady"));
     let peaks = j["peaks"].as_array().unwrap();
     assert!(peaks.iter().any(|p| f(&p["rpm"]) > onset), "{peaks:?}");
@@ -110,7 +111,7 @@ fn an_unstable_rotor_has_no_margin_verdict_above_the_onset() {
             assert!(p["separation_margin_required"].is_null(), "{p}");
         }
     }
-    let text = ok(&["unbalance", "chain:10", "--dofs", "x_5,y_5"]);
+    let text = ok(&["unbalance", "chain:3", "--dofs", "x_2,y_2"]);
     assert!(text.contains("UNSTABLE from"), "{text}");
     assert!(text.contains("unstable"), "{text}");
 }
@@ -118,7 +119,7 @@ fn an_unstable_rotor_has_no_margin_verdict_above_the_onset() {
 #[test]
 fn the_report_says_where_the_rotor_is_unstable() {
     let dir = tmp_dir("report-chain");
-    let text = ok(&["report", "chain:10", "--out", dir.to_str().unwrap()]);
+    let text = ok(&["report", "chain:3", "--out", dir.to_str().unwrap()]);
     assert!(text.contains("no steady unbalance response"), "{text}");
     assert!(!text.contains("meets)"), "{text}");
     let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
@@ -189,11 +190,11 @@ fn a_double_critical_speed_is_labelled_backward_and_forward() {
 fn equations_print_the_unbalance_forcing() {
     let text = ok(&["equations", "jeffcott"]);
     assert!(
-        text.contains("R[x] += omega^2*(unbalance.static)*cos(omega*t)"),
+        text.contains("R[x] += Ω^2*(unbalance.static)*cos(Ω*t)"),
         "{text}"
     );
     assert!(
-        text.contains("R[y] += omega^2*(unbalance.static)*sin(omega*t)"),
+        text.contains("R[y] += Ω^2*(unbalance.static)*sin(Ω*t)"),
         "{text}"
     );
     let j = json(&ok(&["equations", "jeffcott", "--json"]));
