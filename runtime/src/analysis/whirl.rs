@@ -227,7 +227,7 @@ fn circular_pair(
     let (h11, h22, h12) = (h[0][0].re, h[1][1].re, h[0][1]);
     let (s11, s22, s12) = (s[0][0].re, s[1][1].re, s[0][1]);
     let a = s11 * s22 - s12.norm_sqr();
-    if !(a > 1e-12 * s11 * s22) {
+    if !super::error::above(a, 1e-12 * s11 * s22) {
         return None;
     }
     let b = -(h11 * s22 + h22 * s11) + 2.0 * (h12 * s12.conj()).re;
