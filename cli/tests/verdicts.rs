@@ -142,15 +142,19 @@ fn an_undamped_rotor_sweeps_through_an_exact_resonance() {
     let w = 3000.0 * std::f64::consts::TAU / 60.0;
     let params = dir.join("undamped.toml");
     std::fs::write(&params, format!("c = 0.0\nk = {:?}\n", 10.0 * w * w)).unwrap();
-    let j = json(&ok(&[
-        "unbalance",
-        "jeffcott",
-        "--params",
-        params.to_str().unwrap(),
-        "--speeds",
-        "0:6000:61",
-        "--json",
-    ]));
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "unbalance",
+            "jeffcott",
+            "--params",
+            params.to_str().unwrap(),
+            "--speeds",
+            "0:6000:61",
+        ];
+        args.extend_from_slice(extra);
+        ok(&args)
+    };
+    let j = json(&run(&["--json"]));
     let res: Vec<f64> = j["resonance_speeds_rpm"]
         .as_array()
         .unwrap()
@@ -163,14 +167,7 @@ fn an_undamped_rotor_sweeps_through_an_exact_resonance() {
     let peak = &j["peaks"][0];
     assert_eq!(peak["resonance"], true, "{peak}");
     assert!((f(&peak["rpm"]) - 3000.0).abs() < 1e-6, "{peak}");
-    let text = ok(&[
-        "unbalance",
-        "jeffcott",
-        "--params",
-        params.to_str().unwrap(),
-        "--speeds",
-        "0:6000:61",
-    ]);
+    let text = run(&[]);
     assert!(text.contains("resonance at 3000 rpm"), "{text}");
     let _ = std::fs::remove_dir_all(&dir);
 }
