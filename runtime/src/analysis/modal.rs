@@ -8,7 +8,7 @@ use super::eigen::{PencilRef, eigenpairs, eigenpairs_lifted};
 use super::error::{AnalysisError, above, finite};
 use super::speeds::rad_s_to_rpm;
 use super::stations::Station;
-use super::whirl::{Whirl, classify};
+use super::whirl::{Whirl, circular_basis, classify};
 use crate::error::ModelError;
 use crate::massless::{StateForm, state_form};
 use crate::state_space::{DynMatrices, SystemMatrices, check_finite};
@@ -196,7 +196,7 @@ pub fn modal_from_matrices(
         spin,
         k: &mats.stiffness,
     };
-    let pairs = match state_of(mats, spin)? {
+    let mut pairs = match state_of(mats, spin)? {
         State::Regular(a) => eigenpairs(&a, &pencil, spin)?,
         State::Massless(form) => {
             let cond = &form.condensation;
@@ -205,6 +205,7 @@ pub fn modal_from_matrices(
             eigenpairs_lifted(&a, &pencil, spin, Some((form.retained(), &lift)))?
         }
     };
+    circular_basis(&mut pairs.oscillatory, stations);
     let max_real_part = pairs
         .real
         .iter()
