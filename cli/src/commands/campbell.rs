@@ -204,8 +204,8 @@ pub fn stability(model: &Loaded, d: &mut CampbellDiagram) -> Result<StabilityJso
     })
 }
 
-/// The size under which a real part counts as zero at one speed (the runtime's
-/// `ModalAnalysis::marginal_tolerance`: 1e-9 × the largest |λ|).
+/// The runtime's model-wide summary `ModalAnalysis::marginal_tolerance` at one speed: the
+/// tolerance the eigenvalue with the largest real part is judged against (its error bound).
 pub fn marginal_tolerance(m: &rotorgen::analysis::ModalAnalysis) -> f64 {
     m.marginal_tolerance
 }

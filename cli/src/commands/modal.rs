@@ -40,7 +40,7 @@ pub struct ModeJson {
     pub whirl: WhirlDirection,
     /// (Σ forward − Σ backward)/(Σ forward + Σ backward) over the stations.
     pub whirl_ratio: f64,
-    /// σ ≤ 0.
+    /// σ ≤ the mode's own error bound (σ = 0 within rounding).
     pub stable: bool,
     /// The displacement part of the eigenvector (largest component 1), one per DOF.
     pub shape: Vec<ComplexJson>,
@@ -68,15 +68,15 @@ pub struct ModalJson {
 }
 
 /// The JSON form of a modal analysis.
-/// Real parts within 1e-9 × the largest |λ| of zero count as zero: an undamped mode is
-/// marginally stable, not unstable by rounding.
+/// Each real part is judged against its own eigenvalue's error bound (the runtime's
+/// `Mode::stable`, `ModalAnalysis::stable`): an undamped mode is marginally stable, not
+/// unstable by rounding, and a small but resolved positive real part is unstable.
 pub fn to_json(model: &Loaded, speed_rpm: f64, m: &ModalAnalysis) -> ModalJson {
-    let tol = crate::commands::campbell::marginal_tolerance(m);
     ModalJson {
         model: model.label.clone(),
         speed_rpm,
         speed_rad_s: m.speed_rad_s,
-        stable: m.max_real_part <= tol,
+        stable: m.stable,
         max_real_part: m.max_real_part,
         dofs: model.dofs(),
         modes: m
@@ -96,7 +96,7 @@ pub fn to_json(model: &Loaded, speed_rpm: f64, m: &ModalAnalysis) -> ModalJson {
                 log_dec: mode.log_dec,
                 whirl: mode.whirl.direction,
                 whirl_ratio: mode.whirl.ratio,
-                stable: mode.eigenvalue.re <= tol,
+                stable: mode.stable,
                 shape: mode
                     .shape
                     .iter()

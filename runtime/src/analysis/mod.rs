@@ -53,6 +53,7 @@ pub use unbalance::{
     UnbalanceResponse, forcing_vector, unbalance_response,
 };
 
+pub use eigen::EigenSolverPath;
 pub use error::AnalysisError;
 pub use matrix_model::MatrixModel;
 pub use modal::{MARGINAL_TOLERANCE, ModalAnalysis, Mode, modal_analysis, modal_from_matrices};

@@ -4,7 +4,7 @@ use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use serde::Serialize;
 
-use super::eigen::{PencilRef, eigenpairs};
+use super::eigen::{EigenSolverPath, PencilRef, eigenpairs};
 use super::error::{AnalysisError, above, finite};
 use super::speeds::rad_s_to_rpm;
 use super::stations::Station;
@@ -16,8 +16,8 @@ use crate::state_space::{DynMatrices, SystemMatrices, check_finite};
 ///
 /// JSON fields: `eigenvalue` (`[re, im]`, 1/s), `damped_natural_frequency_hz`,
 /// `damped_natural_frequency_rad_s`, `undamped_natural_frequency_hz`,
-/// `undamped_natural_frequency_rad_s`, `damping_ratio`, `log_dec`, `stable`, `whirl`
-/// (see [`Whirl`]), `shape` (array of `[re, im]`, one per coordinate).
+/// `undamped_natural_frequency_rad_s`, `damping_ratio`, `log_dec`, `error_bound`, `stable`,
+/// `whirl` (see [`Whirl`]), `shape` (array of `[re, im]`, one per coordinate).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Mode {
     /// λ = σ + iω_d (1/s), ω_d > 0.
@@ -34,7 +34,15 @@ pub struct Mode {
     pub damping_ratio: f64,
     /// Logarithmic decrement δ = −2πσ/ω_d.
     pub log_dec: f64,
-    /// σ ≤ the analysis' marginal tolerance (see [`ModalAnalysis`]).
+    /// First-order bound (1/s) of the rounding error of the computed eigenvalue:
+    /// `2n ε ‖B‖ κ_B(λ)`, B the balanced state matrix the QR iterated on and κ_B the
+    /// eigenvalue's condition number (left and right eigenvectors). At least 1e-10 |λ| for
+    /// numerically repeated eigenvalues.
+    pub error_bound: f64,
+    /// σ ≤ `error_bound`: a real part within the mode's own accuracy of zero counts as zero
+    /// (an undamped or purely gyroscopic mode is marginally stable, not unstable by rounding);
+    /// a real part resolved above it is an instability, however small next to the model's
+    /// other eigenvalues.
     pub stable: bool,
     /// Whirl at each station and overall.
     pub whirl: Whirl,
@@ -61,12 +69,14 @@ impl Mode {
 ///
 /// JSON fields: `speed_rad_s`, `speed_rpm`, `modes` (ascending damped natural frequency, see
 /// [`Mode`]), `real_eigenvalues` (1/s, overdamped or rigid-body roots, ascending),
-/// `max_real_part` (1/s, over every eigenvalue), `marginal_tolerance` (1/s), `stable`
-/// (`max_real_part ≤ marginal_tolerance`).
+/// `max_real_part` (1/s, over every eigenvalue), `marginal_tolerance` (1/s),
+/// `stability_margin` (1/s), `stable`, `eigen_solver` (see [`EigenSolverPath`]).
 ///
-/// Real parts within `marginal_tolerance` = [`MARGINAL_TOLERANCE`] × the largest |λ| of zero
-/// count as zero: an undamped or purely gyroscopic model is marginally stable, not unstable by
-/// the rounding of its eigenvalues (about 1e-16 × |λ|).
+/// Each eigenvalue's real part is judged against its own accuracy: a mode's against its
+/// [`Mode::error_bound`], a real eigenvalue's (no vector is computed for it) against
+/// [`MARGINAL_TOLERANCE`] × the largest |λ|. So an undamped or purely gyroscopic model is
+/// marginally stable, not unstable by the rounding of its eigenvalues, and a small but resolved
+/// positive real part (a soft, cross-coupled station next to a stiff one) is an instability.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ModalAnalysis {
     /// Spin speed Ω (rad/s).
@@ -79,13 +89,22 @@ pub struct ModalAnalysis {
     pub real_eigenvalues: Vec<f64>,
     /// The largest real part of any eigenvalue (1/s).
     pub max_real_part: f64,
-    /// Real parts at most this (1/s) count as zero: [`MARGINAL_TOLERANCE`] × the largest |λ|.
+    /// Model-wide summary: the tolerance (1/s) the eigenvalue with the largest real part is
+    /// judged against (its mode's `error_bound`, or for a real eigenvalue
+    /// [`MARGINAL_TOLERANCE`] × the largest |λ|). The verdict itself is `stability_margin`'s.
     pub marginal_tolerance: f64,
-    /// True when no eigenvalue has a real part above `marginal_tolerance`.
+    /// The largest `Re λ − tolerance of λ` over every eigenvalue (1/s): positive when some
+    /// eigenvalue's real part is resolved above zero.
+    pub stability_margin: f64,
+    /// True when no eigenvalue has a real part above its own tolerance
+    /// (`stability_margin ≤ 0`).
     pub stable: bool,
+    /// The eigen-solver back end that computed the modes.
+    pub eigen_solver: EigenSolverPath,
 }
 
-/// Relative size (to the largest |λ| at that speed) under which a real part counts as zero.
+/// Relative size (to the largest |λ| at that speed) under which the real part of a real
+/// eigenvalue counts as zero (rigid-body roots come out as small numbers of either sign).
 pub const MARGINAL_TOLERANCE: f64 = 1e-9;
 
 /// Modal analysis of `model` at spin speed `spin` (rad/s).
@@ -151,22 +170,36 @@ pub fn modal_from_matrices(
         k: &mats.stiffness,
     };
     let pairs = eigenpairs(&a, &pencil, spin)?;
-    let max_real_part = pairs
-        .real
-        .iter()
-        .copied()
-        .chain(pairs.oscillatory.iter().map(|(l, _)| l.re))
-        .fold(if n == 0 { 0.0 } else { f64::NEG_INFINITY }, f64::max);
     let largest = pairs
         .real
         .iter()
         .map(|v| v.abs())
         .chain(pairs.oscillatory.iter().map(|(l, _)| l.norm()))
         .fold(0.0, f64::max);
-    let marginal_tolerance = MARGINAL_TOLERANCE * largest;
+    let real_tolerance = MARGINAL_TOLERANCE * largest;
+    // (Re λ, its tolerance) of every eigenvalue.
+    let judged = pairs.real.iter().map(|&r| (r, real_tolerance)).chain(
+        pairs
+            .oscillatory
+            .iter()
+            .zip(&pairs.error_bounds)
+            .map(|((l, _), &b)| (l.re, b)),
+    );
+    let (mut max_real_part, mut marginal_tolerance, mut stability_margin) = if n == 0 {
+        (0.0, 0.0, 0.0)
+    } else {
+        (f64::NEG_INFINITY, 0.0, f64::NEG_INFINITY)
+    };
+    for (re, tol) in judged {
+        if re > max_real_part {
+            (max_real_part, marginal_tolerance) = (re, tol);
+        }
+        stability_margin = stability_margin.max(re - tol);
+    }
     let mut real_eigenvalues = pairs.real;
     let mut modes = Vec::with_capacity(pairs.oscillatory.len());
-    for (lambda, mut shape) in pairs.oscillatory {
+    for ((lambda, mut shape), error_bound) in pairs.oscillatory.into_iter().zip(pairs.error_bounds)
+    {
         // Normalize on the largest component.
         let (imax, _) = shape.iter().enumerate().fold((0, -1.0), |acc, (i, v)| {
             if v.norm_sqr() > acc.1 {
@@ -183,7 +216,7 @@ pub fn modal_from_matrices(
             }
             shape[imax] = Complex64::new(1.0, 0.0);
         }
-        modes.push(mode_from(lambda, shape, stations, marginal_tolerance));
+        modes.push(mode_from(lambda, shape, stations, error_bound));
     }
     modes.sort_by(|a, b| {
         a.damped_natural_frequency_rad_s
@@ -198,7 +231,9 @@ pub fn modal_from_matrices(
         real_eigenvalues,
         max_real_part,
         marginal_tolerance,
-        stable: max_real_part <= marginal_tolerance,
+        stability_margin,
+        stable: stability_margin <= 0.0,
+        eigen_solver: pairs.solver,
     })
 }
 
@@ -206,7 +241,7 @@ fn mode_from(
     lambda: Complex64,
     shape: Vec<Complex64>,
     stations: &[Station],
-    marginal_tolerance: f64,
+    error_bound: f64,
 ) -> Mode {
     let sigma = lambda.re;
     let omega = lambda.im;
@@ -220,7 +255,8 @@ fn mode_from(
         undamped_natural_frequency_rad_s: wn,
         damping_ratio: if wn > 0.0 { -sigma / wn } else { 0.0 },
         log_dec: -tau * sigma / omega,
-        stable: sigma <= marginal_tolerance,
+        error_bound,
+        stable: sigma <= error_bound,
         whirl: classify(&shape, stations),
         shape,
     }

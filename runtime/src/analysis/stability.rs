@@ -53,8 +53,8 @@ pub enum StabilityOnset {
     },
 }
 
-/// Finds the lowest speed of the sweep where the largest real part of the eigenvalues turns
-/// positive (exceeds the speed's marginal tolerance, see
+/// Finds the lowest speed of the sweep where some eigenvalue's real part turns positive
+/// (exceeds that eigenvalue's own tolerance, `stability_margin > 0`, see
 /// [`ModalAnalysis`](super::ModalAnalysis)), brackets it between two sweep speeds and refines it by bisection to
 /// [`ONSET_TOLERANCE_RPM`]. `model` must be the model of `diagram`.
 pub fn stability_onset<M: DynMatrices + ?Sized>(
@@ -65,12 +65,8 @@ pub fn stability_onset<M: DynMatrices + ?Sized>(
     if mr.is_empty() || diagram.modal.len() != mr.len() {
         return Err(AnalysisError::EmptySpeedRange);
     }
-    // Above zero by more than the speed's marginal tolerance (see `ModalAnalysis`).
-    let positive: Vec<bool> = mr
-        .iter()
-        .zip(&diagram.modal)
-        .map(|(&v, m)| v > m.marginal_tolerance)
-        .collect();
+    // Some eigenvalue's real part resolved above zero (see `ModalAnalysis::stability_margin`).
+    let positive: Vec<bool> = diagram.modal.iter().map(|m| !m.stable).collect();
     if positive[0] {
         return Ok(StabilityOnset::UnstableAtStart {
             speed_rpm: diagram.speeds_rpm[0],
@@ -92,26 +88,21 @@ pub fn stability_onset<M: DynMatrices + ?Sized>(
     let (lo, hi) = bisect(
         |s| {
             let m = eval.at(s)?;
-            Ok(m.max_real_part - m.marginal_tolerance)
+            Ok(m.stability_margin)
         },
         diagram.speeds_rad_s[k - 1],
         diagram.speeds_rad_s[k],
         rpm_to_rad_s(ONSET_TOLERANCE_RPM),
     )?;
-    // The mode that goes unstable: the one with the largest real part at the upper end.
+    // The mode that goes unstable: the one whose real part exceeds its tolerance the most at
+    // the upper end, unless a real eigenvalue decides the margin.
     let at = eval.at(hi)?;
+    let margin = |m: &super::Mode| m.eigenvalue.re - m.error_bound;
     let unstable = at
         .modes
         .iter()
-        .max_by(|a, b| a.eigenvalue.re.total_cmp(&b.eigenvalue.re));
-    let oscillatory = unstable.filter(|m| {
-        m.eigenvalue.re
-            >= at
-                .real_eigenvalues
-                .iter()
-                .copied()
-                .fold(f64::NEG_INFINITY, f64::max)
-    });
+        .max_by(|a, b| margin(a).total_cmp(&margin(b)));
+    let oscillatory = unstable.filter(|m| margin(m) >= at.stability_margin);
     let track = oscillatory.and_then(|m| {
         // Identify the track by MAC at the sweep speed just above the onset.
         let modal_k = &diagram.modal[k];

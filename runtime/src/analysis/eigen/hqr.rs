@@ -8,15 +8,21 @@
 
 use nalgebra::DMatrix;
 
+use super::balance::{Leading, balance_into};
+
 use crate::analysis::error::AnalysisError;
 
 /// Largest matrix dimension solved here (larger ones go to faer).
 pub(crate) const SMALL_LIMIT: usize = 64;
 
-/// Reused buffer of [`hessenberg_eigenvalues`].
+/// Reused buffer of [`hessenberg_eigenvalues`], and what it leaves for the error bounds.
 #[derive(Default)]
 pub(crate) struct HqrWork {
     h: Vec<f64>,
+    /// The balancing D of the last matrix (`D⁻¹AD` was iterated on).
+    pub(crate) d: Vec<f64>,
+    /// Frobenius norm of the balanced matrix `D⁻¹AD`.
+    pub(crate) norm: f64,
 }
 
 /// Why the small solver stopped.
@@ -30,12 +36,12 @@ enum QrFailure {
 /// Eigenvalues of `a` (dimension at most [`SMALL_LIMIT`]) into `d` (real parts) and `e`
 /// (imaginary parts); a complex pair occupies consecutive slots, positive imaginary part first.
 ///
-/// `split` = n marks `a` as a state matrix `[[0, I], [X, Y]]` of n DOFs: the velocity half is
-/// then rescaled by `s = √max|X|` (a diagonal similarity, eigenvalues unchanged), which evens
-/// the two halves and saves QR sweeps. `split = 0` leaves `a` as it is.
+/// `a` is [balanced](super::balance) first (a diagonal similarity by powers of 2, eigenvalues
+/// unchanged): each coordinate on its own scale, so a soft block next to a stiff one, or a
+/// pencil seen through a change of scale, keeps its accuracy. D and the balanced matrix's
+/// norm are left in `work` ([`HqrWork::d`], [`HqrWork::norm`]).
 pub(crate) fn hessenberg_eigenvalues(
     a: &DMatrix<f64>,
-    split: usize,
     speed: f64,
     work: &mut HqrWork,
     d: &mut Vec<f64>,
@@ -48,12 +54,12 @@ pub(crate) fn hessenberg_eigenvalues(
     e.resize(n, 0.0);
     let result = match n {
         0 => Ok(()),
-        1..=2 => eigenvalues_in::<2>(a, split, &mut work.h, d, e),
-        3..=4 => eigenvalues_in::<4>(a, split, &mut work.h, d, e),
-        5..=8 => eigenvalues_in::<8>(a, split, &mut work.h, d, e),
-        9..=16 => eigenvalues_in::<16>(a, split, &mut work.h, d, e),
-        17..=32 => eigenvalues_in::<32>(a, split, &mut work.h, d, e),
-        33..=SMALL_LIMIT => eigenvalues_in::<SMALL_LIMIT>(a, split, &mut work.h, d, e),
+        1..=2 => eigenvalues_in::<2>(a, work, d, e),
+        3..=4 => eigenvalues_in::<4>(a, work, d, e),
+        5..=8 => eigenvalues_in::<8>(a, work, d, e),
+        9..=16 => eigenvalues_in::<16>(a, work, d, e),
+        17..=32 => eigenvalues_in::<32>(a, work, d, e),
+        33..=SMALL_LIMIT => eigenvalues_in::<SMALL_LIMIT>(a, work, d, e),
         _ => {
             return Err(AnalysisError::EigenSolver {
                 speed,
@@ -72,15 +78,19 @@ pub(crate) fn hessenberg_eigenvalues(
     })
 }
 
-/// Copies `a` (scaled) into an `NN × NN` array in `buf`, reduces and iterates.
+/// Copies `a` into an `NN × NN` array in `work`, balances, reduces and iterates.
 fn eigenvalues_in<const NN: usize>(
     a: &DMatrix<f64>,
-    split: usize,
-    buf: &mut Vec<f64>,
+    work: &mut HqrWork,
     d: &mut [f64],
     e: &mut [f64],
 ) -> Result<(), QrFailure> {
     let n = a.nrows();
+    let HqrWork {
+        h: buf,
+        d: dd,
+        norm,
+    } = work;
     buf.clear();
     buf.resize(NN * NN, 0.0);
     let (rows, _) = buf.as_chunks_mut::<NN>();
@@ -90,26 +100,19 @@ fn eigenvalues_in<const NN: usize>(
     else {
         return Err(QrFailure::Workspace);
     };
-    let mut scale = 1.0;
-    if split > 0 && 2 * split == n {
-        let xmax = (0..split)
-            .map(|j| a.column(j).rows(split, split).amax())
-            .fold(0.0f64, f64::max);
-        if xmax > 0.0 && xmax.is_finite() {
-            scale = xmax.sqrt();
-        }
-    }
-    let inv_scale = 1.0 / scale;
     for (j, col) in a.column_iter().enumerate() {
-        for (i, (&v, row)) in col.iter().zip(h.iter_mut()).enumerate() {
-            let f = match (i < split, j < split) {
-                (true, false) => scale,
-                (false, true) => inv_scale,
-                _ => 1.0,
-            };
-            row[j] = v * f;
+        for (&v, row) in col.iter().zip(h.iter_mut()) {
+            row[j] = v;
         }
     }
+    dd.clear();
+    dd.resize(n, 1.0);
+    balance_into(&mut Leading { h, n }, dd);
+    *norm = h[..n]
+        .iter()
+        .map(|row| row[..n].iter().map(|v| v * v).sum::<f64>())
+        .sum::<f64>()
+        .sqrt();
     elmhes(h, n);
     hqr(h, n, d, e)
 }
@@ -395,7 +398,7 @@ mod tests {
 
     fn eigenvalues(a: &DMatrix<f64>) -> Vec<(f64, f64)> {
         let (mut d, mut e) = (Vec::new(), Vec::new());
-        hessenberg_eigenvalues(a, 0, 0.0, &mut HqrWork::default(), &mut d, &mut e).unwrap();
+        hessenberg_eigenvalues(a, 0.0, &mut HqrWork::default(), &mut d, &mut e).unwrap();
         let mut v: Vec<(f64, f64)> = d.into_iter().zip(e).collect();
         v.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
         v

@@ -6,19 +6,28 @@
 //!   form and the Francis double-shift QR iteration ([`hqr`]: EISPACK `elmhes` + `hqr`), then
 //!   each eigenvector by inverse iteration on the n×n quadratic pencil `λ²M + λC + K`
 //!   ([`pencil`]), which costs far less than accumulating the Schur vectors; numerically equal
-//!   eigenvalues get independent vectors by Gram–Schmidt. If a vector does not converge, the
-//!   model falls back to faer. (faer's general solver carries a fixed overhead that dominates
-//!   at 16×16.)
+//!   eigenvalues get independent vectors by Gram–Schmidt. The state matrix is
+//!   [`balance`](balance::balance)d first, as for faer. If a vector does not converge, the
+//!   model falls back to faer, and says so ([`EigenSolverPath`]). (faer's general solver
+//!   carries a fixed overhead that dominates at 16×16.)
 //! - larger models: [`balance`](balance::balance)d first (without it, the low modes of a stiff
 //!   beam model lose digits or turn into spurious real roots), then faer's `evd_real` (blocked
 //!   Hessenberg, multishift QR with aggressive early deflation, eigenvectors from the real
-//!   Schur form), sequential (see [`PARALLELISM`]).
+//!   Schur form), sequential (see [`PARALLELISM`]). faer's vectors of numerically repeated
+//!   eigenvalues are poor (backward errors up to 1e-3 on an isotropic rotor at rest), so
+//!   those are recomputed by inverse iteration on the pencil, orthogonalised within the
+//!   cluster, as on the small path.
+//!
+//! Every oscillatory eigenvalue comes with a first-order error bound `2n ε ‖B‖ κ_B(λ)`
+//! (B the balanced state matrix the QR ran on, κ_B the eigenvalue's condition number from its
+//! left and right vectors): the stability verdict of a mode judges its real part against it.
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{self, ComputeEigenvectors};
 use faer::{Mat, Par};
 use nalgebra::DMatrix;
 use num_complex::Complex64;
+use serde::Serialize;
 use std::cell::RefCell;
 
 use super::error::AnalysisError;
@@ -32,7 +41,20 @@ use hqr::HqrWork;
 pub(crate) use hqr::SMALL_LIMIT;
 use hqr::hessenberg_eigenvalues;
 pub(crate) use pencil::PencilRef;
-use pencil::{PencilWork, pencil_vector_loaded};
+use pencil::{PencilWork, capped_bound, pencil_vector_loaded};
+
+/// Which back end computed a modal analysis (JSON: `"small"`, `"faer"`,
+/// `"faer_after_small_failed"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EigenSolverPath {
+    /// The small solver (state dimension ≤ 64): balanced Hessenberg QR, inverse iteration.
+    Small,
+    /// faer's dense eigen-solver (larger models).
+    Faer,
+    /// A small model whose inverse iteration did not converge, solved by faer instead.
+    FaerAfterSmallFailed,
+}
 
 /// faer runs sequentially: sweeps already run one speed per core, and on the 2-core test
 /// machine faer's parallel decomposition of a 672×672 matrix was slower (263 ms) than its
@@ -50,6 +72,8 @@ pub(crate) struct RealEigen {
     /// Real-form eigenvectors, column-major: for a pair at `j, j+1`, the eigenvector of
     /// `re[j] + i im[j]` is column `j` + i column `j+1`.
     pub vectors: Vec<f64>,
+    /// Per slot, the first-order error bound of the eigenvalue (see the module docs).
+    pub bounds: Vec<f64>,
 }
 
 impl RealEigen {
@@ -73,8 +97,12 @@ impl RealEigen {
 pub(crate) struct Eigenpairs {
     /// Eigenvalues with Im λ > 0 and the displacement part (n entries) of their eigenvectors.
     pub oscillatory: Vec<(Complex64, Vec<Complex64>)>,
+    /// Error bound (1/s) of each eigenvalue of `oscillatory`, in the same order.
+    pub error_bounds: Vec<f64>,
     /// Real eigenvalues.
     pub real: Vec<f64>,
+    /// The back end that computed them.
+    pub solver: EigenSolverPath,
 }
 
 /// Eigenpairs of the state matrix `a` of the pencil (`m`, `c` = C_b + ΩG, `k`) at `speed`.
@@ -90,13 +118,21 @@ pub(crate) fn eigenpairs(
             reason: "the state matrix has non-finite entries (M⁻¹K or M⁻¹C overflows)".to_string(),
         });
     }
-    let out = if a.nrows() <= SMALL_LIMIT {
-        match small_eigenpairs(a, pencil, speed)? {
-            Some(pairs) => pairs,
-            None => from_real_form(&faer_eigen(a, speed)?, n),
-        }
+    let small = if a.nrows() <= SMALL_LIMIT {
+        small_eigenpairs(a, pencil, speed)?
     } else {
-        from_real_form(&faer_eigen(a, speed)?, n)
+        None
+    };
+    let out = match small {
+        Some(pairs) => pairs,
+        None => {
+            let mut pairs = from_real_form(&faer_eigen(a, speed)?, n);
+            if a.nrows() <= SMALL_LIMIT {
+                pairs.solver = EigenSolverPath::FaerAfterSmallFailed;
+            }
+            refine_clusters(&mut pairs, pencil);
+            pairs
+        }
     };
     let finite = out.real.iter().all(|v| v.is_finite())
         && out
@@ -114,6 +150,7 @@ pub(crate) fn eigenpairs(
 
 fn from_real_form(eig: &RealEigen, n: usize) -> Eigenpairs {
     let mut oscillatory = Vec::with_capacity(n);
+    let mut error_bounds = Vec::with_capacity(n);
     let mut real = Vec::new();
     let mut j = 0;
     while j < eig.n {
@@ -123,14 +160,80 @@ fn from_real_form(eig: &RealEigen, n: usize) -> Eigenpairs {
         } else {
             let lambda = Complex64::new(eig.re[j], eig.im[j].abs());
             oscillatory.push((lambda, (0..n).map(|i| eig.component(i, j)).collect()));
+            error_bounds.push(eig.bounds[j]);
             j += 2;
         }
     }
-    Eigenpairs { oscillatory, real }
+    Eigenpairs {
+        oscillatory,
+        error_bounds,
+        real,
+        solver: EigenSolverPath::Faer,
+    }
 }
 
 /// Relative distance under which two eigenvalues count as one repeated eigenvalue.
 const CLUSTER_TOLERANCE: f64 = 1e-10;
+
+/// Whether `l` and `lambda` count as one repeated eigenvalue. Same test as
+/// `(l − λ).norm() ≤ tol·|λ|`, with the hypot only for close pairs.
+#[inline]
+fn same_eigenvalue(l: Complex64, lambda: Complex64) -> bool {
+    let near = CLUSTER_TOLERANCE * lambda.norm();
+    let d = l - lambda;
+    d.re.abs() <= near && d.im.abs() <= near && d.norm() <= near
+}
+
+/// The error bound of a member of a cluster of numerically equal eigenvalues: the eigenvalues
+/// of a cluster are not resolved from each other below the clustering distance, and a single
+/// pair of left and right vectors does not give the cluster's condition.
+fn cluster_bound(lambda: Complex64, bound: f64) -> f64 {
+    bound.max(CLUSTER_TOLERANCE * lambda.norm())
+}
+
+/// Recomputes the vectors of faer's numerically repeated oscillatory eigenvalues by inverse
+/// iteration on the pencil, each made independent of the cluster's earlier ones (a vector
+/// whose iteration does not converge keeps faer's). Cost: one complex LU of the n × n pencil
+/// per member, only where eigenvalues repeat (an isotropic rotor at rest).
+fn refine_clusters(pairs: &mut Eigenpairs, pencil: &PencilRef<'_>) {
+    let count = pairs.oscillatory.len();
+    // The first earlier member of each eigenvalue's cluster.
+    let leader: Vec<usize> = (0..count)
+        .map(|j| {
+            let lambda = pairs.oscillatory[j].0;
+            (0..j)
+                .find(|&i| same_eigenvalue(pairs.oscillatory[i].0, lambda))
+                .unwrap_or(j)
+        })
+        .collect();
+    let mut in_cluster = vec![false; count];
+    for (j, &l) in leader.iter().enumerate() {
+        if l != j {
+            in_cluster[j] = true;
+            in_cluster[l] = true;
+        }
+    }
+    if !in_cluster.contains(&true) {
+        return;
+    }
+    SMALL_WORK.with(|cell| {
+        let mut guard = cell.borrow_mut();
+        let work = &mut guard.pencil;
+        work.load(pencil);
+        let mut done: Vec<Vec<Complex64>> = Vec::new();
+        for lead in (0..count).filter(|&j| in_cluster[j] && leader[j] == j) {
+            done.clear();
+            for j in (lead..count).filter(|&j| leader[j] == lead) {
+                let lambda = pairs.oscillatory[j].0;
+                if let Some(pair) = pencil_vector_loaded(lambda, j, &done, work) {
+                    pairs.oscillatory[j].1.clone_from(&pair.right);
+                    done.push(pair.right);
+                }
+                pairs.error_bounds[j] = cluster_bound(lambda, pairs.error_bounds[j]);
+            }
+        }
+    });
+}
 
 fn small_eigenpairs(
     a: &DMatrix<f64>,
@@ -145,9 +248,10 @@ fn small_eigenpairs(
             im,
             pencil: work,
         } = &mut *guard;
-        hessenberg_eigenvalues(a, pencil.n, speed, hqr, re, im)?;
+        hessenberg_eigenvalues(a, speed, hqr, re, im)?;
         work.load(pencil);
         let mut oscillatory: Vec<(Complex64, Vec<Complex64>)> = Vec::with_capacity(pencil.n);
+        let mut error_bounds = Vec::with_capacity(pencil.n);
         let mut real = Vec::new();
         let mut cluster: Vec<Vec<Complex64>> = Vec::new();
         for (j, (&r, &i)) in re.iter().zip(im.iter()).enumerate() {
@@ -160,20 +264,29 @@ fn small_eigenpairs(
             }
             let lambda = Complex64::new(r, i);
             cluster.clear();
-            // Same test as `(l − λ).norm() ≤ tol·|λ|`, with the hypot only for close pairs.
-            let near = CLUSTER_TOLERANCE * lambda.norm();
-            for (l, v) in &oscillatory {
-                let d = l - lambda;
-                if d.re.abs() <= near && d.im.abs() <= near && d.norm() <= near {
+            for ((l, v), b) in oscillatory.iter().zip(error_bounds.iter_mut()) {
+                if same_eigenvalue(*l, lambda) {
                     cluster.push(v.clone());
+                    *b = cluster_bound(*l, *b);
                 }
             }
-            match pencil_vector_loaded(lambda, j, &cluster, work) {
-                Some(v) => oscillatory.push((lambda, v)),
-                None => return Ok(None),
-            }
+            let Some(pair) = pencil_vector_loaded(lambda, j, &cluster, work) else {
+                return Ok(None);
+            };
+            let bound = work.error_bound(lambda, &pair, &hqr.d, hqr.norm);
+            error_bounds.push(if cluster.is_empty() {
+                bound
+            } else {
+                cluster_bound(lambda, bound)
+            });
+            oscillatory.push((lambda, pair.right));
         }
-        Ok(Some(Eigenpairs { oscillatory, real }))
+        Ok(Some(Eigenpairs {
+            oscillatory,
+            error_bounds,
+            real,
+            solver: EigenSolverPath::Small,
+        }))
     })
 }
 
@@ -204,9 +317,10 @@ pub(crate) fn faer_eigen(a: &DMatrix<f64>, speed: f64) -> Result<RealEigen, Anal
     let mut s_re = faer::diag::Diag::<f64>::zeros(n);
     let mut s_im = faer::diag::Diag::<f64>::zeros(n);
     let mut u = Mat::<f64>::zeros(n, n);
+    let mut ul = Mat::<f64>::zeros(n, n);
     let mut buf = MemBuffer::new(evd::evd_scratch::<f64>(
         n,
-        ComputeEigenvectors::No,
+        ComputeEigenvectors::Yes,
         ComputeEigenvectors::Yes,
         par,
         Default::default(),
@@ -215,7 +329,7 @@ pub(crate) fn faer_eigen(a: &DMatrix<f64>, speed: f64) -> Result<RealEigen, Anal
         fa.as_ref(),
         s_re.as_mut(),
         s_im.as_mut(),
-        None,
+        Some(ul.as_mut()),
         Some(u.as_mut()),
         par,
         MemStack::new(&mut buf),
@@ -225,6 +339,9 @@ pub(crate) fn faer_eigen(a: &DMatrix<f64>, speed: f64) -> Result<RealEigen, Anal
         speed,
         reason: format!("{e:?}"),
     })?;
+    let im: Vec<f64> = s_im.column_vector().iter().copied().collect();
+    let norm = balanced.norm();
+    let bounds = balanced_bounds(&u, &ul, &im, norm);
     // Eigenvectors of `a`: v = D v′.
     let mut vectors = Vec::with_capacity(n * n);
     for j in 0..n {
@@ -233,20 +350,52 @@ pub(crate) fn faer_eigen(a: &DMatrix<f64>, speed: f64) -> Result<RealEigen, Anal
     Ok(RealEigen {
         n,
         re: s_re.column_vector().iter().copied().collect(),
-        im: s_im.column_vector().iter().copied().collect(),
+        im,
         vectors,
+        bounds,
     })
+}
+
+/// Error bounds `2n ε ‖B‖ κ_B` of the complex eigenvalues from faer's right (`u`) and left
+/// (`ul`) real-form eigenvectors of the balanced matrix B (0 for real slots). The left
+/// vector's conjugation convention does not matter: of `a ± ib`, the one paired with `λ` has
+/// the non-vanishing product with the right vector (the other is λ̄'s, biorthogonal to it).
+fn balanced_bounds(u: &Mat<f64>, ul: &Mat<f64>, im: &[f64], norm: f64) -> Vec<f64> {
+    let n = u.nrows();
+    let mut bounds = vec![0.0; n];
+    let mut j = 0;
+    while j + 1 < n {
+        if im[j] == 0.0 {
+            j += 1;
+            continue;
+        }
+        let (mut vv, mut ww) = (0.0, 0.0);
+        let (mut plus, mut minus) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
+        for i in 0..n {
+            let v = Complex64::new(u[(i, j)], u[(i, j + 1)]);
+            let w = Complex64::new(ul[(i, j)], ul[(i, j + 1)]);
+            vv += v.norm_sqr();
+            ww += w.norm_sqr();
+            plus += w * v;
+            minus += w.conj() * v;
+        }
+        let kappa = (vv * ww).sqrt() / plus.norm().max(minus.norm());
+        let b = capped_bound(n / 2, norm, kappa);
+        bounds[j] = b;
+        bounds[j + 1] = b;
+        j += 2;
+    }
+    bounds
 }
 
 /// [`hessenberg_eigenvalues`] into a fresh buffer (tests).
 #[cfg(test)]
 pub(crate) fn small_eigenvalues(
     a: &DMatrix<f64>,
-    split: usize,
     speed: f64,
 ) -> Result<(Vec<f64>, Vec<f64>), AnalysisError> {
     let (mut d, mut e) = (Vec::new(), Vec::new());
-    hessenberg_eigenvalues(a, split, speed, &mut HqrWork::default(), &mut d, &mut e)?;
+    hessenberg_eigenvalues(a, speed, &mut HqrWork::default(), &mut d, &mut e)?;
     Ok((d, e))
 }
 
@@ -268,7 +417,7 @@ mod tests {
                 let x = ((i * 7 + j * 13 + 3) % 17) as f64 - 8.0;
                 x + if i == j { 0.5 * i as f64 } else { 0.0 }
             });
-            let (re, im) = small_eigenvalues(&a, 0, 0.0).unwrap();
+            let (re, im) = small_eigenvalues(&a, 0.0).unwrap();
             let big = faer_eigen(&a, 0.0).unwrap();
             for (s, b) in sorted(&re, &im).iter().zip(sorted(&big.re, &big.im)) {
                 let scale = a.norm();
@@ -279,10 +428,10 @@ mod tests {
 
     #[test]
     fn small_eigenvalues_of_zero_and_triangular_matrices() {
-        let (re, im) = small_eigenvalues(&DMatrix::<f64>::zeros(4, 4), 0, 0.0).unwrap();
+        let (re, im) = small_eigenvalues(&DMatrix::<f64>::zeros(4, 4), 0.0).unwrap();
         assert!(re.iter().chain(&im).all(|v| *v == 0.0));
         let t = DMatrix::from_fn(4, 4, |i, j| if j >= i { (i + j + 1) as f64 } else { 0.0 });
-        let (mut re, _) = small_eigenvalues(&t, 0, 0.0).unwrap();
+        let (mut re, _) = small_eigenvalues(&t, 0.0).unwrap();
         re.sort_by(f64::total_cmp);
         assert_eq!(re, vec![1.0, 3.0, 5.0, 7.0]);
     }
@@ -293,7 +442,7 @@ mod tests {
         a[(2, 3)] = f64::NAN;
         a[(4, 1)] = 3.0;
         assert!(matches!(
-            small_eigenvalues(&a, 0, 0.0),
+            small_eigenvalues(&a, 0.0),
             Err(AnalysisError::EigenSolver { .. }) | Ok(_)
         ));
     }

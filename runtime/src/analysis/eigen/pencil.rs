@@ -16,7 +16,7 @@ pub(crate) fn pencil_vector_loaded(
     start: usize,
     cluster: &[Vec<Complex64>],
     ws: &mut PencilWork,
-) -> Option<Vec<Complex64>> {
+) -> Option<PencilPair> {
     // As for the QR: the usual sizes with the dimension a constant.
     match ws.n {
         8 => pencil_vector_n::<8>(lambda, start, cluster, ws),
@@ -32,7 +32,7 @@ fn pencil_vector_n<const N: usize>(
     start: usize,
     cluster: &[Vec<Complex64>],
     ws: &mut PencilWork,
-) -> Option<Vec<Complex64>> {
+) -> Option<PencilPair> {
     let n = if N > 0 { N } else { ws.n };
     debug_assert_eq!(n, ws.n);
     let l2 = lambda * lambda;
@@ -104,6 +104,7 @@ fn pencil_vector_n<const N: usize>(
         .collect();
     let scale = scale_of(pnorm, n);
     let mut previous = f64::INFINITY;
+    let mut accepted = false;
     for _ in 0..INVERSE_STEPS {
         orthogonalize(&mut x, cluster);
         let xn = x.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
@@ -140,7 +141,8 @@ fn pencil_vector_n<const N: usize>(
         // of y/‖y‖ is at most ‖x‖/‖y‖ + ‖E‖: when that bound is already far below the
         // acceptance level, the explicit residual is not needed.
         if cluster.is_empty() && xn / bn <= 1e-13 * scale {
-            return Some(x);
+            accepted = true;
+            break;
         }
         // Residual ‖P x‖ (‖x‖ = 1). It bottoms out at |λ̂ − λ|·‖P′x‖, the eigenvalue's own
         // rounding error: stop there.
@@ -154,12 +156,102 @@ fn pencil_vector_n<const N: usize>(
             })
             .sum::<f64>()
             .sqrt();
-        if res <= 1e-12 * scale || (res >= 0.5 * previous && res <= ACCEPT * scale) {
-            return Some(x);
+        if res <= 1e-14 * scale || (res >= 0.5 * previous && res <= ACCEPT * scale) {
+            accepted = true;
+            break;
         }
         previous = res;
     }
-    (previous <= ACCEPT * scale).then_some(x)
+    if !(accepted || previous <= ACCEPT * scale) {
+        return None;
+    }
+    let left = left_vector(work, perm, b, n, start)?;
+    Some(PencilPair { right: x, left })
+}
+
+/// A right and a left eigenvector of the pencil: `P(λ)x ≈ 0`, `y^H P(λ) ≈ 0`.
+pub(crate) struct PencilPair {
+    pub right: Vec<Complex64>,
+    pub left: Vec<Complex64>,
+}
+
+/// Left eigenvector `y` (`P^H y ≈ 0`) by two steps of inverse iteration with the LU `ΠP = LU`
+/// already made for the right one: `P^H = U^H L^H Π`. `b` is scratch of length n.
+fn left_vector(
+    lu: &[Complex64],
+    perm: &[usize],
+    b: &mut [Complex64],
+    n: usize,
+    start: usize,
+) -> Option<Vec<Complex64>> {
+    let mut y: Vec<Complex64> = (0..n)
+        .map(|i| {
+            let t = ((i as u64 + 3) * 2_246_822_519 + start as u64 * 3_266_489_917) % 1000;
+            Complex64::new(0.5 + t as f64 / 1000.0, -0.2)
+        })
+        .collect();
+    for _ in 0..2 {
+        // U^H t = y (forward: U^H is lower triangular).
+        b.copy_from_slice(&y);
+        for i in 0..n {
+            let mut acc = b[i];
+            for j in 0..i {
+                acc -= lu[j * n + i].conj() * b[j];
+            }
+            b[i] = acc / lu[i * n + i].conj();
+        }
+        // L^H s = t (backward, unit diagonal), then y = Π^T s.
+        for i in (0..n).rev() {
+            let mut acc = b[i];
+            for j in i + 1..n {
+                acc -= lu[j * n + i].conj() * b[j];
+            }
+            b[i] = acc;
+        }
+        let bn = b.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
+        if !(bn > 0.0 && bn.is_finite()) {
+            return None;
+        }
+        for (&pi, bi) in perm.iter().zip(b.iter()) {
+            y[pi] = bi / bn;
+        }
+    }
+    Some(y)
+}
+
+impl PencilWork {
+    /// First-order error bound of a computed eigenvalue λ of the state matrix from its pencil
+    /// vectors: `2n ε ‖B‖_F κ_B(λ)`, where `B = D⁻¹AD` is the balanced state matrix the QR
+    /// iterated on (backward error at most a small multiple of `ε‖B‖`) and
+    /// `κ_B = ‖D⁻¹v‖ ‖Dw‖ / |w^H v|` the eigenvalue's condition number in B, with the state
+    /// vectors `v = [x; λx]` and `w = [(λM + C)^H y; M^H y]` (so `w^H v = y^H P′(λ) x`).
+    pub(crate) fn error_bound(
+        &self,
+        lambda: Complex64,
+        pair: &PencilPair,
+        d: &[f64],
+        norm: f64,
+    ) -> f64 {
+        let n = self.n;
+        let (x, y) = (&pair.right, &pair.left);
+        let zero = Complex64::new(0.0, 0.0);
+        let (mut vv, mut ww, mut wv) = (0.0, 0.0, zero);
+        for j in 0..n {
+            // (M^H y)_j and (C^H y)_j: column j of the row-major M, C.
+            let (mut my, mut cy) = (zero, zero);
+            for i in 0..n {
+                my += self.m[i * n + j] * y[i];
+                cy += self.c[i * n + j] * y[i];
+            }
+            let w1 = lambda.conj() * my + cy;
+            let (v1, v2) = (x[j], lambda * x[j]);
+            vv += (v1 / d[j]).norm_sqr() + (v2 / d[n + j]).norm_sqr();
+            ww += (w1 * d[j]).norm_sqr() + (my * d[n + j]).norm_sqr();
+            wv += w1.conj() * v1 + my.conj() * v2;
+        }
+        let kappa = (vv * ww).sqrt() / wv.norm();
+        capped_bound(n, norm, kappa)
+    }
 }
 
 /// Accepted inverse-iteration residual `‖P(λ̂)x‖/(n max|P_ij| ‖x‖)` once it stops decreasing.
@@ -235,5 +327,16 @@ fn orthogonalize(x: &mut [Complex64], basis: &[Vec<Complex64>]) {
         for (xi, ui) in x.iter_mut().zip(u) {
             *xi -= f * ui;
         }
+    }
+}
+
+/// `2n ε ‖B‖ κ`, at most ‖B‖ (a bound past every eigenvalue's size says nothing; an infinite κ,
+/// a defective eigenvalue, gives that).
+pub(crate) fn capped_bound(n: usize, norm: f64, kappa: f64) -> f64 {
+    let bound = (2 * n) as f64 * f64::EPSILON * norm * kappa;
+    if bound.is_finite() {
+        bound.min(norm)
+    } else {
+        norm
     }
 }
