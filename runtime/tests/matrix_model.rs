@@ -311,10 +311,14 @@ fn results_serialize_with_documented_field_names() {
         "modes",
         "real_eigenvalues",
         "max_real_part",
+        "marginal_tolerance",
+        "stability_margin",
         "stable",
+        "eigen_solver",
     ] {
         assert!(v.get(key).is_some(), "{key}");
     }
+    assert_eq!(v["eigen_solver"], "small");
     let mode = &v["modes"][0];
     for key in [
         "eigenvalue",
@@ -324,6 +328,7 @@ fn results_serialize_with_documented_field_names() {
         "undamped_natural_frequency_rad_s",
         "damping_ratio",
         "log_dec",
+        "error_bound",
         "stable",
         "whirl",
         "shape",

@@ -6,7 +6,7 @@
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use proptest::prelude::*;
-use rotorgen::analysis::{MatrixModel, modal_analysis};
+use rotorgen::analysis::{EigenSolverPath, MatrixModel, modal_analysis};
 
 /// Deterministic pseudo-random numbers in [−1, 1) from a seed (splitmix64).
 struct Rng(u64);
@@ -141,6 +141,13 @@ fn state_matrix(case: &Case, spin: f64) -> DMatrix<f64> {
 fn check(n: usize, seed: u64, kind: u8, spin: f64) -> Result<(), TestCaseError> {
     let case = random_model(n, seed, kind);
     let modal = modal_analysis(&case.model, spin).unwrap();
+    // The small solver must not fail silently into faer's.
+    let path = if 2 * n <= 64 {
+        EigenSolverPath::Small
+    } else {
+        EigenSolverPath::Faer
+    };
+    prop_assert_eq!(modal.eigen_solver, path, "eigen-solver path");
     let a = state_matrix(&case, spin);
     let scale = a.norm();
     let reference: Vec<Complex64> = a.complex_eigenvalues().iter().copied().collect();

@@ -55,11 +55,13 @@ fn pencil_vector_n<const N: usize>(
     b.resize(n, zero);
     let (p, perm, b) = (&mut p[..n * n], &mut perm[..n], &mut b[..n]);
     let (m, c, k) = (&m[..n * n], &c[..n * n], &k[..n * n]);
-    // P(λ), row-major.
+    // P(λ), row-major, and the size of its terms max(|λ|²|M_ij| + |λ||C_ij| + |K_ij|): the
+    // scale of the rounding in P(λ) (P(λ)'s own entries can all be rounding, e.g. n = 1).
+    let (al2, al) = (l2.norm(), lambda.norm());
     let mut pnorm: f64 = 0.0;
     for ((v, (&mv, &cv)), &kv) in p.iter_mut().zip(m.iter().zip(c.iter())).zip(k.iter()) {
         *v = l2 * mv + lambda * cv + kv;
-        pnorm = pnorm.max(v.re.abs().max(v.im.abs()));
+        pnorm = pnorm.max(al2 * mv.abs() + al * cv.abs() + kv.abs());
     }
     work.clear();
     work.extend_from_slice(p);
@@ -254,7 +256,8 @@ impl PencilWork {
     }
 }
 
-/// Accepted inverse-iteration residual `‖P(λ̂)x‖/(n max|P_ij| ‖x‖)` once it stops decreasing.
+/// Accepted inverse-iteration residual `‖P(λ̂)x‖/(n max(|λ|²|M_ij| + |λ||C_ij| + |K_ij|) ‖x‖)`
+/// once it stops decreasing.
 const ACCEPT: f64 = 1e-10;
 
 fn scale_of(pnorm: f64, n: usize) -> f64 {
