@@ -182,6 +182,34 @@ fn power_of_two_rescaling_changes_nothing() {
     }
 }
 
+/// The same through a power-of-two change of scale of the coordinates (|k| ≤ 30), against the
+/// 40-digit eigenvalues of the unscaled fixture: the verdicts (every other mode unstable, the
+/// lowest at Re λ ≈ +0.014) and the low modes' real parts survive.
+#[test]
+fn rescaled_unstable_beam_keeps_its_spectrum_and_verdict() {
+    let f = fixture("beam_16dof.json");
+    let s = f.model.matrices_at(f.spin).unwrap();
+    for (range, seed) in [(20, 7), (30, 8), (30, 9)] {
+        let k = exponents(s.ndof(), range, seed);
+        let m = model(
+            scaled(&s.mass, &k),
+            scaled(&s.damping, &k),
+            scaled(&s.gyroscopic, &k),
+            scaled(&s.stiffness, &k),
+        );
+        let modal = modal_analysis(&m, f.spin).unwrap();
+        assert_eq!(modal.eigen_solver, EigenSolverPath::Small);
+        let got = eigenvalues(&modal);
+        assert_close(&got, &f.eigenvalues, 1e-11, &format!("|k| ≤ {range}"));
+        for (g, w) in got.iter().zip(&f.eigenvalues).take(4) {
+            assert!((g.re - w.re).abs() <= 1e-6 * w.re.abs(), "{g} vs {w}");
+        }
+        assert!(!modal.stable);
+        let unstable = f.eigenvalues.iter().filter(|w| w.re > 0.0).count();
+        assert_eq!(modal.modes.iter().filter(|m| !m.stable).count(), unstable);
+    }
+}
+
 /// A fixture of `runtime/tests/fixtures/eigen/` (see its README): matrices and their
 /// oscillatory eigenvalues from mpmath at 40 digits.
 struct Fixture {
@@ -219,7 +247,7 @@ fn fixture(name: &str) -> Fixture {
 /// Stiff (5e9 N/m), cross-coupled, damped bearings under a gyroscopic beam rotor, on both
 /// back ends: every eigenvalue within its own error bound of the 40-digit value, the low modes
 /// to relative accuracy (real parts included: the second mode is unstable, Re λ ≈ +0.01), and
-/// the instability reported.
+/// the instability reported (the cross-coupling destabilises every forward mode).
 #[test]
 fn stiff_damped_gyroscopic_beams_match_mpmath() {
     for (name, path) in [
