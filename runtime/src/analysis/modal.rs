@@ -37,12 +37,14 @@ pub struct Mode {
     /// First-order bound (1/s) of the rounding error of the computed eigenvalue:
     /// `2n ε ‖B‖ κ_B(λ)`, B the balanced state matrix the QR iterated on and κ_B the
     /// eigenvalue's condition number (left and right eigenvectors). At least 1e-10 |λ| for
-    /// numerically repeated eigenvalues.
-    pub error_bound: f64,
-    /// σ ≤ `error_bound`: a real part within the mode's own accuracy of zero counts as zero
-    /// (an undamped or purely gyroscopic mode is marginally stable, not unstable by rounding);
-    /// a real part resolved above it is an instability, however small next to the model's
-    /// other eigenvalues.
+    /// numerically repeated eigenvalues. Always given for σ > 0, where it decides the
+    /// verdict; the small solver (state dimension ≤ 64) skips it for σ ≤ 0 (`None`, JSON
+    /// `null`), stable whatever its error.
+    pub error_bound: Option<f64>,
+    /// σ ≤ 0 or σ ≤ `error_bound`: a real part within the mode's own accuracy of zero counts
+    /// as zero (an undamped or purely gyroscopic mode is marginally stable, not unstable by
+    /// rounding); a real part resolved above it is an instability, however small next to the
+    /// model's other eigenvalues.
     pub stable: bool,
     /// Whirl at each station and overall.
     pub whirl: Whirl,
@@ -73,7 +75,7 @@ impl Mode {
 /// `stability_margin` (1/s), `stable`, `eigen_solver` (see [`EigenSolverPath`]).
 ///
 /// Each eigenvalue's real part is judged against its own accuracy: a mode's against its
-/// [`Mode::error_bound`], a real eigenvalue's (no vector is computed for it) against
+/// [`Mode::error_bound`] (a non-positive real part is stable in any case), a real eigenvalue's (no vector is computed for it) against
 /// [`MARGINAL_TOLERANCE`] × the largest |λ|. So an undamped or purely gyroscopic model is
 /// marginally stable, not unstable by the rounding of its eigenvalues, and a small but resolved
 /// positive real part (a soft, cross-coupled station next to a stiff one) is an instability.
@@ -90,11 +92,13 @@ pub struct ModalAnalysis {
     /// The largest real part of any eigenvalue (1/s).
     pub max_real_part: f64,
     /// Model-wide summary: the tolerance (1/s) the eigenvalue with the largest real part is
-    /// judged against (its mode's `error_bound`, or for a real eigenvalue
-    /// [`MARGINAL_TOLERANCE`] × the largest |λ|). The verdict itself is `stability_margin`'s.
+    /// judged against (its mode's `error_bound`; for a real eigenvalue, or a mode without a
+    /// bound, [`MARGINAL_TOLERANCE`] × the largest |λ|). The verdict itself is
+    /// `stability_margin`'s.
     pub marginal_tolerance: f64,
-    /// The largest `Re λ − tolerance of λ` over every eigenvalue (1/s): positive when some
-    /// eigenvalue's real part is resolved above zero.
+    /// The largest `Re λ − tolerance of λ` over every eigenvalue (1/s; a mode's tolerance is
+    /// its `error_bound`, 0 where it has none): positive when some eigenvalue's real part is
+    /// resolved above zero.
     pub stability_margin: f64,
     /// True when no eigenvalue has a real part above its own tolerance
     /// (`stability_margin ≤ 0`).
@@ -177,22 +181,26 @@ pub fn modal_from_matrices(
         .chain(pairs.oscillatory.iter().map(|(l, _)| l.norm()))
         .fold(0.0, f64::max);
     let real_tolerance = MARGINAL_TOLERANCE * largest;
-    // (Re λ, its tolerance) of every eigenvalue.
-    let judged = pairs.real.iter().map(|&r| (r, real_tolerance)).chain(
-        pairs
-            .oscillatory
-            .iter()
-            .zip(&pairs.error_bounds)
-            .map(|((l, _), &b)| (l.re, b)),
-    );
+    // (Re λ, the tolerance it is judged against, the summary's tolerance) of every eigenvalue.
+    let judged = pairs
+        .real
+        .iter()
+        .map(|&r| (r, real_tolerance, real_tolerance))
+        .chain(
+            pairs
+                .oscillatory
+                .iter()
+                .zip(&pairs.error_bounds)
+                .map(|((l, _), &b)| (l.re, b.unwrap_or(0.0), b.unwrap_or(real_tolerance))),
+        );
     let (mut max_real_part, mut marginal_tolerance, mut stability_margin) = if n == 0 {
         (0.0, 0.0, 0.0)
     } else {
         (f64::NEG_INFINITY, 0.0, f64::NEG_INFINITY)
     };
-    for (re, tol) in judged {
+    for (re, tol, summary) in judged {
         if re > max_real_part {
-            (max_real_part, marginal_tolerance) = (re, tol);
+            (max_real_part, marginal_tolerance) = (re, summary);
         }
         stability_margin = stability_margin.max(re - tol);
     }
@@ -241,7 +249,7 @@ fn mode_from(
     lambda: Complex64,
     shape: Vec<Complex64>,
     stations: &[Station],
-    error_bound: f64,
+    error_bound: Option<f64>,
 ) -> Mode {
     let sigma = lambda.re;
     let omega = lambda.im;
@@ -256,7 +264,7 @@ fn mode_from(
         damping_ratio: if wn > 0.0 { -sigma / wn } else { 0.0 },
         log_dec: -tau * sigma / omega,
         error_bound,
-        stable: sigma <= error_bound,
+        stable: sigma <= error_bound.unwrap_or(0.0),
         whirl: classify(&shape, stations),
         shape,
     }

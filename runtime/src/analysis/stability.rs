@@ -97,7 +97,7 @@ pub fn stability_onset<M: DynMatrices + ?Sized>(
     // The mode that goes unstable: the one whose real part exceeds its tolerance the most at
     // the upper end, unless a real eigenvalue decides the margin.
     let at = eval.at(hi)?;
-    let margin = |m: &super::Mode| m.eigenvalue.re - m.error_bound;
+    let margin = |m: &super::Mode| m.eigenvalue.re - m.error_bound.unwrap_or(0.0);
     let unstable = at
         .modes
         .iter()

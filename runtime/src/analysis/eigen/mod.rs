@@ -97,8 +97,10 @@ impl RealEigen {
 pub(crate) struct Eigenpairs {
     /// Eigenvalues with Im λ > 0 and the displacement part (n entries) of their eigenvectors.
     pub oscillatory: Vec<(Complex64, Vec<Complex64>)>,
-    /// Error bound (1/s) of each eigenvalue of `oscillatory`, in the same order.
-    pub error_bounds: Vec<f64>,
+    /// Error bound (1/s) of each eigenvalue of `oscillatory`, in the same order: always for
+    /// Re λ > 0 (where it decides the stability verdict); the small solver skips it (`None`)
+    /// for Re λ ≤ 0, stable whatever its error.
+    pub error_bounds: Vec<Option<f64>>,
     /// Real eigenvalues.
     pub real: Vec<f64>,
     /// The back end that computed them.
@@ -160,7 +162,7 @@ fn from_real_form(eig: &RealEigen, n: usize) -> Eigenpairs {
         } else {
             let lambda = Complex64::new(eig.re[j], eig.im[j].abs());
             oscillatory.push((lambda, (0..n).map(|i| eig.component(i, j)).collect()));
-            error_bounds.push(eig.bounds[j]);
+            error_bounds.push(Some(eig.bounds[j]));
             j += 2;
         }
     }
@@ -175,11 +177,10 @@ fn from_real_form(eig: &RealEigen, n: usize) -> Eigenpairs {
 /// Relative distance under which two eigenvalues count as one repeated eigenvalue.
 const CLUSTER_TOLERANCE: f64 = 1e-10;
 
-/// Whether `l` and `lambda` count as one repeated eigenvalue. Same test as
-/// `(l − λ).norm() ≤ tol·|λ|`, with the hypot only for close pairs.
+/// Whether `l` and `lambda` count as one repeated eigenvalue, `near` = tol·|λ|. Same test as
+/// `(l − λ).norm() ≤ near`, with the hypot only for close pairs.
 #[inline]
-fn same_eigenvalue(l: Complex64, lambda: Complex64) -> bool {
-    let near = CLUSTER_TOLERANCE * lambda.norm();
+fn same_eigenvalue(l: Complex64, lambda: Complex64, near: f64) -> bool {
     let d = l - lambda;
     d.re.abs() <= near && d.im.abs() <= near && d.norm() <= near
 }
@@ -187,8 +188,8 @@ fn same_eigenvalue(l: Complex64, lambda: Complex64) -> bool {
 /// The error bound of a member of a cluster of numerically equal eigenvalues: the eigenvalues
 /// of a cluster are not resolved from each other below the clustering distance, and a single
 /// pair of left and right vectors does not give the cluster's condition.
-fn cluster_bound(lambda: Complex64, bound: f64) -> f64 {
-    bound.max(CLUSTER_TOLERANCE * lambda.norm())
+fn cluster_bound(lambda: Complex64, bound: Option<f64>) -> Option<f64> {
+    bound.map(|b| b.max(CLUSTER_TOLERANCE * lambda.norm()))
 }
 
 /// Recomputes the vectors of faer's numerically repeated oscillatory eigenvalues by inverse
@@ -201,8 +202,9 @@ fn refine_clusters(pairs: &mut Eigenpairs, pencil: &PencilRef<'_>) {
     let leader: Vec<usize> = (0..count)
         .map(|j| {
             let lambda = pairs.oscillatory[j].0;
+            let near = CLUSTER_TOLERANCE * lambda.norm();
             (0..j)
-                .find(|&i| same_eigenvalue(pairs.oscillatory[i].0, lambda))
+                .find(|&i| same_eigenvalue(pairs.oscillatory[i].0, lambda, near))
                 .unwrap_or(j)
         })
         .collect();
@@ -225,7 +227,7 @@ fn refine_clusters(pairs: &mut Eigenpairs, pencil: &PencilRef<'_>) {
             done.clear();
             for j in (lead..count).filter(|&j| leader[j] == lead) {
                 let lambda = pairs.oscillatory[j].0;
-                if let Some(pair) = pencil_vector_loaded(lambda, j, &done, work) {
+                if let Some(pair) = pencil_vector_loaded(lambda, j, &done, false, work) {
                     pairs.oscillatory[j].1.clone_from(&pair.right);
                     done.push(pair.right);
                 }
@@ -264,13 +266,16 @@ fn small_eigenpairs(
             }
             let lambda = Complex64::new(r, i);
             cluster.clear();
+            let near = CLUSTER_TOLERANCE * lambda.norm();
             for ((l, v), b) in oscillatory.iter().zip(error_bounds.iter_mut()) {
-                if same_eigenvalue(*l, lambda) {
+                if same_eigenvalue(*l, lambda, near) {
                     cluster.push(v.clone());
                     *b = cluster_bound(*l, *b);
                 }
             }
-            let Some(pair) = pencil_vector_loaded(lambda, j, &cluster, work) else {
+            // The bound (and the left vector it needs) only where it decides the verdict.
+            let want_bound = r > 0.0;
+            let Some(pair) = pencil_vector_loaded(lambda, j, &cluster, want_bound, work) else {
                 return Ok(None);
             };
             let bound = work.error_bound(lambda, &pair, &hqr.d, hqr.norm);

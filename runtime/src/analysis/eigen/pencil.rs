@@ -11,18 +11,22 @@ use num_complex::Complex64;
 /// decreasing: from an eigenvalue of the QR one step usually suffices), made independent of the vectors in
 /// `cluster` (already found for numerically equal eigenvalues) by Gram–Schmidt. Returns `None`
 /// if the residual stays above [`ACCEPT`].
+///
+/// With `want_left`, also a left eigenvector `y` (`y^H P(λ) ≈ 0`, for the eigenvalue's
+/// condition number), from the same LU.
 pub(crate) fn pencil_vector_loaded(
     lambda: Complex64,
     start: usize,
     cluster: &[Vec<Complex64>],
+    want_left: bool,
     ws: &mut PencilWork,
 ) -> Option<PencilPair> {
     // As for the QR: the usual sizes with the dimension a constant.
     match ws.n {
-        8 => pencil_vector_n::<8>(lambda, start, cluster, ws),
-        4 => pencil_vector_n::<4>(lambda, start, cluster, ws),
-        2 => pencil_vector_n::<2>(lambda, start, cluster, ws),
-        _ => pencil_vector_n::<0>(lambda, start, cluster, ws),
+        8 => pencil_vector_n::<8>(lambda, start, cluster, want_left, ws),
+        4 => pencil_vector_n::<4>(lambda, start, cluster, want_left, ws),
+        2 => pencil_vector_n::<2>(lambda, start, cluster, want_left, ws),
+        _ => pencil_vector_n::<0>(lambda, start, cluster, want_left, ws),
     }
 }
 
@@ -31,6 +35,7 @@ fn pencil_vector_n<const N: usize>(
     lambda: Complex64,
     start: usize,
     cluster: &[Vec<Complex64>],
+    want_left: bool,
     ws: &mut PencilWork,
 ) -> Option<PencilPair> {
     let n = if N > 0 { N } else { ws.n };
@@ -167,14 +172,18 @@ fn pencil_vector_n<const N: usize>(
     if !(accepted || previous <= ACCEPT * scale) {
         return None;
     }
-    let left = left_vector(work, perm, b, n, start)?;
+    let left = if want_left {
+        Some(left_vector(work, perm, b, n, start)?)
+    } else {
+        None
+    };
     Some(PencilPair { right: x, left })
 }
 
-/// A right and a left eigenvector of the pencil: `P(λ)x ≈ 0`, `y^H P(λ) ≈ 0`.
+/// A right and (if asked for) a left eigenvector of the pencil: `P(λ)x ≈ 0`, `y^H P(λ) ≈ 0`.
 pub(crate) struct PencilPair {
     pub right: Vec<Complex64>,
-    pub left: Vec<Complex64>,
+    pub left: Option<Vec<Complex64>>,
 }
 
 /// Left eigenvector `y` (`P^H y ≈ 0`) by two steps of inverse iteration with the LU `ΠP = LU`
@@ -227,15 +236,16 @@ impl PencilWork {
     /// iterated on (backward error at most a small multiple of `ε‖B‖`) and
     /// `κ_B = ‖D⁻¹v‖ ‖Dw‖ / |w^H v|` the eigenvalue's condition number in B, with the state
     /// vectors `v = [x; λx]` and `w = [(λM + C)^H y; M^H y]` (so `w^H v = y^H P′(λ) x`).
+    /// `None` without a left vector.
     pub(crate) fn error_bound(
         &self,
         lambda: Complex64,
         pair: &PencilPair,
         d: &[f64],
         norm: f64,
-    ) -> f64 {
+    ) -> Option<f64> {
         let n = self.n;
-        let (x, y) = (&pair.right, &pair.left);
+        let (x, y) = (&pair.right, pair.left.as_ref()?);
         let zero = Complex64::new(0.0, 0.0);
         let (mut vv, mut ww, mut wv) = (0.0, 0.0, zero);
         for j in 0..n {
@@ -252,7 +262,7 @@ impl PencilWork {
             wv += w1.conj() * v1 + my.conj() * v2;
         }
         let kappa = (vv * ww).sqrt() / wv.norm();
-        capped_bound(n, norm, kappa)
+        Some(capped_bound(n, norm, kappa))
     }
 }
 
