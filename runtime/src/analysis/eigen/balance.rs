@@ -33,12 +33,12 @@ impl Balanceable for DMatrix<f64> {
         let n = self.nrows();
         let data = self.as_slice();
         // Column i is contiguous (column-major), row i has stride n.
+        // Summed in the same order as the fixed-stride form (identical D either way).
         let col = &data[i * n..(i + 1) * n];
-        let c: f64 = col[..i].iter().chain(&col[i + 1..]).map(|v| v.abs()).sum();
-        let r: f64 = (0..n)
-            .filter(|&j| j != i)
-            .map(|j| data[j * n + i].abs())
-            .sum();
+        let c: f64 = col[..i].iter().map(|v| v.abs()).sum::<f64>()
+            + col[i + 1..].iter().map(|v| v.abs()).sum::<f64>();
+        let row = |js: std::ops::Range<usize>| js.map(|j| data[j * n + i].abs()).sum::<f64>();
+        let r = row(0..i) + row(i + 1..n);
         (c, r)
     }
 
@@ -63,14 +63,12 @@ impl<const NN: usize> Balanceable for Leading<'_, NN> {
 
     fn column_row_sums(&self, i: usize) -> (f64, f64) {
         let rows = &self.h[..self.n];
-        let c: f64 = rows
-            .iter()
-            .enumerate()
-            .filter(|&(j, _)| j != i)
-            .map(|(_, row)| row[i].abs())
-            .sum();
-        let row = &rows[i][..self.n];
-        let r: f64 = row[..i].iter().chain(&row[i + 1..]).map(|v| v.abs()).sum();
+        let (above, rest) = rows.split_at(i);
+        let c: f64 = above.iter().map(|row| row[i].abs()).sum::<f64>()
+            + rest[1..].iter().map(|row| row[i].abs()).sum::<f64>();
+        let row = &rest[0][..self.n];
+        let r: f64 = row[..i].iter().map(|v| v.abs()).sum::<f64>()
+            + row[i + 1..].iter().map(|v| v.abs()).sum::<f64>();
         (c, r)
     }
 
