@@ -251,9 +251,9 @@ impl PencilWork {
         for j in 0..n {
             // (M^H y)_j and (C^H y)_j: column j of the row-major M, C.
             let (mut my, mut cy) = (zero, zero);
-            for i in 0..n {
-                my += self.m[i * n + j] * y[i];
-                cy += self.c[i * n + j] * y[i];
+            for (i, &yi) in y.iter().enumerate().take(n) {
+                my += self.m[i * n + j] * yi;
+                cy += self.c[i * n + j] * yi;
             }
             let w1 = lambda.conj() * my + cy;
             let (v1, v2) = (x[j], lambda * x[j]);
