@@ -272,7 +272,7 @@ fn stiff_damped_gyroscopic_beams_match_mpmath() {
                     mode.eigenvalue
                 ),
                 (None, EigenSolverPath::Small) => assert!(mode.eigenvalue.re <= 0.0),
-                (None, _) => panic!("{name} mode {i}: no error bound (faer: all, some σ > 0)"),
+                (None, _) => panic!("{name} mode {i}: no error bound"),
             }
             if i < 6 {
                 assert!(err <= 1e-11 * want.norm(), "{name} mode {i}: {err:e}");

@@ -38,8 +38,8 @@ pub struct Mode {
     /// `2n ε ‖B‖ κ_B(λ)`, B the balanced state matrix the QR iterated on and κ_B the
     /// eigenvalue's condition number (left and right eigenvectors). At least 1e-10 |λ| for
     /// numerically repeated eigenvalues. Always given for σ > 0, where it decides the
-    /// verdict; may be skipped for σ ≤ 0 (`None`, JSON `null`: stable whatever its error;
-    /// the small solver skips it there, faer skips it when no mode has σ > 0).
+    /// verdict; the small solver (state dimension ≤ 64) skips it for σ ≤ 0 (`None`, JSON
+    /// `null`), stable whatever its error.
     pub error_bound: Option<f64>,
     /// σ ≤ 0 or σ ≤ `error_bound`: a real part within the mode's own accuracy of zero counts
     /// as zero (an undamped or purely gyroscopic mode is marginally stable, not unstable by

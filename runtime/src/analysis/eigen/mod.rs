@@ -72,8 +72,7 @@ pub(crate) struct RealEigen {
     /// Real-form eigenvectors, column-major: for a pair at `j, j+1`, the eigenvector of
     /// `re[j] + i im[j]` is column `j` + i column `j+1`.
     pub vectors: Vec<f64>,
-    /// Per slot, the first-order error bound of the eigenvalue (see the module docs); NaN
-    /// where not computed.
+    /// Per slot, the first-order error bound of the eigenvalue (see the module docs).
     pub bounds: Vec<f64>,
 }
 
@@ -99,8 +98,8 @@ pub(crate) struct Eigenpairs {
     /// Eigenvalues with Im λ > 0 and the displacement part (n entries) of their eigenvectors.
     pub oscillatory: Vec<(Complex64, Vec<Complex64>)>,
     /// Error bound (1/s) of each eigenvalue of `oscillatory`, in the same order: always for
-    /// Re λ > 0 (where it decides the stability verdict); skipped (`None`) for Re λ ≤ 0,
-    /// stable whatever its error (faer: unless some other eigenvalue needed one).
+    /// Re λ > 0 (where it decides the stability verdict); the small solver skips it (`None`)
+    /// for Re λ ≤ 0, stable whatever its error.
     pub error_bounds: Vec<Option<f64>>,
     /// Real eigenvalues.
     pub real: Vec<f64>,
@@ -163,7 +162,7 @@ fn from_real_form(eig: &RealEigen, n: usize) -> Eigenpairs {
         } else {
             let lambda = Complex64::new(eig.re[j], eig.im[j].abs());
             oscillatory.push((lambda, (0..n).map(|i| eig.component(i, j)).collect()));
-            error_bounds.push(Some(eig.bounds[j]).filter(|b| !b.is_nan()));
+            error_bounds.push(Some(eig.bounds[j]));
             j += 2;
         }
     }
@@ -315,24 +314,6 @@ thread_local! {
 /// The matrix is balanced first ([`balance`](balance::balance)); the vectors returned are
 /// eigenvectors of `a` itself.
 pub(crate) fn faer_eigen(a: &DMatrix<f64>, speed: f64) -> Result<RealEigen, AnalysisError> {
-    // Left vectors (for the error bounds) only where a bound decides a verdict: a second
-    // decomposition when some complex eigenvalue has Re λ > 0.
-    let eig = faer_eigen_with(a, speed, false)?;
-    let decides = eig
-        .re
-        .iter()
-        .zip(&eig.im)
-        .any(|(&r, &i)| i != 0.0 && r > 0.0);
-    if decides {
-        faer_eigen_with(a, speed, true)
-    } else {
-        Ok(eig)
-    }
-}
-
-/// [`faer_eigen`], with (`left`) or without the left eigenvectors and the bounds (`NaN`
-/// without: no bound).
-fn faer_eigen_with(a: &DMatrix<f64>, speed: f64, left: bool) -> Result<RealEigen, AnalysisError> {
     let n = a.nrows();
     let mut balanced = a.clone();
     let d = balance::balance(&mut balanced);
@@ -341,14 +322,10 @@ fn faer_eigen_with(a: &DMatrix<f64>, speed: f64, left: bool) -> Result<RealEigen
     let mut s_re = faer::diag::Diag::<f64>::zeros(n);
     let mut s_im = faer::diag::Diag::<f64>::zeros(n);
     let mut u = Mat::<f64>::zeros(n, n);
-    let mut ul = Mat::<f64>::zeros(if left { n } else { 0 }, if left { n } else { 0 });
+    let mut ul = Mat::<f64>::zeros(n, n);
     let mut buf = MemBuffer::new(evd::evd_scratch::<f64>(
         n,
-        if left {
-            ComputeEigenvectors::Yes
-        } else {
-            ComputeEigenvectors::No
-        },
+        ComputeEigenvectors::Yes,
         ComputeEigenvectors::Yes,
         par,
         Default::default(),
@@ -357,7 +334,7 @@ fn faer_eigen_with(a: &DMatrix<f64>, speed: f64, left: bool) -> Result<RealEigen
         fa.as_ref(),
         s_re.as_mut(),
         s_im.as_mut(),
-        left.then_some(ul.as_mut()),
+        Some(ul.as_mut()),
         Some(u.as_mut()),
         par,
         MemStack::new(&mut buf),
@@ -369,11 +346,7 @@ fn faer_eigen_with(a: &DMatrix<f64>, speed: f64, left: bool) -> Result<RealEigen
     })?;
     let im: Vec<f64> = s_im.column_vector().iter().copied().collect();
     let norm = balanced.norm();
-    let bounds = if left {
-        balanced_bounds(&u, &ul, &im, norm)
-    } else {
-        vec![f64::NAN; n]
-    };
+    let bounds = balanced_bounds(&u, &ul, &im, norm);
     // Eigenvectors of `a`: v = D v′.
     let mut vectors = Vec::with_capacity(n * n);
     for j in 0..n {
