@@ -602,16 +602,9 @@ fn angle_units_come_from_the_declaration_not_the_names() {
             assert!(row.contains(&format!("{micro} ")), "{name}: {row}");
         }
     }
-    let e = fails(&[
-        "unbalance",
-        dir.join("bad.toml")
-            .to_str()
-            .map(|p| {
-                std::fs::write(p, renamed_tilts("angles = [\"tx3\", \"tz3\"]\n", true)).unwrap();
-                p
-            })
-            .unwrap(),
-    ]);
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, renamed_tilts("angles = [\"tx3\", \"tz3\"]\n", true)).unwrap();
+    let e = fails(&["unbalance", bad.to_str().unwrap()]);
     assert!(
         e.contains("bad.toml:9:") && e.contains("`tz3` is not a declared coordinate"),
         "{e}"

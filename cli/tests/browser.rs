@@ -225,6 +225,9 @@ fn render(dir: &Path, page: &Path, name: &str) -> (Vec<PlotBox>, Shot) {
     (boxes, png)
 }
 
+/// A test on one RGBA pixel.
+type PixelClass = dyn Fn(&[u8]) -> bool;
+
 /// How many pixels of each colour class lie inside each figure's box, and what is missing:
 /// the sketch must show its red bearings and blue station disks; the Campbell, log-dec,
 /// mode-shape, Bode and time plots their blue and red curves (forward and backward whirl, or
@@ -238,7 +241,7 @@ fn plot_colours(
     let (w, h) = (*w as usize, *h as usize);
     // plotters' FORWARD (31, 90, 200) and BACKWARD (205, 40, 40), also the sketch's
     // bearings (#c0392b); the sketch's station disks (#2a6fb0); any saturated colour.
-    let classes: [&dyn Fn(&[u8]) -> bool; 4] = [
+    let classes: [&PixelClass; 4] = [
         &|p| p[2] > 160 && p[0] < 90 && p[1] > 60 && p[1] < 130,
         &|p| p[0] > 170 && p[1] < 80 && p[2] < 80,
         &|p| p[2] > 150 && p[0] < 80 && p[1] > 90 && p[1] < 130,

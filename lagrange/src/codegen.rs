@@ -124,7 +124,15 @@ pub fn generate(d: &Derivation, opts: &Options) -> Result<String, CodegenError> 
     let _ = writeln!(out, "impl {} {{\n{fills}}}", opts.type_name);
     let spin = d.has_spin.then_some(names.spin.as_str());
     let validate = validate_fn(d, opts);
-    let info = model_info(names, spin, Some(&d.constraints), &d.angles, true, &validate, opts);
+    let info = model_info(
+        names,
+        spin,
+        Some(&d.constraints),
+        &d.angles,
+        true,
+        &validate,
+        opts,
+    );
     out.push_str(&info);
     out.push_str(&inherent(names, &PrintedEquations::new(d), opts));
     Ok(out)
