@@ -59,7 +59,11 @@ fn modal_on_station_files_matches_the_library() {
         let r = rotor(file);
         let direct = modal_analysis(&r, rpm_to_rad_s(rpm)).unwrap();
         assert_eq!(j["modes"].as_array().unwrap().len(), direct.modes.len());
-        assert!(direct.modes.len() >= 8, "{file}: {} modes", direct.modes.len());
+        assert!(
+            direct.modes.len() >= 8,
+            "{file}: {} modes",
+            direct.modes.len()
+        );
         for (k, ((fr, ld), d)) in modes(&j).iter().zip(&direct.modes).enumerate() {
             let want = d.damped_natural_frequency_hz;
             assert!(
@@ -104,7 +108,14 @@ fn export_writes_a_matrix_file_with_the_same_modes() {
     let dir = tmp_dir("export");
     let out = dir.join("fan.json");
     let out_text = out.display().to_string();
-    ok(&["matrices", FAN, "--speed-rpm", "2500", "--export", &out_text]);
+    ok(&[
+        "matrices",
+        FAN,
+        "--speed-rpm",
+        "2500",
+        "--export",
+        &out_text,
+    ]);
     let a = json(&ok(&["modal", FAN, "--speed-rpm", "2500", "--json"]));
     let b = json(&ok(&["modal", &out_text, "--speed-rpm", "2500", "--json"]));
     assert_eq!(modes(&a).len(), modes(&b).len());
@@ -125,7 +136,14 @@ fn export_of_a_rotor_with_tables_holds_them_at_their_speeds() {
     let dir = tmp_dir("export-tables");
     let out = dir.join("compressor.json");
     let out_text = out.display().to_string();
-    ok(&["matrices", COMPRESSOR, "--speed-rpm", "8000", "--export", &out_text]);
+    ok(&[
+        "matrices",
+        COMPRESSOR,
+        "--speed-rpm",
+        "8000",
+        "--export",
+        &out_text,
+    ]);
     let m = json(&std::fs::read_to_string(&out).unwrap());
     // The bearings' 4000, 6000, …, 12 000 rpm and the seals' 5500, 8000, 10 500 rpm (their
     // 3000 and 13 000 rpm lie outside the common range).
@@ -150,7 +168,10 @@ fn export_of_a_rotor_with_tables_holds_them_at_their_speeds() {
             for (ra, rb) in x.iter().zip(y) {
                 for (va, vb) in ra.as_array().unwrap().iter().zip(rb.as_array().unwrap()) {
                     let (va, vb) = (f(va), f(vb));
-                    assert!((va - vb).abs() <= 1e-12 * va.abs().max(1.0), "{key} at {rpm} rpm");
+                    assert!(
+                        (va - vb).abs() <= 1e-12 * va.abs().max(1.0),
+                        "{key} at {rpm} rpm"
+                    );
                 }
             }
         }

@@ -8,7 +8,7 @@ use std::fmt::Write;
 use std::path::Path;
 use std::time::Instant;
 
-use rotorgen::analysis::{ModalAnalysis, modal_analysis, plot};
+use rotorgen::analysis::{CampbellDiagram, ModalAnalysis, modal_analysis, plot};
 
 use crate::commands::campbell::{
     CampbellJson, CriticalJson, StabilityJson, campbell_json, critical_json, criticals, diagram,
@@ -149,6 +149,51 @@ fn mode_shapes_plot(
     }
 }
 
+/// The most tracks the Campbell and log-dec plots show in full.
+const PLOTTED_TRACKS: usize = 12;
+
+/// The diagram as plotted: a model with more than [`PLOTTED_TRACKS`] tracks (a station rotor
+/// of many nodes) keeps those that start below 3 × the top speed's 1X frequency (at least the
+/// lowest [`PLOTTED_TRACKS`]), so the plot shows the modes the running speed can excite; with
+/// a caption note. The per-speed modal analyses are not copied.
+fn campbell_view(d: &CampbellDiagram, stop_rpm: f64) -> (CampbellDiagram, String) {
+    let start = |t: &rotorgen::analysis::ModeTrack| {
+        t.points.first().map_or(f64::INFINITY, |p| p.frequency_hz)
+    };
+    let mut starts: Vec<f64> = d.tracks.iter().map(start).collect();
+    starts.sort_by(f64::total_cmp);
+    let cap = (3.0 * stop_rpm / 60.0).max(starts.get(PLOTTED_TRACKS - 1).copied().unwrap_or(0.0));
+    let tracks: Vec<_> = if d.tracks.len() > PLOTTED_TRACKS {
+        d.tracks
+            .iter()
+            .filter(|t| start(t) <= cap)
+            .cloned()
+            .collect()
+    } else {
+        d.tracks.clone()
+    };
+    let note = if tracks.len() < d.tracks.len() {
+        format!(
+            " ({} of {} modes: those starting below {} Hz)",
+            tracks.len(),
+            d.tracks.len(),
+            output::num(cap)
+        )
+    } else {
+        String::new()
+    };
+    let view = CampbellDiagram {
+        dof_names: d.dof_names.clone(),
+        stations: d.stations.clone(),
+        speeds_rad_s: d.speeds_rad_s.clone(),
+        speeds_rpm: d.speeds_rpm.clone(),
+        max_real_part: d.max_real_part.clone(),
+        tracks,
+        modal: Vec::new(),
+    };
+    (view, note)
+}
+
 /// The speed (rpm) of the report's matrices: 0, or the sweep's start for a model defined on
 /// a limited range of speeds (coefficient tables).
 fn matrices_speed(model: &Loaded, start_rpm: f64) -> f64 {
@@ -156,6 +201,18 @@ fn matrices_speed(model: &Loaded, start_rpm: f64) -> f64 {
         start_rpm
     } else {
         0.0
+    }
+}
+
+/// The coordinate names for the page's header: all of them, or for a station rotor the
+/// pattern and the first and last.
+fn dofs_text(model: &Loaded, dofs: &[String]) -> String {
+    match (model.rotor(), dofs.first(), dofs.last()) {
+        (Some(r), Some(first), Some(last)) => format!(
+            "x, y, theta_x, theta_y at each of its {} nodes ({first} … {last})",
+            r.node_count()
+        ),
+        _ => dofs.join(", "),
     }
 }
 
@@ -450,18 +507,19 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
         Ok(p) => plots.extend(p),
         Err(e) => notes.push(format!("No rotor drawing: {e}.")),
     }
+    let (view, band) = campbell_view(&d, spec.stop_rpm);
     plots.push(Plot {
         file: "campbell.svg",
         caption: format!(
-            "Campbell diagram, {} speeds; circles mark the 1X critical speeds",
+            "Campbell diagram, {} speeds; circles mark the 1X critical speeds{band}",
             spec.count
         ),
-        svg: plot::campbell_svg(&d, &crit, &[1.0]).map_err(err)?,
+        svg: plot::campbell_svg(&view, &crit, &[1.0]).map_err(err)?,
     });
     plots.push(Plot {
         file: "log_dec.svg",
-        caption: "Logarithmic decrement of each tracked mode; below 0 is unstable".into(),
-        svg: plot::log_dec_svg(&d).map_err(err)?,
+        caption: format!("Logarithmic decrement of each tracked mode; below 0 is unstable{band}"),
+        svg: plot::log_dec_svg(&view).map_err(err)?,
     });
     let shown: Vec<usize> = (0..modal_results[0].modes.len().min(4)).collect();
     match mode_shapes_plot(model, &modal_results[0], &shown) {
@@ -616,7 +674,7 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
         esc(&model.description()),
         esc(&model.label),
         dofs.len(),
-        esc(&dofs.join(", "))
+        esc(&dofs_text(model, &dofs))
     );
     html.push_str("<h2 id=\"summary\">Summary</h2>\n<ul class=\"summary\">");
     for s in &summary {
