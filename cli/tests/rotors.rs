@@ -239,12 +239,14 @@ fn campbell_critical_and_stability_on_the_fan() {
     let c = json(&ok(&["critical", FAN, "--speeds", sweep, "--json"]));
     let crit = c["critical_speeds"].as_array().unwrap();
     // The overhung wheel's gyroscopic effect splits its mode: the backward branch falls to
-    // the 1X line near 2200 rpm, the forward branch rises to it near 4300 rpm.
-    let whirls: Vec<&str> = crit.iter().map(|x| x["whirl"].as_str().unwrap()).collect();
-    assert!(
-        whirls.contains(&"backward") && whirls.contains(&"forward"),
-        "{whirls:?}"
-    );
+    // the 1X line, the forward branch rises to it. An independent Euler–Bernoulli finite-element
+    // model of the same rotor (numpy, consistent mass, no shear or shaft gyroscopics; written
+    // for this check) puts the crossings at 2243 and 4334 rpm.
+    let rpm: Vec<f64> = crit.iter().map(|x| f(&x["rpm"])).collect();
+    assert_eq!(rpm.len(), 2, "{rpm:?}");
+    for (got, eb) in rpm.iter().zip([2243.0, 4334.0]) {
+        assert!((got - eb).abs() < 0.025 * eb, "{got} rpm against {eb} rpm");
+    }
     for x in crit {
         let (rpm, hz) = (f(&x["rpm"]), f(&x["frequency_hz"]));
         assert!((hz - rpm / 60.0).abs() < 1e-4 * hz, "{rpm} rpm at {hz} Hz");
