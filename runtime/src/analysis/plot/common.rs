@@ -7,6 +7,7 @@ use plotters::coord::types::RangedCoordf64;
 
 use crate::analysis::campbell::{ModeTrack, TrackPoint};
 use crate::analysis::error::AnalysisError;
+use crate::analysis::modal::Mode;
 use crate::analysis::whirl::WhirlDirection;
 
 /// A legend sample line, solid or dashed, 20 px long.
@@ -214,4 +215,56 @@ where
         .border_style(BLACK)
         .draw()
         .map_err(plot_err)
+}
+
+/// The word for a whirl direction in legends.
+pub(crate) fn whirl_word(d: WhirlDirection) -> &'static str {
+    match d {
+        WhirlDirection::Forward => "forward",
+        WhirlDirection::Backward => "backward",
+        WhirlDirection::Planar => "planar",
+        WhirlDirection::Mixed => "mixed",
+        WhirlDirection::None => "no whirl",
+    }
+}
+
+/// The legend entry of mode `index` (0-based): number, frequency, whirl, log dec.
+pub(crate) fn mode_label(index: usize, mode: &Mode) -> String {
+    format!(
+        "mode {}: {:.1} Hz, {}, δ = {:.3}",
+        index + 1,
+        mode.damped_natural_frequency_hz,
+        whirl_word(mode.whirl.direction),
+        mode.log_dec
+    )
+}
+
+/// The chart of a mode-shape plot: axial position `z` (m) against normalized displacement
+/// `y`, the common mesh, and the zero line.
+pub(crate) fn shape_chart<'a, 'b: 'a>(
+    root: &'a DrawingArea<SVGBackend<'b>, plotters::coord::Shift>,
+    caption: String,
+    z: (f64, f64),
+    y: (f64, f64),
+) -> Result<SpeedChart<'a, 'b>, AnalysisError> {
+    let mut chart = ChartBuilder::on(root)
+        .caption(caption, (FONT, 26))
+        .margin(16)
+        .margin_right(40)
+        .x_label_area_size(52)
+        .y_label_area_size(72)
+        .build_cartesian_2d(z.0..z.1, y.0..y.1)
+        .map_err(plot_err)?;
+    draw_mesh(
+        &mut chart,
+        "Axial position z (m)",
+        "Normalized displacement (–)",
+    )?;
+    chart
+        .draw_series(LineSeries::new(
+            [(z.0, 0.0), (z.1, 0.0)],
+            BLACK.stroke_width(1),
+        ))
+        .map_err(plot_err)?;
+    Ok(chart)
 }

@@ -7,7 +7,6 @@ use super::common::*;
 use crate::analysis::error::AnalysisError;
 use crate::analysis::modal::ModalAnalysis;
 use crate::analysis::stations::Station;
-use crate::analysis::whirl::WhirlDirection;
 
 /// Mode shapes along the shaft: for each mode in `modes` (indices into `modal.modes`), the x
 /// (solid) and y (dashed) displacement of each station against its axial position (m), at the
@@ -39,28 +38,12 @@ pub fn mode_shapes_svg(
     {
         let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
         root.fill(&WHITE).map_err(plot_err)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(
-                format!("Mode shapes at {:.0} rpm", modal.speed_rpm),
-                (FONT, 26),
-            )
-            .margin(16)
-            .margin_right(40)
-            .x_label_area_size(52)
-            .y_label_area_size(72)
-            .build_cartesian_2d((z0 - pad)..(z1 + pad), -1.15..1.6)
-            .map_err(plot_err)?;
-        draw_mesh(
-            &mut chart,
-            "Axial position z (m)",
-            "Normalized displacement (–)",
+        let mut chart = shape_chart(
+            &root,
+            format!("Mode shapes at {:.0} rpm", modal.speed_rpm),
+            (z0 - pad, z1 + pad),
+            (-1.15, 1.6),
         )?;
-        chart
-            .draw_series(LineSeries::new(
-                [(z0 - pad, 0.0), (z1 + pad, 0.0)],
-                BLACK.stroke_width(1),
-            ))
-            .map_err(plot_err)?;
         for (k, &m) in modes.iter().enumerate() {
             let mode = &modal.modes[m];
             // Rotate the phase so that the largest station displacement is real and positive.
@@ -84,22 +67,10 @@ pub fn mode_shapes_svg(
                 .iter()
                 .map(|(s, z)| (*z, (mode.shape[s.y] * scale).re))
                 .collect();
-            let whirl = match mode.whirl.direction {
-                WhirlDirection::Forward => "forward",
-                WhirlDirection::Backward => "backward",
-                WhirlDirection::Planar => "planar",
-                WhirlDirection::Mixed => "mixed",
-                WhirlDirection::None => "no whirl",
-            };
             chart
                 .draw_series(LineSeries::new(xs.clone(), color.stroke_width(2)))
                 .map_err(plot_err)?
-                .label(format!(
-                    "mode {}: {:.1} Hz, {whirl}, δ = {:.3}",
-                    m + 1,
-                    mode.damped_natural_frequency_hz,
-                    mode.log_dec
-                ))
+                .label(mode_label(m, mode))
                 .legend(move |(x, y)| {
                     PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
                 });

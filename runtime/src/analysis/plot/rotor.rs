@@ -94,7 +94,7 @@ fn text_style(size: u32, h: HPos, v: VPos) -> TextStyle<'static> {
 fn draw_shaft(root: &Area<'_>, g: &RotorGeometry, s: &Scale) -> Result<(), AnalysisError> {
     let mut sections: Vec<_> = g.sections.iter().collect();
     // Layers over the core: outer layers first, so that inner ones stay visible.
-    sections.sort_by(|a, b| b.layer.cmp(&a.layer));
+    sections.sort_by_key(|s| std::cmp::Reverse(s.layer));
     for sec in sections {
         let (xa, xb) = (s.x(g.z(sec.n)), s.x(g.z(sec.n + 1)));
         let fill = if sec.layer == 0 { SHAFT } else { SLEEVE };

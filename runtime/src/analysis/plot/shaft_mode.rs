@@ -6,9 +6,9 @@ use plotters::prelude::*;
 
 use super::common::*;
 use super::geometry::{RotorGeometry, SupportKind};
+use super::rotor::{BEARING, SEAL};
 use crate::analysis::error::AnalysisError;
 use crate::analysis::modal::{ModalAnalysis, Mode};
-use crate::analysis::whirl::WhirlDirection;
 
 /// The displacements `(x, y)` at `xi` ∈ [0, 1] along the element from node `n` to `n + 1`,
 /// from its nodal values `q = [x0, y0, θx0, θy0, x1, y1, θx1, θy1]` (the element's shape
@@ -105,16 +105,6 @@ pub fn shaft_mode_curves(
     Ok(c)
 }
 
-fn whirl_word(d: WhirlDirection) -> &'static str {
-    match d {
-        WhirlDirection::Forward => "forward",
-        WhirlDirection::Backward => "backward",
-        WhirlDirection::Planar => "planar",
-        WhirlDirection::Mixed => "mixed",
-        WhirlDirection::None => "no whirl",
-    }
-}
-
 /// Mode shapes along the shaft of a station rotor: for each mode in `modes` (indices into
 /// `modal.modes`), x (solid) and y (dashed) against the axial position, between the nodes
 /// interpolated by `interpolate` (the element shape functions), the nodal values as dots, at
@@ -152,32 +142,16 @@ pub fn shaft_mode_shapes_svg(
     {
         let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
         root.fill(&WHITE).map_err(plot_err)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(
-                format!("Mode shapes along the shaft at {:.0} rpm", modal.speed_rpm),
-                (FONT, 26),
-            )
-            .margin(16)
-            .margin_right(40)
-            .x_label_area_size(52)
-            .y_label_area_size(72)
-            .build_cartesian_2d((z0 - pad)..(z1 + pad), lo..hi)
-            .map_err(plot_err)?;
-        draw_mesh(
-            &mut chart,
-            "Axial position z (m)",
-            "Normalized displacement (–)",
+        let mut chart = shape_chart(
+            &root,
+            format!("Mode shapes along the shaft at {:.0} rpm", modal.speed_rpm),
+            (z0 - pad, z1 + pad),
+            (lo, hi),
         )?;
-        chart
-            .draw_series(LineSeries::new(
-                [(z0 - pad, 0.0), (z1 + pad, 0.0)],
-                BLACK.stroke_width(1),
-            ))
-            .map_err(plot_err)?;
         for sup in &geometry.supports {
             let color = match sup.kind {
-                SupportKind::Bearing => RGBColor(200, 50, 40),
-                SupportKind::Seal => RGBColor(40, 150, 70),
+                SupportKind::Bearing => BEARING,
+                SupportKind::Seal => SEAL,
             };
             let z = geometry.z(sup.n);
             chart
@@ -198,13 +172,7 @@ pub fn shaft_mode_shapes_svg(
             chart
                 .draw_series(LineSeries::new(pairs(&c.x, &c.z), color.stroke_width(2)))
                 .map_err(plot_err)?
-                .label(format!(
-                    "mode {}: {:.1} Hz, {}, δ = {:.3}",
-                    m + 1,
-                    mode.damped_natural_frequency_hz,
-                    whirl_word(mode.whirl.direction),
-                    mode.log_dec
-                ))
+                .label(mode_label(m, mode))
                 .legend(move |(x, y)| {
                     PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
                 });
