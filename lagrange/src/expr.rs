@@ -455,14 +455,14 @@ impl Expr {
             return None;
         }
         let mut polys = Vec::new();
-        let mut inv = Vec::with_capacity(m.factors().len());
+        let mut inv: SmallVec<[(Atom, i32); 4]> = SmallVec::with_capacity(m.factors().len());
         for (a, e) in m.factors() {
             match a {
                 Atom::Recip(p) if *e > 0 => polys.push(p.pow_u(e.unsigned_abs())),
                 _ => inv.push((a.clone(), -e)),
             }
         }
-        let mut out = Expr::term(Monomial(inv.into_iter().collect()), c.recip()?);
+        let mut out = Expr::term(Monomial(inv), c.recip()?);
         for p in &polys {
             out = out.mul(p);
         }
@@ -792,13 +792,19 @@ mod tests {
         // 1/(2 + 2φ) = ½ · 1/(1 + φ); 1/(−3/2 − 3/2 φ) = −⅔ · 1/(1 + φ)
         let one_phi = &Expr::one() + &p(0);
         let atom = recip_atom(&one_phi);
-        assert_eq!(one_phi.scale(&Rational::int(2)).recip().unwrap(), atom.scale(&Rational::new(1, 2)));
+        assert_eq!(
+            one_phi.scale(&Rational::int(2)).recip().unwrap(),
+            atom.scale(&Rational::new(1, 2))
+        );
         let neg = one_phi.scale(&Rational::new(-3, 2));
         assert_eq!(neg.recip().unwrap(), atom.scale(&Rational::new(-2, 3)));
         // 1/(4a + 6b) = ½ · 1/(2a + 3b): coprime integer coefficients.
         let s = &(&Expr::int(4) * &p(1)) + &(&Expr::int(6) * &p(2));
         let inner = &(&Expr::int(2) * &p(1)) + &(&Expr::int(3) * &p(2));
-        assert_eq!(s.recip().unwrap(), recip_atom(&inner).scale(&Rational::new(1, 2)));
+        assert_eq!(
+            s.recip().unwrap(),
+            recip_atom(&inner).scale(&Rational::new(1, 2))
+        );
     }
 
     #[test]
@@ -818,7 +824,9 @@ mod tests {
         let r = one_phi.recip().unwrap();
         assert_eq!(r.recip().unwrap(), one_phi);
         // (3 / (a (1 + φ)²))⁻¹ = a (1 + φ)² / 3, expanded.
-        let e = r.pow_u(2).mul_monomial(&Monomial::power(Atom::Param(1), -1), &Rational::int(3));
+        let e = r
+            .pow_u(2)
+            .mul_monomial(&Monomial::power(Atom::Param(1), -1), &Rational::int(3));
         let expect = (&p(1) * &one_phi.pow_u(2)).scale(&Rational::new(1, 3));
         assert_eq!(e.recip().unwrap(), expect);
         // Equal denominators are one atom: r · r = r², one factor.

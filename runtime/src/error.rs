@@ -39,8 +39,10 @@ pub enum ModelError {
         /// The model's keys, comma separated.
         known: String,
     },
-    /// The mass matrix cannot be inverted.
-    #[error("the mass matrix is singular (a coordinate has no inertia)")]
+    /// The mass matrix cannot be inverted. The analyses report it only when that is not
+    /// because of massless coordinates (zero rows and columns of M, see [`crate::massless`]),
+    /// which they handle; [`state_matrix`](crate::state_matrix) reports it for those too.
+    #[error("the mass matrix is singular")]
     SingularMass,
     /// A massless coordinate (zero row and column of M, no damping) that its static equations
     /// do not determine: the stiffness block of the condensed coordinates is singular.
@@ -87,7 +89,9 @@ pub enum ModelError {
         max: f64,
     },
     /// A speed lies outside one named coefficient table (a station rotor's bearing).
-    #[error("speed {speed} rad/s is outside the coefficient table of `{table}` [{min}, {max}] rad/s")]
+    #[error(
+        "speed {speed} rad/s is outside the coefficient table of `{table}` [{min}, {max}] rad/s"
+    )]
     SpeedOutsideNamedTable {
         /// The table's owner (a bearing's name).
         table: String,

@@ -1,17 +1,17 @@
 //! The typed builder of station rotors and the validation of a [`RotorSpec`] into a
 //! [`Rotor`].
 
-use super::assemble::{Assembled, assemble};
+use super::assemble::assemble;
 use super::error::{Place, RotorError, RotorErrorKind, Section};
 use super::spec::{
-    BearingSpec, Coefficient, DiskSpec, MaterialSpec, RotorSpec,
-    ShearCoefficientSpec, ShearFormula, ShaftSpec, UnbalanceSpec,
+    BearingSpec, Coefficient, DiskSpec, MaterialSpec, RotorSpec, ShaftSpec, ShearCoefficientSpec,
+    ShearFormula, UnbalanceSpec,
 };
 use super::table::CoefficientTable;
 use super::{BearingTables, Rotor, RotorBearing, TableCoefficient};
 use crate::Bearing;
 use crate::file_model::closest;
-use crate::shaft::{ShaftElement, ShearCoefficient};
+use crate::shaft::{ElementMatrices, ShaftElement, ShearCoefficient};
 
 /// Builds a [`Rotor`] entry by entry; [`RotorBuilder::build`] validates it.
 ///
@@ -125,8 +125,14 @@ impl RotorSpec {
         }
         for (i, u) in self.unbalance.iter().enumerate() {
             check_node(Place::field(Section::Unbalance, i, "n"), u.n, last)?;
-            finite_field(Place::field(Section::Unbalance, i, "magnitude"), u.magnitude)?;
-            finite_field(Place::field(Section::Unbalance, i, "phase_deg"), u.phase_deg)?;
+            finite_field(
+                Place::field(Section::Unbalance, i, "magnitude"),
+                u.magnitude,
+            )?;
+            finite_field(
+                Place::field(Section::Unbalance, i, "phase_deg"),
+                u.phase_deg,
+            )?;
         }
         let bearings = self
             .bearings
@@ -135,34 +141,15 @@ impl RotorSpec {
             .map(|(i, b)| bearing(i, b, last))
             .collect::<Result<Vec<_>, _>>()?;
         let limits = common_limits(&bearings)?;
-        let matrices = self
-            .shaft
-            .iter()
-            .zip(&elements)
-            .enumerate()
-            .map(|(i, (s, e))| {
-                e.matrices().map(|m| (s.n, m)).map_err(|err| {
-                    RotorError::at(
-                        Place::entry(Section::Shaft, i),
-                        RotorErrorKind::Element(err.to_string()),
-                    )
-                })
-            })
-            .collect::<Result<Vec<_>, _>>()?;
-        let Assembled {
-            mass,
-            gyroscopic,
-            stiffness,
-        } = assemble(z.len(), &matrices, &self.disks);
+        let matrices = element_matrices(&self.shaft, &elements)?;
+        let assembled = assemble(z.len(), &matrices, &self.disks);
         Ok(Rotor {
             spec: self.clone(),
             z,
             elements,
             bearings,
             limits,
-            mass,
-            gyroscopic,
-            stiffness,
+            assembled,
         })
     }
 
@@ -233,6 +220,27 @@ impl RotorSpec {
     }
 }
 
+/// The matrices of the validated `elements` of the entries `shaft`, `(n, matrices)` in
+/// declaration order (what [`assemble`] takes).
+pub(super) fn element_matrices(
+    shaft: &[ShaftSpec],
+    elements: &[ShaftElement],
+) -> Result<Vec<(usize, ElementMatrices)>, RotorError> {
+    shaft
+        .iter()
+        .zip(elements)
+        .enumerate()
+        .map(|(i, (s, e))| {
+            e.matrices().map(|m| (s.n, m)).map_err(|err| {
+                RotorError::at(
+                    Place::entry(Section::Shaft, i),
+                    RotorErrorKind::Element(err.to_string()),
+                )
+            })
+        })
+        .collect()
+}
+
 fn finite_field(place: Place, v: f64) -> Result<f64, RotorError> {
     if v.is_finite() {
         Ok(v)
@@ -258,7 +266,10 @@ fn non_negative(place: Place, what: &'static str, v: f64) -> Result<f64, RotorEr
     if v >= 0.0 {
         Ok(v)
     } else {
-        Err(RotorError::at(place, RotorErrorKind::Negative { what, value: v }))
+        Err(RotorError::at(
+            place,
+            RotorErrorKind::Negative { what, value: v },
+        ))
     }
 }
 
@@ -314,7 +325,10 @@ fn element(
     let od = positive(at("od"), "the outer diameter", s.od)?;
     let id = non_negative(at("id"), "the inner diameter", s.id)?;
     if id >= od {
-        return Err(RotorError::at(at("id"), RotorErrorKind::IdNotBelowOd { id, od }));
+        return Err(RotorError::at(
+            at("id"),
+            RotorErrorKind::IdNotBelowOd { id, od },
+        ));
     }
     let Some(k) = specs.iter().position(|m| m.name == s.material) else {
         let names: Vec<&str> = specs.iter().map(|m| m.name.as_str()).collect();
@@ -335,9 +349,11 @@ fn element(
     let shear_coefficient = match s.shear_coefficient {
         ShearCoefficientSpec::Formula(ShearFormula::Cowper) => ShearCoefficient::Cowper,
         ShearCoefficientSpec::Formula(ShearFormula::Hutchinson) => ShearCoefficient::Hutchinson,
-        ShearCoefficientSpec::Value(v) => {
-            ShearCoefficient::Value(positive(at("shear_coefficient"), "the shear coefficient", v)?)
-        }
+        ShearCoefficientSpec::Value(v) => ShearCoefficient::Value(positive(
+            at("shear_coefficient"),
+            "the shear coefficient",
+            v,
+        )?),
     };
     Ok(ShaftElement {
         length,
@@ -375,7 +391,10 @@ fn bearing(i: usize, b: &BearingSpec, last: usize) -> Result<RotorBearing, Rotor
             Coefficient::Constant(v) => constant[k] = finite_field(at(key), *v)?,
             Coefficient::Table(values) => {
                 let Some(speeds) = &speeds else {
-                    return Err(RotorError::at(at(key), RotorErrorKind::TableWithoutSpeeds(key)));
+                    return Err(RotorError::at(
+                        at(key),
+                        RotorErrorKind::TableWithoutSpeeds(key),
+                    ));
                 };
                 if values.len() != speeds.len() {
                     return Err(RotorError::at(
@@ -425,7 +444,10 @@ fn bearing_speeds(i: usize, b: &BearingSpec) -> Result<Option<Vec<f64>>, RotorEr
     };
     let at = Place::field(Section::Bearings, i, key);
     if speeds.len() < 2 {
-        return Err(RotorError::at(at, RotorErrorKind::TooFewSpeeds(speeds.len())));
+        return Err(RotorError::at(
+            at,
+            RotorErrorKind::TooFewSpeeds(speeds.len()),
+        ));
     }
     for (j, &s) in speeds.iter().enumerate() {
         finite_field(at, s)?;
@@ -463,7 +485,9 @@ fn common_limits(bearings: &[RotorBearing]) -> Result<Option<(f64, f64)>, RotorE
             .iter()
             .map(|(name, (a, b))| format!("{name}: {a:.6}..{b:.6} rad/s"))
             .collect();
-        return Err(RotorError::whole(RotorErrorKind::NoCommonSpeed(list.join(", "))));
+        return Err(RotorError::whole(RotorErrorKind::NoCommonSpeed(
+            list.join(", "),
+        )));
     }
     Ok(Some((lo, hi)))
 }

@@ -44,7 +44,7 @@
 //! let err = rotorgen::rotor::load_station_file("jeffcott.toml", &bad).unwrap_err();
 //! assert_eq!(
 //!     err.to_string(),
-//!     "jeffcott.toml:13:12: shaft[0].material: unknown material `steal`; did you mean `steel`?"
+//!     "jeffcott.toml:12:12: shaft[0].material: unknown material `steal`; did you mean `steel`?"
 //! );
 //! # Ok::<(), rotorgen::FileErrors>(())
 //! ```
@@ -52,7 +52,7 @@
 use std::collections::HashMap;
 use std::path::Path;
 
-use toml::de::DeValue;
+use toml::de::{DeTable, DeValue};
 
 use super::Rotor;
 use super::error::{Place, RotorError, Section};
@@ -61,9 +61,8 @@ use super::spec::{
     ShearFormula, UnbalanceSpec,
 };
 use super::table::Interpolation;
-use crate::Bearing;
 use crate::file_model::walk::{Source, Table, Value, type_name};
-use crate::file_model::{FileError, FileErrorKind, FileErrors, closest};
+use crate::file_model::{FileError, FileErrorKind, FileErrors, closest, read_text};
 
 /// The top-level keys of a station file.
 pub const STATION_KEYS: [&str; 8] = [
@@ -128,7 +127,7 @@ pub enum FileKind {
 /// assert_eq!(file_kind("coordinates = [\"x\"]"), FileKind::Model);
 /// ```
 pub fn file_kind(text: &str) -> FileKind {
-    match toml::de::DeTable::parse(text) {
+    match DeTable::parse(text) {
         Ok(doc) if doc.get_ref().contains_key("shaft") => FileKind::Station,
         _ => FileKind::Model,
     }
@@ -136,14 +135,7 @@ pub fn file_kind(text: &str) -> FileKind {
 
 /// Reads a station file from disk and builds its rotor.
 pub fn load_station_path(path: &Path) -> Result<Rotor, FileErrors> {
-    let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| FileError {
-        file: file.clone(),
-        line: 0,
-        column: 0,
-        key: None,
-        kind: FileErrorKind::Io(e.to_string()),
-    })?;
+    let (file, text) = read_text(path)?;
     load_station_file(&file, &text)
 }
 
@@ -152,11 +144,12 @@ pub fn load_station_path(path: &Path) -> Result<Rotor, FileErrors> {
 pub fn load_station_file(file: &str, text: &str) -> Result<Rotor, FileErrors> {
     let src = Source { file, text };
     let (spec, spans) = read_spec(src)?;
-    spec.build().map_err(|e| FileErrors(vec![locate(src, &spans, &e)]))
+    spec.build()
+        .map_err(|e| FileErrors(vec![locate(src, &spans, &e)]))
 }
 
-/// Reads a station file into its [`RotorSpec`] without building it; also returns where each
-/// entry and value is written.
+/// Reads a station file into its [`RotorSpec`] without validating or assembling it (errors of
+/// syntax, keys and types only).
 pub fn read_station_spec(file: &str, text: &str) -> Result<RotorSpec, FileErrors> {
     read_spec(Source { file, text }).map(|(spec, _)| spec)
 }
@@ -189,17 +182,8 @@ fn read_spec(src: Source<'_>) -> Result<(RotorSpec, Spans), FileErrors> {
     };
     let mut spec = RotorSpec::default();
     let has_shaft = doc.get_ref().contains_key("shaft");
-    if let Some(v) = doc.get_ref().get("coordinates") {
-        let msg = if has_shaft {
-            "`coordinates` belongs to a model file, `[[shaft]]` to a station file: a file is one or the other"
-        } else {
-            "this is a model file (it has `coordinates`), not a station file (`[[shaft]]` entries); load it as a model"
-        };
-        r.errors.push(src.error(
-            v.span().start,
-            Some("coordinates"),
-            FileErrorKind::Invalid(msg.into()),
-        ));
+    if let Some(e) = model_file_keys(src, doc.get_ref(), has_shaft) {
+        r.errors.push(e);
         if !has_shaft {
             return Err(FileErrors(r.errors));
         }
@@ -226,6 +210,21 @@ fn read_spec(src: Source<'_>) -> Result<(RotorSpec, Spans), FileErrors> {
     } else {
         Err(FileErrors(r.errors))
     }
+}
+
+/// The error of a file with `coordinates` (a model file's key), if it has them.
+fn model_file_keys(src: Source<'_>, doc: &DeTable<'_>, has_shaft: bool) -> Option<FileError> {
+    let v = doc.get("coordinates")?;
+    let msg = if has_shaft {
+        "`coordinates` belongs to a model file, `[[shaft]]` to a station file: a file is one or the other"
+    } else {
+        "this is a model file (it has `coordinates`), not a station file (`[[shaft]]` entries); load it as a model"
+    };
+    Some(src.error(
+        v.span().start,
+        Some("coordinates"),
+        FileErrorKind::Invalid(msg.into()),
+    ))
 }
 
 struct Reader {
@@ -282,7 +281,14 @@ impl Reader {
                 };
                 match read(&mut entry) {
                     Ok(t) => out.push(t),
-                    Err(e) => self.errors.push(e),
+                    Err(e) => {
+                        self.errors.push(e);
+                        // Keys after the failed one were not read: only truly unknown keys
+                        // are reported.
+                        for key in known {
+                            let _ = table.with(key, |_| Ok(()));
+                        }
+                    }
                 }
                 if let Err(e) = table.finish(known) {
                     self.errors.push(e);
@@ -449,36 +455,30 @@ fn disk(e: &mut Entry<'_, '_, '_>) -> Result<DiskSpec, FileError> {
     })
 }
 
+/// A coefficient: a number, or a list of numbers (one per speed).
+fn coefficient(v: Value<'_, '_>) -> Result<Coefficient, FileError> {
+    if v.is_number() {
+        v.as_number().map(Coefficient::Constant)
+    } else {
+        numbers(v).map(Coefficient::Table)
+    }
+}
+
 fn bearing(e: &mut Entry<'_, '_, '_>) -> Result<BearingSpec, FileError> {
+    let mut c = |key| Ok::<_, FileError>(e.value(key, coefficient)?.unwrap_or_default());
     let mut b = BearingSpec {
-        n: e.node()?,
-        name: e.string("name")?,
+        kxx: c("kxx")?,
+        kxy: c("kxy")?,
+        kyx: c("kyx")?,
+        kyy: c("kyy")?,
+        cxx: c("cxx")?,
+        cxy: c("cxy")?,
+        cyx: c("cyx")?,
+        cyy: c("cyy")?,
         ..BearingSpec::default()
     };
-    let mut coefficients = [const { Coefficient::Constant(0.0) }; 8];
-    for (key, c) in Bearing::FIELDS.iter().zip(&mut coefficients) {
-        if let Some(v) = e.value(key, |v| {
-            if v.is_number() {
-                v.as_number().map(Coefficient::Constant)
-            } else {
-                numbers(v).map(Coefficient::Table)
-            }
-        })? {
-            *c = v;
-        }
-    }
-    let [kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy] = coefficients;
-    b = BearingSpec {
-        kxx,
-        kxy,
-        kyx,
-        kyy,
-        cxx,
-        cxy,
-        cyx,
-        cyy,
-        ..b
-    };
+    b.n = e.node()?;
+    b.name = e.string("name")?;
     b.speeds_rpm = e.value("speeds_rpm", numbers)?;
     b.speeds_rad_s = e.value("speeds_rad_s", numbers)?;
     if let Some(kind) = e.value("interpolation", |v| choice(v, &["pchip", "linear"]))? {
