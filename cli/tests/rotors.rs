@@ -10,7 +10,6 @@
 
 use std::path::{Path, PathBuf};
 
-use rotorgen::DynMatrices;
 use rotorgen::analysis::{modal_analysis, rpm_to_rad_s};
 use rotorgen::rotor::{Rotor, load_station_path};
 
