@@ -373,7 +373,10 @@ pub fn resolve(model: &str, stations: Option<usize>, params: Option<&Path>) -> R
 
 /// Reads a `.toml` MODEL: a station file when it has `[[shaft]]`, else a model file.
 fn load_toml(path: &Path) -> Result<Backend> {
-    let text = std::fs::read_to_string(path).map_err(|e| CliError::io(path.display(), e))?;
+    // An unreadable file: the model loader's message (`cannot read the file`).
+    let Ok(text) = std::fs::read_to_string(path) else {
+        return Ok(Backend::Derived(load_model_path(path)?));
+    };
     Ok(match file_kind(&text) {
         FileKind::Station => Backend::Station(Box::new(load_station_path(path)?)),
         FileKind::Model => Backend::Derived(load_model_path(path)?),
