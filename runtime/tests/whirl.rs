@@ -4,7 +4,8 @@ mod common;
 
 use approx::assert_relative_eq;
 use common::jeffcott;
-use rotorgen::analysis::whirl::{PLANAR_TOLERANCE, direction_of_ratio};
+use rotorgen::analysis::whirl::{MIXED_VOTE_FRACTION, PLANAR_TOLERANCE, classify, direction_of_ratio};
+use num_complex::Complex64;
 use rotorgen::analysis::*;
 
 #[test]
@@ -55,4 +56,32 @@ fn the_repeated_critical_speed_of_an_isotropic_rotor_is_labelled_backward_and_fo
         vec![WhirlDirection::Backward, WhirlDirection::Forward],
         "{crit:?}"
     );
+}
+
+/// A station with a tiny orbit near a nodal point whirling the other way does not make a
+/// mode mixed; a station with a comparable orbit does.
+#[test]
+fn only_stations_with_a_sizeable_orbit_make_a_mode_mixed() {
+    let stations: Vec<Station> = (0..2)
+        .map(|i| Station {
+            name: i.to_string().into(),
+            x: 2 * i,
+            y: 2 * i + 1,
+            position: None,
+        })
+        .collect();
+    // Station 0: backward circular of radius 1; station 1: forward circular of radius r.
+    let shape = |r: f64| {
+        vec![
+            Complex64::new(1.0, 0.0),
+            Complex64::new(0.0, 1.0),
+            Complex64::new(r, 0.0),
+            Complex64::new(0.0, -r),
+        ]
+    };
+    let small = classify(&shape(0.5 * MIXED_VOTE_FRACTION), &stations);
+    assert_eq!(small.direction, WhirlDirection::Backward);
+    assert_eq!(small.stations[1].direction, WhirlDirection::Forward);
+    let big = classify(&shape(2.0 * MIXED_VOTE_FRACTION), &stations);
+    assert_eq!(big.direction, WhirlDirection::Mixed);
 }

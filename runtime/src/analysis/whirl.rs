@@ -4,8 +4,11 @@
 //! A station's whirl ratio `(forward − backward)/(forward + backward)` is the signed ratio of
 //! its orbit's minor to major axis. Within ±[`PLANAR_TOLERANCE`] (= 0.1: a minor axis under a
 //! tenth of the major) the orbit counts as planar, a line, not as forward or backward. A mode
-//! is `mixed` when one of its stations whirls forward and another backward beyond the band;
-//! otherwise its direction is that of its amplitude-weighted ratio, with the same band.
+//! is `mixed` when one of its stations whirls forward and another backward beyond the band,
+//! counting only stations whose orbit is at least [`MIXED_VOTE_FRACTION`] of the mode's largest
+//! station orbit (a station near a nodal point, with a tiny orbit of either sense, does not make
+//! a mode mixed); otherwise its direction is that of its amplitude-weighted ratio, with the same
+//! band.
 //!
 //! # Repeated eigenvalues
 //! An isotropic rotor at rest has each frequency twice and any combination of the two
@@ -27,6 +30,9 @@ pub const REPEATED_TOLERANCE: f64 = 1e-8;
 /// Stations whose orbit is smaller than this fraction of the shape's largest component do not
 /// vote on the mode's whirl direction (a mode of other coordinates only has direction `none`).
 pub const STILL_TOLERANCE: f64 = 1e-6;
+/// Stations whose orbit (forward + backward radius) is below this fraction of the mode's
+/// largest station orbit do not make a mode `mixed` (they still enter the weighted ratio).
+pub const MIXED_VOTE_FRACTION: f64 = 0.1;
 
 /// The sense in which a mode (or a station's orbit) whirls, relative to the spin (+z, from +x
 /// toward +y). JSON: `"forward"`, `"backward"`, `"planar"`, `"mixed"`, `"none"`.
@@ -110,12 +116,17 @@ pub fn classify(shape: &[Complex64], stations: &[Station]) -> Whirl {
         .map(|v| v.norm_sqr())
         .fold(0.0, f64::max)
         .sqrt();
+    let components: Vec<(f64, f64)> = stations
+        .iter()
+        .map(|s| circular_components(shape[s.x], shape[s.y]))
+        .collect();
+    let largest_orbit = components.iter().map(|(f, b)| f + b).fold(0.0, f64::max);
     let (mut sf, mut sb) = (0.0, 0.0);
     let (mut any_forward, mut any_backward, mut any_moving) = (false, false, false);
     let per_station = stations
         .iter()
-        .map(|s| {
-            let (f, b) = circular_components(shape[s.x], shape[s.y]);
+        .zip(components)
+        .map(|(s, (f, b))| {
             let size = f + b;
             let moving = biggest > 0.0 && size > STILL_TOLERANCE * biggest;
             let (ratio, direction) = if moving {
@@ -128,8 +139,10 @@ pub fn classify(shape: &[Complex64], stations: &[Station]) -> Whirl {
                 sf += f;
                 sb += b;
                 any_moving = true;
-                any_forward |= direction == WhirlDirection::Forward;
-                any_backward |= direction == WhirlDirection::Backward;
+                if size >= MIXED_VOTE_FRACTION * largest_orbit {
+                    any_forward |= direction == WhirlDirection::Forward;
+                    any_backward |= direction == WhirlDirection::Backward;
+                }
             }
             StationWhirl {
                 station: s.name.clone(),
