@@ -472,7 +472,7 @@ fn station_and_model_files_are_told_apart() {
         "{e}"
     );
     let e = &errors("name = \"empty\"\n")[0];
-    assert_eq!(e, "s.toml: missing required key `shaft`");
+    assert_eq!(e, "s.toml:1:1: missing required key `shaft`");
 }
 
 #[test]
