@@ -10,6 +10,30 @@
 //! cyy ẏ`; a disk adds diag(m, m, it, it) to M and `G[θx, θy] = +ip`.
 //!
 //! See [`file`] for the station-file schema.
+//!
+//! ```
+//! use rotorgen::Bearing;
+//! use rotorgen::analysis::{modal_analysis, rpm_to_rad_s};
+//! use rotorgen::rotor::{MaterialSpec, Rotor, ShaftSpec};
+//!
+//! // A 0.6 m, 50 mm steel shaft of six Timoshenko elements, a disk in the middle and two
+//! // isotropic bearings at the ends.
+//! let mut builder = Rotor::builder()
+//!     .name("demo")
+//!     .material(MaterialSpec::with_poisson("steel", 7810.0, 211e9, 0.3));
+//! for n in 0..6 {
+//!     builder = builder.shaft(ShaftSpec::new(n, 0.1, 0.05, 0.0, "steel"));
+//! }
+//! let rotor = builder
+//!     .disk(3, 10.0, 0.05, 0.1)
+//!     .bearing(0, &Bearing::isotropic(1e7, 500.0))
+//!     .bearing(6, &Bearing::isotropic(1e7, 500.0))
+//!     .build()?;
+//! assert_eq!(rotorgen::DynMatrices::dof_names(&rotor).len(), 28); // 7 nodes × 4 DOFs
+//! let modes = modal_analysis(&rotor, rpm_to_rad_s(3000.0))?;
+//! assert!(modes.stable);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 mod assemble;
 mod builder;
