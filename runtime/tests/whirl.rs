@@ -4,8 +4,10 @@ mod common;
 
 use approx::assert_relative_eq;
 use common::jeffcott;
-use rotorgen::analysis::whirl::{MIXED_VOTE_FRACTION, PLANAR_TOLERANCE, classify, direction_of_ratio};
 use num_complex::Complex64;
+use rotorgen::analysis::whirl::{
+    MIXED_VOTE_FRACTION, PLANAR_TOLERANCE, classify, direction_of_ratio,
+};
 use rotorgen::analysis::*;
 
 #[test]
