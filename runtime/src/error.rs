@@ -90,7 +90,9 @@ pub enum ModelError {
     },
     /// A speed lies outside one named coefficient table (a station rotor's bearing).
     #[error(
-        "speed {speed} rad/s is outside the coefficient table of `{table}` [{min}, {max}] rad/s"
+        "speed {} is outside the coefficient table of `{table}`: {}",
+        crate::error::speed_text(*.speed),
+        crate::error::range_text(*.min, *.max)
     )]
     SpeedOutsideNamedTable {
         /// The table's owner (a bearing's name).
@@ -140,5 +142,41 @@ impl ModelError {
             }
             other => other,
         }
+    }
+}
+
+/// A speed for a message: rpm and rad/s, without rounding noise (`1000 rpm (104.72 rad/s)`).
+pub(crate) fn speed_text(rad_s: f64) -> String {
+    format!(
+        "{} rpm ({} rad/s)",
+        short(rad_s * 60.0 / std::f64::consts::TAU),
+        short(rad_s)
+    )
+}
+
+/// A speed range for a message: `4000 to 12000 rpm (418.879 to 1256.64 rad/s)`.
+pub(crate) fn range_text(min: f64, max: f64) -> String {
+    let rpm = 60.0 / std::f64::consts::TAU;
+    format!(
+        "{} to {} rpm ({} to {} rad/s)",
+        short(min * rpm),
+        short(max * rpm),
+        short(min),
+        short(max)
+    )
+}
+
+/// Six significant digits, trailing zeros dropped.
+fn short(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let magnitude = v.abs().log10().floor() as i32;
+    let decimals = (5 - magnitude).max(0) as usize;
+    let s = format!("{v:.decimals$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
     }
 }

@@ -156,10 +156,20 @@ fn a_speed_outside_a_table_names_it_unless_it_extrapolates() {
         e => panic!("{e}"),
     }
     assert!(err.to_string().contains("`drive end`"), "{err}");
-    assert!(matches!(
-        modal_analysis(&rotor, rpm_to_rad_s(3000.0)),
-        Err(AnalysisError::SpeedOutsideTable { .. })
-    ));
+    // Through the analyses too, in rpm and rad/s.
+    let err = modal_analysis(&rotor, rpm_to_rad_s(3000.0)).unwrap_err();
+    assert!(
+        matches!(
+            &err,
+            AnalysisError::Model(ModelError::SpeedOutsideNamedTable { table, .. }) if table == "drive end"
+        ),
+        "{err}"
+    );
+    assert_eq!(
+        err.to_string(),
+        "speed 3000 rpm (314.159 rad/s) is outside the coefficient table of `drive end`: \
+         4000 to 6000 rpm (418.879 to 628.319 rad/s)"
+    );
     let text = BASE.replace(
         "cxx = 2.0e5\n",
         "cxx = 2.0e5\nextrapolate = true\ninterpolation = \"linear\"\n",

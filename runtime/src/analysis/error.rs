@@ -28,7 +28,11 @@ pub enum AnalysisError {
         value: f64,
     },
     /// A speed lies outside the speeds at which a matrix model's coefficients are tabulated.
-    #[error("speed {speed} rad/s is outside the coefficient table [{min}, {max}] rad/s")]
+    #[error(
+        "speed {} is outside the coefficient table: {}",
+        crate::error::speed_text(*.speed),
+        crate::error::range_text(*.min, *.max)
+    )]
     SpeedOutsideTable {
         /// The requested speed (rad/s).
         speed: f64,

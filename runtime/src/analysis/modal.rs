@@ -194,6 +194,11 @@ pub(crate) fn checked_speed<M: DynMatrices + ?Sized>(
     finite("speed", spin)?;
     match model.speed_limits() {
         Some((min, max)) if !(spin >= min && spin <= max) => {
+            // A model that can say which table the speed misses (a station rotor's bearing)
+            // names it.
+            if let Err(e @ ModelError::SpeedOutsideNamedTable { .. }) = model.matrices_at(spin) {
+                return Err(AnalysisError::Model(e));
+            }
             Err(AnalysisError::SpeedOutsideTable {
                 speed: spin,
                 min,
