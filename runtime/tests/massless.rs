@@ -342,3 +342,40 @@ fn a_singular_mass_without_a_massless_coordinate_is_still_singular_mass() {
         AnalysisError::Model(ModelError::SingularMass)
     );
 }
+
+/// A destabilising cross-coupled stiffness on the disk: the unstable mode's error bound is
+/// computed on the reduced (descriptor) state of the small path (it indexed past the state's
+/// scaling before: a fuzzed station file with a massless coordinate panicked there).
+#[test]
+fn an_unstable_mode_with_massless_coordinates_has_an_error_bound_and_reads_unstable() {
+    let mut model = disk_on_massless_support();
+    let q = 600.0;
+    model.mats.stiffness[(0, 1)] += q;
+    model.mats.stiffness[(1, 0)] -= q;
+    let modal = modal_analysis(&model, 0.0).unwrap();
+    assert!(!modal.stable, "max Re λ = {}", modal.max_real_part);
+    let unstable: Vec<&Mode> = modal
+        .modes
+        .iter()
+        .filter(|m| m.eigenvalue.re > 0.0)
+        .collect();
+    assert!(!unstable.is_empty());
+    let mats = &model.mats;
+    for mode in unstable {
+        let bound = mode.error_bound.expect("a bound where Re λ > 0");
+        assert!(
+            bound < 1e-6 * mode.eigenvalue.re,
+            "bound {bound} for {}",
+            mode.eigenvalue
+        );
+        assert!(!mode.stable);
+        // The shape is an eigenvector of the full pencil, massless coordinates included.
+        let l = mode.eigenvalue;
+        let v = DVector::from_vec(mode.shape.clone());
+        let p = mats.stiffness.map(|x| Complex64::new(x, 0.0))
+            + mats.damping.map(|x| Complex64::new(x, 0.0)) * l
+            + mats.mass.map(|x| Complex64::new(x, 0.0)) * (l * l);
+        let r = (&p * &v).norm() / v.norm();
+        assert!(r < 1e-9 * (K + KB[1] + q), "residual {r}");
+    }
+}

@@ -246,6 +246,11 @@ impl PencilWork {
     ) -> Option<f64> {
         let n = self.n;
         let (x, y) = (&pair.right, pair.left.as_ref()?);
+        // `d` scales the state [q; q̇] the QR ran on. A reduced state (massless coordinates
+        // condensed or kept as first-order states, see `crate::massless`) is not of that form:
+        // its condition is then estimated on the unscaled pencil.
+        let scaled = d.len() == 2 * n;
+        let d = |k: usize| if scaled { d[k] } else { 1.0 };
         let zero = Complex64::new(0.0, 0.0);
         let (mut vv, mut ww, mut wv) = (0.0, 0.0, zero);
         for j in 0..n {
@@ -257,8 +262,8 @@ impl PencilWork {
             }
             let w1 = lambda.conj() * my + cy;
             let (v1, v2) = (x[j], lambda * x[j]);
-            vv += (v1 / d[j]).norm_sqr() + (v2 / d[n + j]).norm_sqr();
-            ww += (w1 * d[j]).norm_sqr() + (my * d[n + j]).norm_sqr();
+            vv += (v1 / d(j)).norm_sqr() + (v2 / d(n + j)).norm_sqr();
+            ww += (w1 * d(j)).norm_sqr() + (my * d(n + j)).norm_sqr();
             wv += w1.conj() * v1 + my.conj() * v2;
         }
         let kappa = (vv * ww).sqrt() / wv.norm();
