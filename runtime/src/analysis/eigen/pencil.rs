@@ -253,7 +253,7 @@ impl PencilWork {
         let d = |k: usize| if scaled { d[k] } else { 1.0 };
         let zero = Complex64::new(0.0, 0.0);
         let (mut vv, mut ww, mut wv) = (0.0, 0.0, zero);
-        for j in 0..n {
+        for (j, &xj) in x.iter().enumerate().take(n) {
             // (M^H y)_j and (C^H y)_j: column j of the row-major M, C.
             let (mut my, mut cy) = (zero, zero);
             for (i, &yi) in y.iter().enumerate().take(n) {
@@ -261,7 +261,7 @@ impl PencilWork {
                 cy += self.c[i * n + j] * yi;
             }
             let w1 = lambda.conj() * my + cy;
-            let (v1, v2) = (x[j], lambda * x[j]);
+            let (v1, v2) = (xj, lambda * xj);
             vv += (v1 / d(j)).norm_sqr() + (v2 / d(n + j)).norm_sqr();
             ww += (w1 * d(j)).norm_sqr() + (my * d(n + j)).norm_sqr();
             wv += w1.conj() * v1 + my.conj() * v2;
