@@ -75,14 +75,10 @@ pub enum Command {
         /// The model.
         #[command(flatten)]
         model: ModelArgs,
-        /// Spin speed (rpm).
-        #[arg(
-            long,
-            value_name = "RPM",
-            default_value_t = 0.0,
-            allow_negative_numbers = true
-        )]
-        speed_rpm: f64,
+        /// Spin speed (rpm); default 0, or the lowest speed of the model's coefficient
+        /// tables (their common range) for a model with speed-dependent bearings.
+        #[arg(long, value_name = "RPM", allow_negative_numbers = true)]
+        speed_rpm: Option<f64>,
         /// Also write the model as a matrix file (`.json`, M, C_b, G, K with station
         /// positions and unbalance), which any command then takes as MODEL.
         #[arg(long, value_name = "FILE")]
@@ -93,14 +89,10 @@ pub enum Command {
         /// The model.
         #[command(flatten)]
         model: ModelArgs,
-        /// Spin speed (rpm).
-        #[arg(
-            long,
-            value_name = "RPM",
-            default_value_t = 0.0,
-            allow_negative_numbers = true
-        )]
-        speed_rpm: f64,
+        /// Spin speed (rpm); default 0, or the lowest speed of the model's coefficient
+        /// tables (their common range) for a model with speed-dependent bearings.
+        #[arg(long, value_name = "RPM", allow_negative_numbers = true)]
+        speed_rpm: Option<f64>,
     },
     /// The Campbell diagram: tracked modes over a speed sweep.
     Campbell {

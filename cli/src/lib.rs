@@ -45,6 +45,7 @@ pub fn run_cli(cli: Cli) -> Result<String> {
             export,
         } => {
             let m = load(&model)?;
+            let speed_rpm = sweep::speed_or_default(&m, speed_rpm);
             if let Some(path) = &export {
                 commands::matrices::export(&m, speed_rpm, path)?;
             }
@@ -52,6 +53,7 @@ pub fn run_cli(cli: Cli) -> Result<String> {
         }
         Command::Modal { model, speed_rpm } => {
             let m = load(&model)?;
+            let speed_rpm = sweep::speed_or_default(&m, speed_rpm);
             commands::modal::run(&m, speed_rpm, json)
         }
         Command::Campbell { model, speeds, svg } => {

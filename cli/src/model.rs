@@ -298,6 +298,9 @@ impl Loaded {
 
     /// M, C_b, G, K at spin speed `spin` (rad/s), validated.
     pub fn matrices_at(&self, spin: f64) -> Result<SystemMatrices> {
+        // A speed outside a coefficient table: the analyses' message, naming the table.
+        rotorgen::analysis::checked_speed(self.as_dyn(), spin)
+            .map_err(|e| self.analysis_error(e))?;
         self.as_dyn()
             .matrices_at(spin)
             .map_err(|source| CliError::Model {

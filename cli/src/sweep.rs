@@ -238,6 +238,21 @@ pub fn default_range(model: &Loaded) -> Result<(f64, f64)> {
     Ok((0.0, nice_ceil(top)))
 }
 
+/// The default speed (rpm) of the one-speed commands (`matrices`, `modal`): 0, or for a
+/// model defined on a limited range of speeds (coefficient tables) the lowest speed of the
+/// range common to its tables.
+pub fn default_speed_rpm(model: &Loaded) -> f64 {
+    model
+        .as_dyn()
+        .speed_limits()
+        .map_or(0.0, |(lo, hi)| limits_rpm(lo, hi).0)
+}
+
+/// `--speed-rpm` if given, else [`default_speed_rpm`].
+pub fn speed_or_default(model: &Loaded, speed_rpm: Option<f64>) -> f64 {
+    speed_rpm.unwrap_or_else(|| default_speed_rpm(model))
+}
+
 /// The speed limits `lo`–`hi` (rad/s) in rpm, rounded inwards so that the ends converted
 /// back to rad/s stay inside the limits.
 fn limits_rpm(lo: f64, hi: f64) -> (f64, f64) {

@@ -38,5 +38,28 @@ fn scaling(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, eight_dof, scaling);
+/// The unbalance sweep of the 336-DOF beam (84 nodes), 301 speeds through its first
+/// criticals: banded LU (the default) against the dense LU per speed (the previous path,
+/// `LinearSolver::Dense`), measured in the same run.
+fn unbalance_336(c: &mut Criterion) {
+    let model = common::beam_model(84);
+    let forcing = Forcing::new(vec![
+        RotatingLoad::unbalance("x42", "y42", 1.0e-4, 0.0),
+        RotatingLoad::unbalance("x1", "y1", 3.0e-5, 120.0),
+    ]);
+    let sweep = SpeedRange::rpm(0.0, 30_000.0, 301).speeds().unwrap();
+    let mut group = c.benchmark_group("unbalance_336dof_301_speeds");
+    group.sample_size(10);
+    for (name, choice) in [
+        ("banded", LinearSolver::Auto),
+        ("dense (baseline)", LinearSolver::Dense),
+    ] {
+        group.bench_function(name, |b| {
+            b.iter(|| unbalance_response_with(black_box(&model), &forcing, &sweep, choice))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, eight_dof, scaling, unbalance_336);
 criterion_main!(benches);

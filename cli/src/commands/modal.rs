@@ -63,8 +63,13 @@ pub struct ModalJson {
     pub dofs: Vec<String>,
     /// The oscillatory modes.
     pub modes: Vec<ModeJson>,
-    /// Real eigenvalues (overdamped or rigid-body roots), ascending (1/s).
+    /// Real eigenvalues (overdamped roots), ascending (1/s).
     pub real_eigenvalues: Vec<f64>,
+    /// The number of rigid-body motions (free axial or torsional motion, an unsupported
+    /// rotor): zero eigenvalues, kept out of `modes`, `real_eigenvalues` and the verdict.
+    pub rigid_body_modes: usize,
+    /// Their eigenvalues (1/s), zero to within rounding.
+    pub rigid_body_eigenvalues: Vec<ComplexJson>,
 }
 
 /// The JSON form of a modal analysis.
@@ -105,6 +110,12 @@ pub fn to_json(model: &Loaded, speed_rpm: f64, m: &ModalAnalysis) -> ModalJson {
             })
             .collect(),
         real_eigenvalues: m.real_eigenvalues.clone(),
+        rigid_body_modes: m.rigid_body_modes,
+        rigid_body_eigenvalues: m
+            .rigid_body_eigenvalues
+            .iter()
+            .map(|c| ComplexJson { re: c.re, im: c.im })
+            .collect(),
     }
 }
 
@@ -172,6 +183,18 @@ pub fn run(model: &Loaded, speed_rpm: f64, json: bool) -> Result<String> {
         output::num(j.max_real_part)
     );
     out.push_str(&table(&j));
+    if j.rigid_body_modes > 0 {
+        out.push_str(&format!(
+            "\nrigid-body modes: {} (zero eigenvalues within rounding, largest |λ| {} 1/s; not in the table or the verdict)\n",
+            j.rigid_body_modes,
+            output::num(
+                m.rigid_body_eigenvalues
+                    .iter()
+                    .map(|l| l.norm())
+                    .fold(0.0, f64::max)
+            )
+        ));
+    }
     if !j.real_eigenvalues.is_empty() {
         out.push_str(&format!(
             "\nreal eigenvalues (1/s): {}\n",

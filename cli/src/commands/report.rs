@@ -74,7 +74,9 @@ pub fn rotor_svg(model: &Loaded) -> Option<String> {
             .collect(),
         // A matrix model: stations with damping to ground.
         None => model
-            .matrices_at(0.0)
+            .matrices_at(crate::commands::rpm_to_rad_s(
+                crate::sweep::default_speed_rpm(model),
+            ))
             .map(|m| {
                 (0..m.ndof())
                     .filter(|&i| m.damping[(i, i)] != 0.0)

@@ -22,12 +22,15 @@ pub mod critical;
 mod eigen;
 pub mod error;
 pub mod examples;
+mod banded;
 mod linsolve;
 pub mod margin;
 pub mod matrix_model;
 pub mod modal;
 pub mod peaks;
 pub mod plot;
+pub mod sweep_solver;
+pub mod rigid_body;
 mod roots;
 pub mod speeds;
 pub mod stability;
@@ -44,6 +47,7 @@ pub use peaks::{
     CRITICALLY_DAMPED_AF, PeakOptions, RangeSide, ResponsePeak, SeparationMargin, find_peaks,
     required_separation_margin, separation_margin,
 };
+pub use rigid_body::{RIGID_BODY_TOLERANCE, is_rigid_body};
 pub use stability::{StabilityOnset, stability_onset};
 pub use time_response::{
     TimeResponse, TimeResponseOptions, steady_state_initial_conditions, time_response,
@@ -51,13 +55,16 @@ pub use time_response::{
 pub use tracking::mac;
 pub use unbalance::{
     DofResponse, Forcing, LoadScaling, OrbitEllipse, RotatingLoad, StationResponse,
-    UnbalanceResponse, forcing_vector, unbalance_response,
+    UnbalanceResponse, forcing_vector, unbalance_response, unbalance_response_with,
 };
+pub use sweep_solver::LinearSolver;
 
 pub use eigen::EigenSolverPath;
 pub use error::AnalysisError;
 pub use matrix_model::MatrixModel;
-pub use modal::{MARGINAL_TOLERANCE, ModalAnalysis, Mode, modal_analysis, modal_from_matrices};
+pub use modal::{
+    MARGINAL_TOLERANCE, ModalAnalysis, Mode, checked_speed, modal_analysis, modal_from_matrices,
+};
 pub use speeds::{SpeedRange, check_speeds, rad_s_to_rpm, rpm_to_rad_s};
 pub use stations::{Station, WithStations, detect_stations};
 pub use whirl::{StationWhirl, Whirl, WhirlDirection};

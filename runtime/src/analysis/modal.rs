@@ -4,7 +4,8 @@ use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use serde::Serialize;
 
-use super::eigen::{EigenSolverPath, PencilRef, eigenpairs, eigenpairs_lifted};
+use super::eigen::{EigenSolverPath, Eigenpairs, PencilRef, eigenpairs, eigenpairs_lifted};
+use super::rigid_body::{is_rigid_body, rigid_body_motions};
 use super::error::{AnalysisError, above, finite};
 use super::speeds::rad_s_to_rpm;
 use super::stations::Station;
@@ -71,9 +72,10 @@ impl Mode {
 /// The modes of a model at one speed.
 ///
 /// JSON fields: `speed_rad_s`, `speed_rpm`, `modes` (ascending damped natural frequency, see
-/// [`Mode`]), `real_eigenvalues` (1/s, overdamped or rigid-body roots, ascending),
+/// [`Mode`]), `real_eigenvalues` (1/s, overdamped roots, ascending),
 /// `max_real_part` (1/s, over every eigenvalue), `marginal_tolerance` (1/s),
-/// `stability_margin` (1/s), `stable`, `eigen_solver` (see [`EigenSolverPath`]).
+/// `stability_margin` (1/s), `stable`, `eigen_solver` (see [`EigenSolverPath`]),
+/// `rigid_body_modes` (a count), `rigid_body_eigenvalues` (`[re, im]` each, 1/s).
 ///
 /// Each eigenvalue's real part is judged against its own accuracy: a mode's against its
 /// [`Mode::error_bound`] (a non-positive real part is stable in any case), a real eigenvalue's (no vector is computed for it) against
@@ -106,6 +108,13 @@ pub struct ModalAnalysis {
     pub stable: bool,
     /// The eigen-solver back end that computed the modes.
     pub eigen_solver: EigenSolverPath,
+    /// The number of rigid-body motions (free axial or torsional motion, an unsupported
+    /// rotor): half the count of `rigid_body_eigenvalues`, rounded up.
+    pub rigid_body_modes: usize,
+    /// The eigenvalues (1/s) that are zero to within rounding (see [`super::rigid_body`]),
+    /// conjugates included, ascending by real part. They are not in `modes` or
+    /// `real_eigenvalues` and do not enter `max_real_part`, `stability_margin` or `stable`.
+    pub rigid_body_eigenvalues: Vec<Complex64>,
 }
 
 /// Relative size (to the largest |λ| at that speed) under which the real part of a real
@@ -186,8 +195,10 @@ pub(crate) fn state_of(mats: &SystemMatrices, spin: f64) -> Result<State, Analys
     }
 }
 
-/// Checks a speed: finite and inside the model's speed limits.
-pub(crate) fn checked_speed<M: DynMatrices + ?Sized>(
+/// Checks a speed (rad/s): finite and inside the model's speed limits
+/// ([`DynMatrices::speed_limits`]); outside them the error names the coefficient table (a
+/// station rotor's bearing) and its range.
+pub fn checked_speed<M: DynMatrices + ?Sized>(
     model: &M,
     spin: f64,
 ) -> Result<f64, AnalysisError> {
@@ -240,6 +251,7 @@ pub fn modal_from_matrices(
         .map(|v| v.abs())
         .chain(pairs.oscillatory.iter().map(|(l, _)| l.norm()))
         .fold(0.0, f64::max);
+    let rigid_body_eigenvalues = take_rigid_body(&mut pairs, largest);
     let real_tolerance = MARGINAL_TOLERANCE * largest;
     // (Re λ, the tolerance it is judged against, the summary's tolerance) of every eigenvalue.
     let judged = pairs
@@ -253,7 +265,8 @@ pub fn modal_from_matrices(
                 .zip(&pairs.error_bounds)
                 .map(|((l, _), &b)| (l.re, b.unwrap_or(0.0), b.unwrap_or(real_tolerance))),
         );
-    let (mut max_real_part, mut marginal_tolerance, mut stability_margin) = if n == 0 {
+    let nothing_left = pairs.real.is_empty() && pairs.oscillatory.is_empty();
+    let (mut max_real_part, mut marginal_tolerance, mut stability_margin) = if nothing_left {
         (0.0, 0.0, 0.0)
     } else {
         (f64::NEG_INFINITY, 0.0, f64::NEG_INFINITY)
@@ -302,7 +315,34 @@ pub fn modal_from_matrices(
         stability_margin,
         stable: stability_margin <= 0.0,
         eigen_solver: pairs.solver,
+        rigid_body_modes: rigid_body_motions(rigid_body_eigenvalues.len()),
+        rigid_body_eigenvalues,
     })
+}
+
+/// Removes the rigid-body roots ([`is_rigid_body`], `largest` the largest |λ|) from `pairs`
+/// and returns them (a complex root with its conjugate), ascending by real part.
+fn take_rigid_body(pairs: &mut Eigenpairs, largest: f64) -> Vec<Complex64> {
+    let mut rigid = Vec::new();
+    pairs.real.retain(|&r| {
+        let zero = is_rigid_body(Complex64::new(r, 0.0), None, largest);
+        if zero {
+            rigid.push(Complex64::new(r, 0.0));
+        }
+        !zero
+    });
+    let (mut kept, mut bounds) = (Vec::new(), Vec::new());
+    for ((l, shape), b) in pairs.oscillatory.drain(..).zip(pairs.error_bounds.drain(..)) {
+        if is_rigid_body(l, b, largest) {
+            rigid.extend([l, l.conj()]);
+        } else {
+            kept.push((l, shape));
+            bounds.push(b);
+        }
+    }
+    (pairs.oscillatory, pairs.error_bounds) = (kept, bounds);
+    rigid.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+    rigid
 }
 
 fn mode_from(

@@ -19,7 +19,7 @@ use num_complex::Complex64;
 use serde::Serialize;
 
 use super::error::AnalysisError;
-use super::linsolve::ComplexSolver;
+use super::sweep_solver::SweepSolver;
 use super::margin::margin_reason;
 pub use super::margin::{
     CRITICALLY_DAMPED_AF, RangeSide, SeparationMargin, required_separation_margin,
@@ -132,7 +132,7 @@ pub fn find_peaks<M: DynMatrices + ?Sized>(
         )));
     }
     let eval = ResponseEvaluator::new(model, forcing)?;
-    let mut solver = ComplexSolver::new(eval.n());
+    let mut solver = eval.solver();
     let names = model.dof_names();
     let selected = selected_dofs(&names, options.dofs.as_deref())?;
     let speeds = &response.speeds_rad_s;
@@ -217,7 +217,7 @@ impl Refined {
 /// The exact response of one coordinate.
 struct Probe<'a, 'b, M: ?Sized> {
     eval: &'a ResponseEvaluator<'a, M>,
-    solver: &'b mut ComplexSolver,
+    solver: &'b mut SweepSolver,
     dof: usize,
 }
 

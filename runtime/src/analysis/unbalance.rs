@@ -10,6 +10,7 @@ use super::linsolve::ComplexSolver;
 use super::modal::checked_speed;
 use super::speeds::{check_speeds, rad_s_to_rpm};
 use super::stations::Station;
+use super::sweep_solver::{LinearSolver, SweepSolver};
 use super::whirl::{WhirlDirection, circular_components, direction_of_ratio};
 use crate::state_space::{DynMatrices, SystemMatrices};
 
@@ -340,10 +341,19 @@ pub(crate) struct ResponseEvaluator<'a, M: ?Sized> {
     resolved: Vec<(usize, usize, Complex64, bool)>,
     constant: Option<SystemMatrices>,
     n: usize,
+    choice: LinearSolver,
 }
 
 impl<'a, M: DynMatrices + ?Sized> ResponseEvaluator<'a, M> {
     pub(crate) fn new(model: &'a M, forcing: &Forcing) -> Result<Self, AnalysisError> {
+        Self::with_solver(model, forcing, LinearSolver::Auto)
+    }
+
+    pub(crate) fn with_solver(
+        model: &'a M,
+        forcing: &Forcing,
+        choice: LinearSolver,
+    ) -> Result<Self, AnalysisError> {
         let names = model.dof_names();
         let resolved = forcing.resolve(&names)?;
         let constant = if model.speed_dependent() {
@@ -356,29 +366,32 @@ impl<'a, M: DynMatrices + ?Sized> ResponseEvaluator<'a, M> {
             resolved,
             constant,
             n: names.len(),
+            choice,
         })
+    }
+
+    /// A solver for this evaluator's sweeps (the band of a constant model measured once).
+    pub(crate) fn solver(&self) -> SweepSolver {
+        SweepSolver::new(self.n, self.choice, self.constant.as_ref())
     }
 
     pub(crate) fn at(
         &self,
         spin: f64,
-        solver: &mut ComplexSolver,
+        solver: &mut SweepSolver,
     ) -> Result<Vec<Complex64>, AnalysisError> {
         let spin = checked_speed(self.model, spin)?;
         let f = force_vector(&self.resolved, self.n, spin);
         match &self.constant {
-            Some(m) => solve_at(m, &f, spin, solver),
-            None => solve_at(&self.model.matrices_at(spin)?, &f, spin, solver),
+            Some(m) => solver.solve(m, &f, spin, true),
+            None => solver.solve(&self.model.matrices_at(spin)?, &f, spin, false),
         }
-    }
-
-    pub(crate) fn n(&self) -> usize {
-        self.n
     }
 }
 
 /// The steady-state response of `model` to `forcing` at each of `speeds` (rad/s, strictly
-/// increasing): one complex LU solve of the dynamic stiffness per speed.
+/// increasing): one complex LU solve of the dynamic stiffness per speed, banded when the
+/// matrices are (a shaft line numbered along the shaft), see [`LinearSolver::Auto`].
 ///
 /// ```
 /// use rotorgen::analysis::{eight_dof_example, unbalance_response, Forcing, SpeedRange};
@@ -395,9 +408,20 @@ pub fn unbalance_response<M: DynMatrices + ?Sized>(
     forcing: &Forcing,
     speeds: &[f64],
 ) -> Result<UnbalanceResponse, AnalysisError> {
+    unbalance_response_with(model, forcing, speeds, LinearSolver::Auto)
+}
+
+/// [`unbalance_response`] with a chosen factorization (`LinearSolver::Dense`: the O(n³)
+/// reference path).
+pub fn unbalance_response_with<M: DynMatrices + ?Sized>(
+    model: &M,
+    forcing: &Forcing,
+    speeds: &[f64],
+    choice: LinearSolver,
+) -> Result<UnbalanceResponse, AnalysisError> {
     check_speeds(speeds)?;
-    let eval = ResponseEvaluator::new(model, forcing)?;
-    let mut solver = ComplexSolver::new(eval.n());
+    let eval = ResponseEvaluator::with_solver(model, forcing, choice)?;
+    let mut solver = eval.solver();
     let (mut solved, mut complex, mut resonances) = (Vec::new(), Vec::new(), Vec::new());
     for &s in speeds {
         match eval.at(s, &mut solver) {
