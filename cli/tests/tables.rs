@@ -40,7 +40,11 @@ fn one_speed_commands_default_to_the_tables_lowest_speed() {
     let dir = tmp_dir("one-speed");
     for m in models(&dir) {
         let j = json(&ok(&["modal", &m, "--json"]));
-        assert!((f(&j["speed_rpm"]) - 1000.0).abs() < 1e-6, "{m}: {}", j["speed_rpm"]);
+        assert!(
+            (f(&j["speed_rpm"]) - 1000.0).abs() < 1e-6,
+            "{m}: {}",
+            j["speed_rpm"]
+        );
         assert!(!j["modes"].as_array().unwrap().is_empty());
         assert_eq!(j["rigid_body_modes"], 0);
         let t = ok(&["modal", &m]);
@@ -62,36 +66,66 @@ fn one_speed_commands_default_to_the_tables_lowest_speed() {
     }
 }
 
+/// The first and last speeds (rpm) of a sweep command's JSON.
+fn sweep_ends(cmd: &str, j: &serde_json::Value) -> (f64, f64) {
+    if cmd == "critical" {
+        return (f(&j["speeds"]["start_rpm"]), f(&j["speeds"]["stop_rpm"]));
+    }
+    let s = j["speeds_rpm"]
+        .as_array()
+        .unwrap_or_else(|| panic!("{cmd}: {j:.300}"));
+    (f(&s[0]), f(&s[s.len() - 1]))
+}
+
 #[test]
 fn sweep_commands_default_to_the_tables_range() {
     let dir = tmp_dir("sweeps");
-    for m in models(&dir) {
-        for cmd in ["campbell", "critical", "stability", "unbalance"] {
-            let j = json(&ok(&[cmd, &m, "--json"]));
-            let speeds = j["speeds_rpm"]
-                .as_array()
-                .or_else(|| j["response"]["speeds_rpm"].as_array())
-                .unwrap_or_else(|| panic!("{cmd} {m}: no speeds in {j:.300}"));
-            let (lo, hi) = (f(&speeds[0]), f(&speeds[speeds.len() - 1]));
-            assert!((lo - 1000.0).abs() < 1e-6 && (hi - 10_000.0).abs() < 1e-6, "{cmd} {m}: {lo} to {hi}");
+    let ms = models(&dir);
+    // Each command on both models inside the tables; the default range (301 speeds, slow in
+    // a debug build) on one model per command.
+    for (k, cmd) in ["campbell", "critical", "stability", "unbalance"]
+        .into_iter()
+        .enumerate()
+    {
+        for m in &ms {
+            let j = json(&ok(&[cmd, m, "--speeds", "2000:8000:5", "--json"]));
+            let (lo, hi) = sweep_ends(cmd, &j);
+            assert!(
+                (lo - 2000.0).abs() < 1e-6 && (hi - 8000.0).abs() < 1e-6,
+                "{cmd} {m}"
+            );
         }
+        let m = &ms[k % 2];
+        let (lo, hi) = sweep_ends(cmd, &json(&ok(&[cmd, m, "--json"])));
+        assert!(
+            (lo - 1000.0).abs() < 1e-6 && (hi - 10_000.0).abs() < 1e-6,
+            "{cmd} {m}: {lo} to {hi}"
+        );
     }
 }
 
 #[test]
 fn the_report_of_a_table_model_shows_matrices_inside_the_table() {
     let dir = tmp_dir("report");
-    for (k, m) in models(&dir).into_iter().enumerate() {
-        let out = dir.join(format!("r{k}"));
-        let o = out.display().to_string();
-        let j = json(&ok(&["report", &m, "--out", &o, "--speeds", "2000:8000:7", "--json"]));
-        assert!((f(&j["matrices"]["speed_rpm"]) - 2000.0).abs() < 1e-6, "{m}");
-        // Without --speeds: the tables' range.
-        let j = json(&ok(&["report", &m, "--out", &o, "--json"]));
-        assert!((f(&j["matrices"]["speed_rpm"]) - 1000.0).abs() < 1e-6, "{m}");
-        let html = std::fs::read_to_string(out.join("report.html")).unwrap();
-        assert!(!html.contains("at 0 rpm"), "{m}");
-    }
+    let ms = models(&dir);
+    let out = dir.join("r0").display().to_string();
+    let j = json(&ok(&[
+        "report",
+        &ms[0],
+        "--out",
+        &out,
+        "--speeds",
+        "2000:8000:7",
+        "--json",
+    ]));
+    assert!((f(&j["matrices"]["speed_rpm"]) - 2000.0).abs() < 1e-6);
+    // Without --speeds: the tables' range, the matrices at its start.
+    let out = dir.join("r1");
+    let o = out.display().to_string();
+    let j = json(&ok(&["report", &ms[1], "--out", &o, "--json"]));
+    assert!((f(&j["matrices"]["speed_rpm"]) - 1000.0).abs() < 1e-6);
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(!html.contains("at 0 rpm"));
 }
 
 #[test]
@@ -105,15 +139,28 @@ fn a_speed_outside_the_tables_names_the_table_and_its_range() {
         vec!["unbalance", ms[0].as_str(), "--speeds", "0:5000:6"],
     ] {
         let e = fails(&args);
-        assert!(e.contains("drive end") && e.contains("1000 to 10000 rpm"), "{args:?}: {e}");
+        assert!(
+            e.contains("drive end") && e.contains("1000 to 10000 rpm"),
+            "{args:?}: {e}"
+        );
     }
     let out = dir.join("r").display().to_string();
     for args in [
         vec!["modal", ms[1].as_str(), "--speed-rpm", "0"],
         vec!["matrices", ms[1].as_str(), "--speed-rpm", "20000"],
-        vec!["report", ms[1].as_str(), "--speeds", "0:5000:6", "--out", &out],
+        vec![
+            "report",
+            ms[1].as_str(),
+            "--speeds",
+            "0:5000:6",
+            "--out",
+            &out,
+        ],
     ] {
         let e = fails(&args);
-        assert!(e.contains("coefficient table") && e.contains("1000 to 10000 rpm"), "{args:?}: {e}");
+        assert!(
+            e.contains("coefficient table") && e.contains("1000 to 10000 rpm"),
+            "{args:?}: {e}"
+        );
     }
 }

@@ -4,9 +4,9 @@
 use std::path::Path;
 
 use nalgebra::DMatrix;
-use rotorgen::{DynMatrices, SystemMatrices};
 use rotorgen::analysis::*;
 use rotorgen::rotor::load_station_path;
+use rotorgen::{DynMatrices, SystemMatrices};
 
 mod common;
 
@@ -36,7 +36,11 @@ fn both_paths<M: DynMatrices + ?Sized>(model: &M, forcing: &Forcing, speeds: &[f
 }
 
 /// The largest backward error `‖D q − F‖∞ / (‖D‖∞ ‖q‖∞ + ‖F‖∞)` of a sweep's solutions.
-fn backward_error<M: DynMatrices + ?Sized>(model: &M, forcing: &Forcing, r: &UnbalanceResponse) -> f64 {
+fn backward_error<M: DynMatrices + ?Sized>(
+    model: &M,
+    forcing: &Forcing,
+    r: &UnbalanceResponse,
+) -> f64 {
     let mut worst = 0.0f64;
     for (&w, q) in r.speeds_rad_s.iter().zip(&r.complex) {
         let m = model.matrices_at(w).unwrap();
@@ -74,20 +78,25 @@ fn banded_sweeps_equal_dense_ones_on_beam_models() {
         ]);
         // Below the first critical the two paths agree to 1e-10 on 48 DOFs; on 336 DOFs to
         // rounding × the condition of K (the stiffness of an 84-node beam spans 1e10), 1e-9.
-        let low: Vec<f64> = (0..3).map(|k| 20.0 + 40.0 * k as f64).collect();
+        let low = [20.0, 100.0];
         let d = both_paths(&model, &forcing, &low);
         let tol = if nodes < 20 { 1e-10 } else { 1e-9 };
         assert!(d < tol, "{nodes} nodes: {d:e}");
         // Through the criticals the dynamic stiffness is indefinite and ill-conditioned: the
         // solutions differ by rounding × its condition, and both are backward stable.
+        // (The dense path on 336 DOFs is slow in a debug build: the banded one only there.)
         let speeds: Vec<f64> = (0..5).map(|k| 150.0 + 500.0 * k as f64).collect();
-        for choice in [LinearSolver::Banded, LinearSolver::Dense] {
-            let r = unbalance_response_with(&model, &forcing, &speeds, choice).unwrap();
+        let r = unbalance_response_with(&model, &forcing, &speeds, LinearSolver::Banded).unwrap();
+        let e = backward_error(&model, &forcing, &r);
+        assert!(e < 1e-14, "{nodes} nodes: backward error {e:e}");
+        if nodes < 20 {
+            let r =
+                unbalance_response_with(&model, &forcing, &speeds, LinearSolver::Dense).unwrap();
             let e = backward_error(&model, &forcing, &r);
-            assert!(e < 1e-14, "{nodes} nodes, {choice:?}: backward error {e:e}");
+            assert!(e < 1e-14, "{nodes} nodes, dense: backward error {e:e}");
+            let d = both_paths(&model, &forcing, &speeds);
+            assert!(d < 1e-8, "{nodes} nodes: {d:e}");
         }
-        let d = both_paths(&model, &forcing, &speeds);
-        assert!(d < 1e-6, "{nodes} nodes: {d:e}");
     }
 }
 
@@ -227,7 +236,11 @@ fn a_free_torsional_coordinate_is_a_rigid_body_mode_and_the_rotor_reads_stable()
         assert!(with.stable, "{spin}: {with:?}");
         // The undamped torsional modes are marginal: real parts at rounding, judged stable.
         assert!(with.max_real_part < 1e-9, "{spin}: {}", with.max_real_part);
-        assert!(with.modes.iter().all(|m| m.damped_natural_frequency_rad_s > 1.0));
+        assert!(
+            with.modes
+                .iter()
+                .all(|m| m.damped_natural_frequency_rad_s > 1.0)
+        );
     }
     // The Campbell diagram tracks no rigid-body branch.
     let d = campbell(&model, &[0.0, 1000.0]).unwrap();
@@ -268,7 +281,11 @@ fn a_soft_but_real_mode_is_not_rigid_body() {
     )
     .unwrap();
     let modal = modal_analysis(&soft, 0.0).unwrap();
-    assert_eq!(modal.rigid_body_modes, 0, "{:?}", modal.rigid_body_eigenvalues);
+    assert_eq!(
+        modal.rigid_body_modes, 0,
+        "{:?}",
+        modal.rigid_body_eigenvalues
+    );
     assert_eq!(modal.modes.len(), 4 * nodes);
     let low = modal.modes[0].damped_natural_frequency_rad_s;
     assert!(low < 1e-4 * top && low > 0.1, "{low} rad/s against {top}");

@@ -90,8 +90,12 @@ impl BandedLu {
         let (start, len) = (self.at(i, cols.start), cols.len());
         let row = &mut self.a[i * self.width..(i + 1) * self.width];
         let offset = start - i * self.width;
-        row[offset + len..].iter_mut().for_each(|v| *v = Complex64::default());
-        row[..offset].iter_mut().for_each(|v| *v = Complex64::default());
+        row[offset + len..]
+            .iter_mut()
+            .for_each(|v| *v = Complex64::default());
+        row[..offset]
+            .iter_mut()
+            .for_each(|v| *v = Complex64::default());
         &mut self.a[start..start + len]
     }
 
@@ -195,7 +199,9 @@ mod tests {
     fn test_matrix(n: usize, kl: usize, ku: usize, seed: u64) -> Vec<Vec<Complex64>> {
         let mut s = seed;
         let mut next = || {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             ((s >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
         };
         (0..n)
@@ -235,9 +241,19 @@ mod tests {
 
     #[test]
     fn agrees_with_dense_lu_on_indefinite_banded_matrices() {
-        for (n, kl, ku, seed) in [(1, 0, 0, 1), (7, 1, 1, 2), (30, 3, 5, 3), (60, 7, 7, 4), (25, 0, 4, 5), (25, 4, 0, 6), (10, 9, 9, 7)] {
+        for (n, kl, ku, seed) in [
+            (1, 0, 0, 1),
+            (7, 1, 1, 2),
+            (30, 3, 5, 3),
+            (60, 7, 7, 4),
+            (25, 0, 4, 5),
+            (25, 4, 0, 6),
+            (10, 9, 9, 7),
+        ] {
             let a = test_matrix(n, kl, ku, seed);
-            let b: Vec<Complex64> = (0..n).map(|i| Complex64::new(1.0 + i as f64, -0.5)).collect();
+            let b: Vec<Complex64> = (0..n)
+                .map(|i| Complex64::new(1.0 + i as f64, -0.5))
+                .collect();
             let mut lu = banded(&a, kl, ku);
             lu.factor(1e-300).unwrap();
             for transposed in [false, true] {
@@ -250,7 +266,10 @@ mod tests {
                 let reference = dense_solve(&a, &b, transposed);
                 let scale = reference.iter().map(|v| v.norm()).fold(0.0, f64::max);
                 for (u, v) in x.iter().zip(&reference) {
-                    assert!((u - v).norm() <= 1e-10 * scale, "n {n} kl {kl} ku {ku} T {transposed}: {u} vs {v}");
+                    assert!(
+                        (u - v).norm() <= 1e-10 * scale,
+                        "n {n} kl {kl} ku {ku} T {transposed}: {u} vs {v}"
+                    );
                 }
             }
             // The pivoting did swap rows somewhere (the diagonal is weak).
@@ -264,14 +283,20 @@ mod tests {
     fn reports_a_singular_band_and_measures_bandwidth() {
         let mut lu = BandedLu::new(3, 1, 1);
         for i in 0..3 {
-            lu.row_mut(i).iter_mut().for_each(|v| *v = Complex64::new(1.0, 0.0));
+            lu.row_mut(i)
+                .iter_mut()
+                .for_each(|v| *v = Complex64::new(1.0, 0.0));
         }
         assert_eq!(lu.factor(1e-12), Err(BandSingular));
         let mut nan = BandedLu::new(2, 0, 0);
         nan.row_mut(0)[0] = Complex64::new(f64::NAN, 0.0);
         nan.row_mut(1)[0] = Complex64::new(1.0, 0.0);
         assert_eq!(nan.factor(1e-12), Err(BandSingular));
-        let m = DMatrix::<f64>::from_fn(6, 6, |i, j| if j <= i + 2 && i <= j + 1 { 1.0 } else { 0.0 });
+        let m = DMatrix::<f64>::from_fn(
+            6,
+            6,
+            |i, j| if j <= i + 2 && i <= j + 1 { 1.0 } else { 0.0 },
+        );
         let d = DMatrix::<f64>::from_fn(6, 6, |i, j| if i == 5 && j == 0 { 1.0 } else { 0.0 });
         assert_eq!(bandwidth(&[&m]), (1, 2));
         assert_eq!(bandwidth(&[&m, &d]), (5, 2));

@@ -17,24 +17,24 @@
 //! [`unbalance_response`], [`find_peaks`], [`time_response()`], [`MatrixModel`], and the
 //! [`plot`] functions.
 
+mod banded;
 pub mod campbell;
 pub mod critical;
 mod eigen;
 pub mod error;
 pub mod examples;
-mod banded;
 mod linsolve;
 pub mod margin;
 pub mod matrix_model;
 pub mod modal;
 pub mod peaks;
 pub mod plot;
-pub mod sweep_solver;
 pub mod rigid_body;
 mod roots;
 pub mod speeds;
 pub mod stability;
 pub mod stations;
+pub mod sweep_solver;
 pub mod time_response;
 pub mod tracking;
 pub mod unbalance;
@@ -49,6 +49,7 @@ pub use peaks::{
 };
 pub use rigid_body::{RIGID_BODY_TOLERANCE, is_rigid_body};
 pub use stability::{StabilityOnset, stability_onset};
+pub use sweep_solver::LinearSolver;
 pub use time_response::{
     TimeResponse, TimeResponseOptions, steady_state_initial_conditions, time_response,
 };
@@ -57,7 +58,6 @@ pub use unbalance::{
     DofResponse, Forcing, LoadScaling, OrbitEllipse, RotatingLoad, StationResponse,
     UnbalanceResponse, forcing_vector, unbalance_response, unbalance_response_with,
 };
-pub use sweep_solver::LinearSolver;
 
 pub use eigen::EigenSolverPath;
 pub use error::AnalysisError;

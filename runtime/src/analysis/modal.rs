@@ -5,8 +5,8 @@ use num_complex::Complex64;
 use serde::Serialize;
 
 use super::eigen::{EigenSolverPath, Eigenpairs, PencilRef, eigenpairs, eigenpairs_lifted};
-use super::rigid_body::{is_rigid_body, rigid_body_motions};
 use super::error::{AnalysisError, above, finite};
+use super::rigid_body::{is_rigid_body, rigid_body_motions};
 use super::speeds::rad_s_to_rpm;
 use super::stations::Station;
 use super::whirl::{Whirl, circular_basis, classify};
@@ -198,10 +198,7 @@ pub(crate) fn state_of(mats: &SystemMatrices, spin: f64) -> Result<State, Analys
 /// Checks a speed (rad/s): finite and inside the model's speed limits
 /// ([`DynMatrices::speed_limits`]); outside them the error names the coefficient table (a
 /// station rotor's bearing) and its range.
-pub fn checked_speed<M: DynMatrices + ?Sized>(
-    model: &M,
-    spin: f64,
-) -> Result<f64, AnalysisError> {
+pub fn checked_speed<M: DynMatrices + ?Sized>(model: &M, spin: f64) -> Result<f64, AnalysisError> {
     finite("speed", spin)?;
     match model.speed_limits() {
         Some((min, max)) if !(spin >= min && spin <= max) => {
@@ -332,7 +329,11 @@ fn take_rigid_body(pairs: &mut Eigenpairs, largest: f64) -> Vec<Complex64> {
         !zero
     });
     let (mut kept, mut bounds) = (Vec::new(), Vec::new());
-    for ((l, shape), b) in pairs.oscillatory.drain(..).zip(pairs.error_bounds.drain(..)) {
+    for ((l, shape), b) in pairs
+        .oscillatory
+        .drain(..)
+        .zip(pairs.error_bounds.drain(..))
+    {
         if is_rigid_body(l, b, largest) {
             rigid.extend([l, l.conj()]);
         } else {

@@ -19,7 +19,6 @@ use num_complex::Complex64;
 use serde::Serialize;
 
 use super::error::AnalysisError;
-use super::sweep_solver::SweepSolver;
 use super::margin::margin_reason;
 pub use super::margin::{
     CRITICALLY_DAMPED_AF, RangeSide, SeparationMargin, required_separation_margin,
@@ -27,6 +26,7 @@ pub use super::margin::{
 };
 use super::roots::brent;
 use super::speeds::rad_s_to_rpm;
+use super::sweep_solver::SweepSolver;
 use super::unbalance::{Forcing, ResponseEvaluator, UnbalanceResponse};
 use crate::state_space::DynMatrices;
 

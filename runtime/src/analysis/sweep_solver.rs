@@ -136,12 +136,7 @@ impl SweepSolver {
         if self.choice == LinearSolver::Dense || mats.check_shapes().is_err() {
             return None;
         }
-        let (kl, ku) = bandwidth(&[
-            &mats.stiffness,
-            &mats.mass,
-            &mats.damping,
-            &mats.gyroscopic,
-        ]);
+        let (kl, ku) = bandwidth(&[&mats.stiffness, &mats.mass, &mats.damping, &mats.gyroscopic]);
         let wanted = self.choice == LinearSolver::Banded || band_pays(mats.ndof(), kl, ku);
         wanted.then(|| Band::of(mats, kl, ku))
     }
