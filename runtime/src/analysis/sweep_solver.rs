@@ -164,10 +164,4 @@ impl SweepSolver {
         band.solve(&mut q, spin)?;
         Ok(q)
     }
-
-    /// Whether the last solve (or the constant model) took the banded path.
-    #[cfg(test)]
-    pub(crate) fn banded(&self) -> bool {
-        self.band.is_some()
-    }
 }
