@@ -19,7 +19,8 @@ pub struct Cli {
 /// Which model, with which parameters.
 #[derive(Debug, Args, Clone)]
 pub struct ModelArgs {
-    /// A built-in model (`rotorgen models`), a model file `.toml` or a matrix file `.json`.
+    /// A built-in model (`rotorgen models`), a model file, station file or ROSS rotor file
+    /// `.toml`, or a matrix file `.json`.
     pub model: String,
     /// A parameter file (TOML) overriding any subset of the parameters.
     #[arg(long, value_name = "FILE")]
@@ -183,6 +184,15 @@ pub enum Command {
         /// Also write the history as CSV (`t,dof1,dof2,...`).
         #[arg(long, value_name = "FILE")]
         csv: Option<PathBuf>,
+    },
+    /// Write a rotor saved by ROSS (`Rotor.save`, a TOML file with `ross_version`) as a
+    /// station file, which any command then takes as MODEL.
+    Import {
+        /// The ROSS rotor file (`.toml`).
+        file: PathBuf,
+        /// The station file to write (replaced if it exists).
+        #[arg(long, value_name = "FILE")]
+        out: PathBuf,
     },
     /// The main job: every analysis at sensible defaults, a summary on stdout and a
     /// self-contained HTML report (plots inline), the SVGs and results.json in DIR.

@@ -108,6 +108,7 @@ pub fn run_cli(cli: Cli) -> Result<String> {
                 json,
             )
         }
+        Command::Import { file, out } => commands::import::run(&file, &out, json),
         Command::Report {
             model,
             out,

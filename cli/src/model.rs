@@ -8,7 +8,7 @@ use rotorgen::analysis::{AnalysisError, Forcing, MatrixModel, Station};
 use rotorgen::file_model::{DerivedModel, apply_param_file, load_model_path, type_name_from_stem};
 use rotorgen::lagrange::Derivation;
 use rotorgen::lagrange::print::{Printed, PrintedEquations};
-use rotorgen::rotor::{FileKind, Rotor, file_kind, load_station_path};
+use rotorgen::rotor::{FileKind, Rotor, file_kind, load_ross_path, load_station_path};
 use rotorgen::{DynMatrices, MatrixEquations, ModelError, ModelInfo, SystemMatrices};
 
 use crate::builtin;
@@ -340,7 +340,8 @@ impl Loaded {
 }
 
 /// Resolves MODEL: a built-in name (`chain:N` or `stations` for the chain), a `.toml` model
-/// file, a `.toml` station file (one with `[[shaft]]`) or a `.json` matrix file; then
+/// file, a `.toml` station file (one with `[[shaft]]`), a `.toml` ROSS rotor file (one with
+/// `ross_version`) or a `.json` matrix file; then
 /// applies the parameter file, if any.
 pub fn resolve(model: &str, stations: Option<usize>, params: Option<&Path>) -> Result<Loaded> {
     let backend = if let Some(b) = builtin::load_builtin(model, stations) {
@@ -375,7 +376,8 @@ pub fn resolve(model: &str, stations: Option<usize>, params: Option<&Path>) -> R
     Ok(loaded)
 }
 
-/// Reads a `.toml` MODEL: a station file when it has `[[shaft]]`, else a model file.
+/// Reads a `.toml` MODEL: a ROSS rotor file (read as a station rotor) when it has
+/// `ross_version`, a station file when it has `[[shaft]]`, else a model file.
 fn load_toml(path: &Path) -> Result<Backend> {
     // An unreadable file: the model loader's message (`cannot read the file`).
     let Ok(text) = std::fs::read_to_string(path) else {
@@ -383,6 +385,7 @@ fn load_toml(path: &Path) -> Result<Backend> {
     };
     Ok(match file_kind(&text) {
         FileKind::Station => Backend::Station(Box::new(load_station_path(path)?)),
+        FileKind::Ross => Backend::Station(Box::new(load_ross_path(path)?)),
         FileKind::Model => Backend::Derived(load_model_path(path)?),
     })
 }

@@ -4,6 +4,7 @@ pub mod campbell;
 pub mod element;
 pub mod equations;
 pub mod generated;
+pub mod import;
 pub mod matrices;
 pub mod modal;
 pub mod models;

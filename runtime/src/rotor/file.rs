@@ -116,18 +116,23 @@ pub enum FileKind {
     Station,
     /// A model of coordinates and energies (`coordinates`), see [`crate::file_model`].
     Model,
+    /// A rotor saved by ROSS (a top-level `ross_version`), see [`super::ross`].
+    Ross,
 }
 
-/// Whether `text` is a station file (it has `[[shaft]]`) or a model file (anything else:
-/// `coordinates`, or text that does not parse, which the model loader then reports).
+/// Whether `text` is a ROSS rotor file (it has `ross_version`), a station file (it has
+/// `[[shaft]]`) or a model file (anything else: `coordinates`, or text that does not parse,
+/// which the model loader then reports).
 ///
 /// ```
 /// use rotorgen::rotor::{FileKind, file_kind};
 /// assert_eq!(file_kind("[[shaft]]\nn = 0"), FileKind::Station);
 /// assert_eq!(file_kind("coordinates = [\"x\"]"), FileKind::Model);
+/// assert_eq!(file_kind("ross_version = \"3.1.0\""), FileKind::Ross);
 /// ```
 pub fn file_kind(text: &str) -> FileKind {
     match DeTable::parse(text) {
+        Ok(doc) if super::ross::is_ross_document(doc.get_ref()) => FileKind::Ross,
         Ok(doc) if doc.get_ref().contains_key("shaft") => FileKind::Station,
         _ => FileKind::Model,
     }

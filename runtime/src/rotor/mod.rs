@@ -9,7 +9,8 @@
 //! Bearing forces are `fx = −kxx x − kxy y − cxx ẋ − cxy ẏ`, `fy = −kyx x − kyy y − cyx ẋ −
 //! cyy ẏ`; a disk adds diag(m, m, it, it) to M and `G[θx, θy] = +ip`.
 //!
-//! See [`file`] for the station-file schema.
+//! See [`file`] for the station-file schema, [`ross`] for reading ROSS rotor files and
+//! [`station_toml`] for writing a station file.
 //!
 //! ```
 //! use rotorgen::Bearing;
@@ -39,8 +40,10 @@ mod assemble;
 mod builder;
 mod error;
 pub mod file;
+pub mod ross;
 mod spec;
 mod table;
+mod write;
 
 use nalgebra::DMatrix;
 
@@ -48,11 +51,13 @@ pub use assemble::{Assembled, DOFS_PER_NODE, NodeBlocks, add_bearing, assemble};
 pub use builder::RotorBuilder;
 pub use error::{Place, RotorError, RotorErrorKind, Section};
 pub use file::{FileKind, file_kind, load_station_file, load_station_path, read_station_spec};
+pub use ross::{load_ross_file, load_ross_path, read_ross_spec};
 pub use spec::{
     BearingSpec, Coefficient, DiskSpec, MaterialSpec, RotorSpec, ShaftSpec, ShearCoefficientSpec,
     ShearFormula, UnbalanceSpec,
 };
 pub use table::{CoefficientTable, Interpolation};
+pub use write::{WriteError, station_toml};
 
 use crate::Bearing;
 use crate::analysis::{Forcing, RotatingLoad, Station};
