@@ -100,7 +100,11 @@ fn import_refuses_what_it_cannot_map() {
     // A point mass: the file, line and section, for `import` and for any command.
     let text = std::fs::read_to_string(ROSS).unwrap();
     let bad = dir.join("point_mass.toml");
-    std::fs::write(&bad, format!("{text}\n\n[\"PointMass_pm\"]\nn = 3\nm = 1.0\n")).unwrap();
+    std::fs::write(
+        &bad,
+        format!("{text}\n\n[\"PointMass_pm\"]\nn = 3\nm = 1.0\n"),
+    )
+    .unwrap();
     let bad_s = bad.to_str().unwrap();
     let line = text.lines().count() + 3;
     let want = format!("error: {bad_s}:{line}:1: PointMass_pm: not supported: point masses");

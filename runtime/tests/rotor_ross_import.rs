@@ -17,7 +17,9 @@ use rotorgen::rotor::{
 };
 
 fn data(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(name)
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name)
 }
 
 fn ross_example() -> Rotor {
@@ -107,7 +109,10 @@ fn round_trip(rotor: &Rotor, speeds: &[f64]) -> String {
 #[test]
 fn station_file_written_reads_back_to_the_same_rotor() {
     let text = round_trip(&ross_example(), &[0.0, 300.0, 1000.0]);
-    assert!(text.starts_with("# a header\n# of two lines\n\nname = "), "{text}");
+    assert!(
+        text.starts_with("# a header\n# of two lines\n\nname = "),
+        "{text}"
+    );
     // No empty sections.
     assert!(!text.contains("unbalance"), "{text}");
     let tabulated = load_ross_file("tabulated.toml", TABULATED).unwrap();
@@ -269,7 +274,11 @@ fn hutchinson_element_has_ross_shear_coefficient() {
     let r12 = (1.0 + r2).powi(2);
     let kappa = 6.0 * r12 * (1.0 + nu)
         / (r12 * (7.0 + 12.0 * nu + 4.0 * nu * nu) + 4.0 * r2 * (5.0 + 6.0 * nu + 2.0 * nu * nu));
-    assert!((e.kappa() - kappa).abs() < 1e-15, "{} vs {kappa}", e.kappa());
+    assert!(
+        (e.kappa() - kappa).abs() < 1e-15,
+        "{} vs {kappa}",
+        e.kappa()
+    );
     // The sleeve's G from E and ν.
     let sleeve = &rotor.elements()[1];
     assert!((sleeve.g - 70e9 / (2.0 * 1.33)).abs() < 1e-3);
@@ -332,11 +341,12 @@ fn point_mass_is_refused() {
 
 #[test]
 fn magnetic_bearing_is_refused() {
-    let e = error("", "\n[\"MagneticBearingElement_amb\"]\nn = 0\ng0 = 0.001\n");
+    let e = error(
+        "",
+        "\n[\"MagneticBearingElement_amb\"]\nn = 0\ng0 = 0.001\n",
+    );
     assert!(
-        e.starts_with(
-            "r.toml:23:1: MagneticBearingElement_amb: not supported: magnetic bearings"
-        ),
+        e.starts_with("r.toml:23:1: MagneticBearingElement_amb: not supported: magnetic bearings"),
         "{e}"
     );
 }
@@ -348,7 +358,10 @@ fn unknown_section_kind_is_refused() {
         e,
         "r.toml:23:1: Shaftelement_x: not supported: unknown element kind `Shaftelement`: rotorgen reads ShaftElement, DiskElement, BearingElement, SealElement sections"
     );
-    let e = error("ross_version = \"3.1.0\"\n", "ross_version = \"3.1.0\"\nrpm = 3\n");
+    let e = error(
+        "ross_version = \"3.1.0\"\n",
+        "ross_version = \"3.1.0\"\nrpm = 3\n",
+    );
     assert!(e.starts_with("r.toml:2:1: rpm: unknown key `rpm`"), "{e}");
 }
 
@@ -372,7 +385,10 @@ fn missing_keys_are_located() {
     let e = error("G_s = 81200000000.0\n", "");
     assert!(e.contains("exactly two of `E`, `G_s` and `Poisson`"), "{e}");
     let e = error("ross_version = \"3.1.0\"\n", "");
-    assert!(e.starts_with("r.toml:1:1: missing required key `ross_version`"), "{e}");
+    assert!(
+        e.starts_with("r.toml:1:1: missing required key `ross_version`"),
+        "{e}"
+    );
 }
 
 #[test]

@@ -71,8 +71,12 @@ use crate::file_model::{FileError, FileErrorKind, FileErrors, read_text};
 pub const ROSS_VERSION_KEY: &str = "ross_version";
 
 /// The element kinds (the part of a section name before its first `_`) this reader maps.
-pub const ROSS_ELEMENT_KINDS: [&str; 4] =
-    ["ShaftElement", "DiskElement", "BearingElement", "SealElement"];
+pub const ROSS_ELEMENT_KINDS: [&str; 4] = [
+    "ShaftElement",
+    "DiskElement",
+    "BearingElement",
+    "SealElement",
+];
 
 const PARAMETER_KEYS: [&str; 7] = [
     "tag",
@@ -280,12 +284,21 @@ impl Importer<'_> {
             "ShaftElement" => self.shaft(&t),
             "DiskElement" => self.disk(&t),
             "BearingElement" | "SealElement" => self.bearing(&t, kind == "SealElement"),
-            _ => Err(unsupported(self.src, t.span().start, key, &kind_message(kind))),
+            _ => Err(unsupported(
+                self.src,
+                t.span().start,
+                key,
+                &kind_message(kind),
+            )),
         }
     }
 
     /// An entry of `section` being read, its places recorded.
-    fn entry<'t, 'a, 's>(&'t mut self, table: &'t Table<'a, 's>, section: Section) -> Entry<'t, 'a, 's> {
+    fn entry<'t, 'a, 's>(
+        &'t mut self,
+        table: &'t Table<'a, 's>,
+        section: Section,
+    ) -> Entry<'t, 'a, 's> {
         let index = match section {
             Section::Shaft => self.spec.shaft.len(),
             Section::Disks => self.spec.disks.len(),
@@ -331,11 +344,9 @@ impl Importer<'_> {
             m.name = format!("{base}-{k}");
         }
         let place = Place::entry(Section::Materials, materials.len());
-        self.places.insert(place, (key, at));
-        self.places.insert(
-            Place::field(Section::Shaft, shaft, "material"),
-            self.places[&place].clone(),
-        );
+        self.places.insert(place, (key.clone(), at));
+        self.places
+            .insert(Place::field(Section::Shaft, shaft, "material"), (key, at));
         let name = m.name.clone();
         materials.push(m);
         name
@@ -363,7 +374,11 @@ impl Importer<'_> {
             e.ignore(&["seal_leakage"]);
             let name = b.name.take().unwrap_or_else(|| "seal".into());
             let is_seal = name.to_lowercase().contains("seal");
-            b.name = Some(if is_seal { name } else { format!("seal {name}") });
+            b.name = Some(if is_seal {
+                name
+            } else {
+                format!("seal {name}")
+            });
         }
         e.ignore(&["scale_factor", "color", "_save_attrs", "_legend_group"]);
         t.finish(&BEARING_KEYS)?;
@@ -465,8 +480,7 @@ impl Entry<'_, '_, '_> {
         let (places, section, index) = (&mut *self.places, self.section, self.index);
         self.table.with(key, |v| {
             if let Some(field) = field {
-                let place = Place::field(section, index, field);
-                places.insert(place, (v.path.to_string(), v.span().start));
+                record(places, Place::field(section, index, field), &v);
             }
             f(v)
         })
@@ -478,10 +492,13 @@ impl Entry<'_, '_, '_> {
         field: Option<&'static str>,
         f: impl FnOnce(Value<'_, '_>) -> Result<T, FileError>,
     ) -> Result<T, FileError> {
-        match self.value(key, field, f)? {
-            Some(t) => Ok(t),
-            None => self.table.required(key, |_| unreachable_value()),
-        }
+        let (places, section, index) = (&mut *self.places, self.section, self.index);
+        self.table.required(key, |v| {
+            if let Some(field) = field {
+                record(places, Place::field(section, index, field), &v);
+            }
+            f(v)
+        })
     }
 
     fn number(&mut self, key: &str, field: &'static str) -> Result<f64, FileError> {
@@ -517,15 +534,9 @@ impl Entry<'_, '_, '_> {
     }
 }
 
-/// `Table::required` calls this only when the key is present, which `value` already handled.
-fn unreachable_value<T>() -> Result<T, FileError> {
-    Err(FileError {
-        file: String::new(),
-        line: 0,
-        column: 0,
-        key: None,
-        kind: FileErrorKind::Invalid("internal: a key read twice".into()),
-    })
+/// Remembers that station field `place` came from the ROSS value `v`.
+fn record(places: &mut Places, place: Place, v: &Value<'_, '_>) {
+    places.insert(place, (v.path.to_string(), v.span().start));
 }
 
 fn boolean(v: Value<'_, '_>) -> Result<bool, FileError> {
@@ -569,15 +580,17 @@ fn read_shaft(
     spec.shear = e.boolean("shear_effects", "shear")?;
     spec.rotary_inertia = e.boolean("rotary_inertia", "rotary_inertia")?;
     spec.gyroscopic = e.boolean("gyroscopic", "gyroscopic")?;
-    let formula = e.value("shear_method_calc", Some("shear_coefficient"), |v| {
-        match v.as_str()?.0 {
+    let formula = e.value(
+        "shear_method_calc",
+        Some("shear_coefficient"),
+        |v| match v.as_str()?.0 {
             "cowper" => Ok(ShearFormula::Cowper),
             "hutchinson" => Ok(ShearFormula::Hutchinson),
             other => Err(v.error(FileErrorKind::Invalid(format!(
                 "unknown shear_method_calc `{other}`; ROSS knows `cowper` and `hutchinson`"
             )))),
-        }
-    })?;
+        },
+    )?;
     spec.shear_coefficient = ShearCoefficientSpec::Formula(formula.unwrap_or(ShearFormula::Cowper));
     e.zero("alpha", "mass-proportional (Rayleigh) shaft damping")?;
     e.zero("beta", "stiffness-proportional (Rayleigh) shaft damping")?;
@@ -666,7 +679,10 @@ fn read_bearing(e: &mut Entry<'_, '_, '_>) -> Result<BearingSpec, FileError> {
         e.zero(key, "bearing mass coefficients")?;
     }
     for key in ["kzz", "czz", "mzz"] {
-        e.zero(key, "axial bearing coefficients (a station rotor is lateral only)")?;
+        e.zero(
+            key,
+            "axial bearing coefficients (a station rotor is lateral only)",
+        )?;
     }
     let speeds = read_speeds(e)?;
     let tabulated = speeds.as_ref().is_some_and(|s| s.len() > 1);
@@ -715,7 +731,9 @@ fn read_bearing(e: &mut Entry<'_, '_, '_>) -> Result<BearingSpec, FileError> {
 
 /// The speeds (rad/s) of the coefficient lists: `speed` or `frequency` (one of them).
 fn read_speeds(e: &mut Entry<'_, '_, '_>) -> Result<Option<Vec<f64>>, FileError> {
-    let speed = e.value("speed", Some("speeds_rad_s"), |v| Ok((numbers(v)?, v.span().start)))?;
+    let speed = e.value("speed", Some("speeds_rad_s"), |v| {
+        Ok((numbers(v)?, v.span().start))
+    })?;
     let frequency = e.value("frequency", Some("speeds_rad_s"), |v| {
         Ok((numbers(v)?, v.span().start))
     })?;
