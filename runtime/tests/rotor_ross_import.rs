@@ -494,3 +494,95 @@ fn build_errors_name_the_ross_key() {
         "r.toml:20:7: BearingElement_b.kxx: `kxx` has 1 values for 3 speeds"
     );
 }
+
+mod fuzz {
+    use proptest::prelude::*;
+
+    use super::{BASE, TABULATED, load_ross_file, load_station_file, station_toml};
+
+    const EXAMPLE: &str = include_str!("data/ross_rotor_example.toml");
+    const TOKENS: [&str; 16] = [
+        "\"",
+        "[",
+        "]",
+        "=",
+        ",",
+        "\n",
+        "-",
+        "0",
+        "1e400",
+        "nan",
+        "true",
+        "_",
+        ".",
+        "[\"",
+        "\"]",
+        "n_link = 1\n",
+    ];
+
+    /// Replaces the characters `start..start + len` (fractions of the text) with a token.
+    fn mutate(text: &str, start: f64, len: usize, token: usize) -> String {
+        let chars: Vec<char> = text.chars().collect();
+        let at = ((chars.len() as f64) * start) as usize;
+        let end = (at + len).min(chars.len());
+        let mut out: String = chars[..at].iter().collect();
+        out.push_str(TOKENS[token % TOKENS.len()]);
+        out.extend(&chars[end..]);
+        out
+    }
+
+    /// Loads or fails with located one-line errors; a rotor that loads is written as a
+    /// station file that reads back to the same rotor.
+    fn check(text: &str) {
+        match load_ross_file("fuzz.toml", text) {
+            Ok(rotor) => {
+                let written = station_toml(rotor.spec(), "").unwrap();
+                let again = load_station_file("again.toml", &written)
+                    .unwrap_or_else(|e| panic!("{e}\n{written}"));
+                assert_eq!(again.spec(), rotor.spec());
+                let spin = rotorgen::DynMatrices::speed_limits(&rotor).map_or(100.0, |(lo, _)| lo);
+                let _ = rotorgen::analysis::modal_analysis(&rotor, spin);
+            }
+            Err(errors) => {
+                let lines = text.split('\n').count();
+                for e in &errors.0 {
+                    let msg = e.to_string();
+                    assert!(msg.starts_with("fuzz.toml"), "{msg}");
+                    assert!(!msg.contains('\n'), "{msg}");
+                    assert!(e.line <= lines, "{msg}");
+                }
+            }
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 150, failure_persistence: None, ..ProptestConfig::default() })]
+
+        #[test]
+        fn mutated_ross_files_never_panic(
+            file in 0..3usize,
+            edits in proptest::collection::vec((0.0..1.0f64, 0..12usize, 0..64usize), 1..4),
+        ) {
+            let text = [EXAMPLE, BASE, TABULATED][file];
+            let text = edits
+                .iter()
+                .fold(text.to_string(), |t, (s, l, k)| mutate(&t, *s, *l, *k));
+            check(&text);
+        }
+
+        #[test]
+        fn random_ross_key_values_never_panic(
+            header in prop_oneof![
+                Just("[\"ShaftElement_0\"]\n"),
+                Just("[\"ShaftElement_0\".material]\n"),
+                Just("[\"BearingElement_b\"]\n"),
+                Just("[parameters]\n"),
+            ],
+            key in "[a-zA-Z_]{1,8}",
+            value in prop_oneof![Just("1.0".to_string()), Just("-1".to_string()), Just("[1, 2]".to_string()), Just("\"x\"".to_string()), "[ -~]{0,20}"],
+        ) {
+            prop_assert!(BASE.contains(header));
+            check(&BASE.replacen(header, &format!("{header}{key} = {value}\n"), 1));
+        }
+    }
+}
