@@ -264,16 +264,20 @@ fn ross_speed_tables_interpolate_and_extrapolate_as_ross() {
 }
 
 /// ROSS's Hutchinson coefficient, typed from ross/shaft_element.py: κ = 6 r12 (1+ν) /
-/// (r12 (7 + 12ν + 4ν²) + 4 r² (5 + 6ν + 2ν²)), r = id/od, r12 = (1 + r²)², ν = E/(2G) − 1.
+/// (r12 (7 + 12ν + 4ν²) + 4 r² (5 + 6ν + 2ν²)), r = id/od, r12 = (1 + r²)².
+fn ross_hutchinson(nu: f64, r: f64) -> f64 {
+    let r2 = r * r;
+    let r12 = (1.0 + r2).powi(2);
+    6.0 * r12 * (1.0 + nu)
+        / (r12 * (7.0 + 12.0 * nu + 4.0 * nu * nu) + 4.0 * r2 * (5.0 + 6.0 * nu + 2.0 * nu * nu))
+}
+
+/// The imported Hutchinson element has ROSS's κ (ν = E/(2G) − 1).
 #[test]
 fn hutchinson_element_has_ross_shear_coefficient() {
     let rotor = load_ross_file("tabulated.toml", TABULATED).unwrap();
     let e = &rotor.elements()[0];
-    let nu: f64 = 211e9 / (2.0 * 81.2e9) - 1.0;
-    let r2 = (0.01f64 / 0.06).powi(2);
-    let r12 = (1.0 + r2).powi(2);
-    let kappa = 6.0 * r12 * (1.0 + nu)
-        / (r12 * (7.0 + 12.0 * nu + 4.0 * nu * nu) + 4.0 * r2 * (5.0 + 6.0 * nu + 2.0 * nu * nu));
+    let kappa = ross_hutchinson(211e9 / (2.0 * 81.2e9) - 1.0, 0.01 / 0.06);
     assert!(
         (e.kappa() - kappa).abs() < 1e-15,
         "{} vs {kappa}",
@@ -583,6 +587,101 @@ mod fuzz {
         ) {
             prop_assert!(BASE.contains(header));
             check(&BASE.replacen(header, &format!("{header}{key} = {value}\n"), 1));
+        }
+    }
+}
+
+/// ROSS's mass matrix of a uniform `ShaftElement` (ross/shaft_element.py `M()` with the taper
+/// coefficients a1 … δ = 0), typed from its source: lateral rows x0 y0 α0 β0 x1 y1 α1 β1.
+fn ross_uniform_mass(rho: f64, a: f64, ie: f64, l: f64, phi: f64, rotary: bool) -> [[f64; 8]; 8] {
+    let p = phi;
+    let m1 = 468.0 + 882.0 * p + 420.0 * p * p;
+    let m2 = (66.0 + 115.5 * p + 52.5 * p * p) * l;
+    let m3 = 162.0 + 378.0 * p + 210.0 * p * p;
+    let m4 = (39.0 + 94.5 * p + 52.5 * p * p) * l;
+    let m5 = (12.0 + 21.0 * p + 10.5 * p * p) * l * l;
+    let (m6, m7, m8, m9, m10) = (m4, (9.0 + 21.0 * p + 10.5 * p * p) * l * l, m1, m2, m5);
+    let t = rho * a * l / (1260.0 * (1.0 + p).powi(2));
+    let mut m = [
+        [m1, 0.0, 0.0, m2, m3, 0.0, 0.0, -m4],
+        [0.0, m1, -m2, 0.0, 0.0, m3, m4, 0.0],
+        [0.0, -m2, m5, 0.0, 0.0, -m6, -m7, 0.0],
+        [m2, 0.0, 0.0, m5, m6, 0.0, 0.0, -m7],
+        [m3, 0.0, 0.0, m6, m8, 0.0, 0.0, -m9],
+        [0.0, m3, -m6, 0.0, 0.0, m8, m9, 0.0],
+        [0.0, m4, -m7, 0.0, 0.0, m9, m10, 0.0],
+        [-m4, 0.0, 0.0, -m7, -m9, 0.0, 0.0, m10],
+    ]
+    .map(|row| row.map(|x| x * t));
+    if rotary {
+        let m11 = 252.0;
+        let m12 = (21.0 - 105.0 * p) * l;
+        let m13 = m12;
+        let m14 = (28.0 + 35.0 * p + 70.0 * p * p) * l * l;
+        let m15 = (7.0 + 35.0 * p - 35.0 * p * p) * l * l;
+        let m16 = m14;
+        let r = [
+            [m11, 0.0, 0.0, m12, -m11, 0.0, 0.0, m13],
+            [0.0, m11, -m12, 0.0, 0.0, -m11, -m13, 0.0],
+            [0.0, -m12, m14, 0.0, 0.0, m12, -m15, 0.0],
+            [m12, 0.0, 0.0, m14, -m12, 0.0, 0.0, -m15],
+            [-m11, 0.0, 0.0, -m12, m11, 0.0, 0.0, -m13],
+            [0.0, -m11, m12, 0.0, 0.0, m11, m13, 0.0],
+            [0.0, -m13, -m15, 0.0, 0.0, m13, m16, 0.0],
+            [m13, 0.0, 0.0, -m15, -m13, 0.0, 0.0, m16],
+        ];
+        let s = rho * ie / (210.0 * l * (1.0 + p).powi(2));
+        for i in 0..8 {
+            for j in 0..8 {
+                m[i][j] += r[i][j] * s;
+            }
+        }
+    }
+    m
+}
+
+/// The switches `shear_effects` and `rotary_inertia` mean what they mean in ROSS: the imported
+/// element's M equals ROSS's, typed from its source, for each combination (κ Hutchinson).
+#[test]
+fn element_switches_match_ross_mass_matrix() {
+    for (shear, rotary) in [(true, true), (true, false), (false, true), (false, false)] {
+        let text = BASE
+            .replace("odl = 0.02\n", "odl = 0.06\nidl = 0.01\n")
+            .replace("idl = 0.0\n", "")
+            .replace(
+                "n = 0\n\n[\"ShaftElement_0\".material]",
+                &format!(
+                    "n = 0\nshear_effects = {shear}\nrotary_inertia = {rotary}\nshear_method_calc = \"hutchinson\"\n\n[\"ShaftElement_0\".material]"
+                ),
+            );
+        let rotor = load_ross_file("r.toml", &text).unwrap();
+        let e = &rotor.elements()[0];
+        assert_eq!(
+            (e.od, e.id, e.shear, e.rotary_inertia),
+            (0.06, 0.01, shear, rotary)
+        );
+        // ROSS: A, Ie, κ (Hutchinson) and φ = 12 E Ie / (G κ A L²), typed from its source.
+        let (od, id, l, e_mod, g) = (0.06f64, 0.01f64, 0.5, 211e9, 81.2e9);
+        let area = std::f64::consts::PI * (od * od - id * id) / 4.0;
+        let ie = std::f64::consts::PI * (od.powi(4) - id.powi(4)) / 64.0;
+        let phi = if shear {
+            12.0 * e_mod * ie
+                / (g * ross_hutchinson(e_mod / (2.0 * g) - 1.0, id / od) * area * l * l)
+        } else {
+            0.0
+        };
+        let want = ross_uniform_mass(7810.0, area, ie, l, phi, rotary);
+        let m = rotor.shaft_matrices().mass;
+        let scale = m.amax();
+        for i in 0..8 {
+            for j in 0..8 {
+                assert!(
+                    (m[(i, j)] - want[i][j]).abs() <= 1e-14 * scale,
+                    "shear {shear}, rotary {rotary}: M[{i}][{j}] = {} vs ROSS {}",
+                    m[(i, j)],
+                    want[i][j]
+                );
+            }
         }
     }
 }
