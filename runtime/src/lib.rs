@@ -35,18 +35,22 @@
 // The crate derives its own models (the shaft element); generated code names `::rotorgen`.
 extern crate self as rotorgen;
 
+#[cfg(feature = "analysis")]
 pub mod analysis;
 mod bearing;
 mod error;
+#[cfg(feature = "files")]
 pub mod file_model;
 pub mod massless;
 mod model;
+#[cfg(feature = "files")]
 pub mod rotor;
 pub mod shaft;
 mod state_space;
 
 pub use bearing::Bearing;
 pub use error::ModelError;
+#[cfg(feature = "files")]
 pub use file_model::{DerivedModel, FileError, FileErrors};
 pub use model::{Equations, LinearModel, MatrixEquations, ModelInfo, ParamInfo};
 pub use rotorgen_derive::Model;
@@ -55,6 +59,7 @@ pub use state_space::{DynMatrices, SystemMatrices, state_matrix};
 /// Re-exported so generated code and users agree on one `nalgebra` version.
 pub use nalgebra;
 /// The symbolic engine, re-exported for run-time derivation of model files.
+#[cfg(feature = "files")]
 pub use rotorgen_lagrange as lagrange;
 
 #[doc(hidden)]

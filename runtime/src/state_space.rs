@@ -110,6 +110,9 @@ pub trait DynMatrices: Send + Sync {
     /// the coordinate names (`x<s>` with `y<s>`), see
     /// [`detect_stations`](crate::analysis::detect_stations), leaving out pairs with an
     /// [angle](DynMatrices::angular_dofs); no axial positions.
+    ///
+    /// Available with the `analysis` feature.
+    #[cfg(feature = "analysis")]
     fn stations(&self) -> Vec<crate::analysis::Station> {
         let mut st = crate::analysis::detect_stations(&self.dof_names());
         crate::analysis::stations::drop_angles(&mut st, &self.angular_dofs());
@@ -156,6 +159,7 @@ impl<T: crate::ModelInfo + Send + Sync> DynMatrices for T {
     fn speed_dependent(&self) -> bool {
         false
     }
+    #[cfg(feature = "analysis")]
     fn stations(&self) -> Vec<crate::analysis::Station> {
         let mut st =
             crate::analysis::stations::stations_of_names(crate::ModelInfo::dof_names(self));

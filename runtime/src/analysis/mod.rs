@@ -27,6 +27,7 @@ pub mod margin;
 pub mod matrix_model;
 pub mod modal;
 pub mod peaks;
+#[cfg(feature = "plots")]
 pub mod plot;
 mod roots;
 pub mod speeds;

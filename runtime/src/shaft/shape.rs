@@ -1,6 +1,8 @@
 //! Nelson's (1980) Timoshenko shape functions, for drawing the deflected shaft.
 
-use num_complex::Complex64;
+use nalgebra::Complex;
+
+type Complex64 = Complex<f64>;
 
 use super::element::ShaftElement;
 
