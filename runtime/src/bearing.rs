@@ -11,7 +11,10 @@
 /// assert_eq!(b.kyy, 1.0e7);
 /// assert_eq!(b.kxy, 0.0);
 /// ```
+///
+/// With the `serde` feature, `Serialize` and `Deserialize` (the eight coefficients by name).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Bearing {
     /// Direct stiffness x (N/m).
     pub kxx: f64,
@@ -82,5 +85,23 @@ impl Bearing {
             "cyy" => &mut self.cyy,
             _ => return None,
         })
+    }
+}
+
+#[cfg(all(test, feature = "serde", feature = "analysis"))]
+mod serde_tests {
+    use super::Bearing;
+
+    #[test]
+    fn round_trips_through_json_by_coefficient_name() {
+        let b = Bearing {
+            kxy: 2.0e6,
+            cyx: -30.0,
+            ..Bearing::isotropic(1.0e7, 2000.0)
+        };
+        let json = serde_json::to_string(&b).expect("serializable");
+        assert!(json.contains("\"kxy\":2000000.0"), "{json}");
+        let back: Bearing = serde_json::from_str(&json).expect("deserializable");
+        assert_eq!(back, b);
     }
 }

@@ -6,7 +6,10 @@ use crate::error::ModelError;
 use crate::state_space::{SystemMatrices, state_matrix};
 
 /// What the run time knows about one parameter of a model.
+///
+/// With the `serde` feature, `Serialize`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ParamInfo {
     /// The key: a field name, or `field.sub` for a nested parameter struct (`bearing1.kxx`).
     pub key: &'static str,
@@ -17,7 +20,10 @@ pub struct ParamInfo {
 }
 
 /// One symbolic matrix (or vector), printed.
+///
+/// With the `serde` feature, `Serialize`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct MatrixEquations {
     /// Plain text, rows on lines, a common factor pulled out where there is one.
     pub text: &'static str,
@@ -30,7 +36,10 @@ pub struct MatrixEquations {
 }
 
 /// The symbolic equations of motion `M q̈ + (C_b + Ω G) q̇ + K q = R(t)` of a model.
+///
+/// With the `serde` feature, `Serialize`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Equations {
     /// The mass matrix M.
     pub mass: MatrixEquations,

@@ -329,7 +329,7 @@ fn interpolation_reproduces_the_nodes_and_a_rigid_tilt() {
         assert!((x - (a + b * xi * l)).abs() < 1e-15, "{x}");
         assert!((y - (c - d * xi * l)).abs() < 1e-15, "{y}");
     }
-    let qc = tilt.map(|v| num_complex::Complex64::new(v, -v));
+    let qc = tilt.map(|v| rotorgen::nalgebra::Complex::new(v, -v));
     let (xc, _) = el.interpolate_complex(&qc, 0.5);
     assert!((xc.re - (a + 0.5 * b * l)).abs() < 1e-15 && (xc.im + xc.re).abs() < 1e-15);
 }

@@ -2,6 +2,8 @@
 //! Campbell diagrams with mode tracking, critical speeds, stability, unbalance and time
 //! response, and SVG plots.
 //!
+//! Available with the `analysis` feature (the plots with `plots`).
+//!
 //! # Conventions
 //! - Equations `M q̈ + (C_b + Ω G) q̇ + K q = F(t)`; speeds Ω are **rad/s** in every argument;
 //!   results report rad/s and rpm.

@@ -13,7 +13,7 @@
 //! # Repeated eigenvalues
 //! An isotropic rotor at rest has each frequency twice and any combination of the two
 //! eigenvectors is a mode; the solver returns an arbitrary pair (often two planar ones).
-//! [`circular_basis`] replaces such a pair by the combinations that whirl most forward and
+//! `circular_basis` replaces such a pair by the combinations that whirl most forward and
 //! most backward (the circular modes the rotor continues into once it spins), backward first,
 //! so labels and order agree with those at the next speed.
 

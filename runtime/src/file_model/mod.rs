@@ -1,6 +1,8 @@
 //! Models declared in a TOML **model file** and derived at run time by the same engine the
 //! macro uses, and **parameter files** that override their parameters.
 //!
+//! Available with the `files` feature.
+//!
 //! [`load_model`] reads a model file into an engine declaration
 //! ([`ModelSpec`](rotorgen_lagrange::ModelSpec)), derives it, and returns a [`DerivedModel`]
 //! that implements [`DynMatrices`](crate::DynMatrices), so every analysis runs on it. The

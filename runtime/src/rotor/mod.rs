@@ -2,6 +2,8 @@
 //! (coefficients constant or tabulated over speed) and unbalances at the nodes — built in Rust
 //! with [`Rotor::builder`] or read from a **station file** ([`load_station_file`]).
 //!
+//! Available with the `files` feature.
+//!
 //! A [`Rotor`] implements [`DynMatrices`], so every analysis runs on it. Its coordinates are
 //! four per node, `x{n}, y{n}, theta_x{n}, theta_y{n}` (θx = −dy/dz, θy = dx/dz); the
 //! stations are the nodes, at their axial positions. The shaft elements are
@@ -9,7 +11,7 @@
 //! Bearing forces are `fx = −kxx x − kxy y − cxx ẋ − cxy ẏ`, `fy = −kyx x − kyy y − cyx ẋ −
 //! cyy ẏ`; a disk adds diag(m, m, it, it) to M and `G[θx, θy] = +ip`.
 //!
-//! See [`file`] for the station-file schema.
+//! See [`file`](mod@file) for the station-file schema.
 //!
 //! ```
 //! use rotorgen::Bearing;

@@ -2,6 +2,8 @@
 //! font files are needed). Each function returns the SVG document as a string; see
 //! [`write_svg`] to save it.
 //!
+//! Available with the `plots` feature.
+//!
 //! Forward whirl is drawn in solid blue, backward whirl in dashed red, planar or mixed whirl in
 //! solid grey; excitation lines in black.
 
