@@ -35,8 +35,14 @@ fn matrices_match_the_closed_form() {
         kc,  0.0, 0.0, kr,
     );
     assert_relative_eq!(r.stiffness(), k, max_relative = 1e-14);
-    assert_eq!(r.mass(), Matrix4::from_diagonal(&[r.m, r.m, r.it, r.it].into()));
-    assert_eq!(r.damping(), Matrix4::from_diagonal(&[r.c, r.c, 0.0, 0.0].into()));
+    assert_eq!(
+        r.mass(),
+        Matrix4::from_diagonal(&[r.m, r.m, r.it, r.it].into())
+    );
+    assert_eq!(
+        r.damping(),
+        Matrix4::from_diagonal(&[r.c, r.c, 0.0, 0.0].into())
+    );
     // A disk adds G[θx, θy] = +Ip, skew-symmetric.
     let mut g = Matrix4::zeros();
     g[(2, 3)] = r.ip;
@@ -85,7 +91,10 @@ fn equations_and_metadata_are_generated() {
     assert_eq!(eq.gyroscopic.entries.len(), 2);
     assert!(eq.gyroscopic.entries.iter().all(|e| e.2.contains("ip")));
     assert!(eq.stiffness.latex.contains("pmatrix"));
-    assert!(r.generated_source().contains("impl ::rotorgen::LinearModel<4> for RigidRotor"));
+    assert!(
+        r.generated_source()
+            .contains("impl ::rotorgen::LinearModel<4> for RigidRotor")
+    );
 }
 
 #[test]
@@ -94,8 +103,14 @@ fn parameters_are_checked() {
     assert_eq!(r.param("ka"), Ok(2.0e6));
     r.set_param("m", -1.0).expect("known key");
     assert!(matches!(r.validate(), Err(ModelError::NotPositive { .. })));
-    assert!(matches!(r.state_matrix(0.0), Err(ModelError::NotPositive { .. })));
-    assert!(matches!(r.param("mass"), Err(ModelError::UnknownParameter { .. })));
+    assert!(matches!(
+        r.state_matrix(0.0),
+        Err(ModelError::NotPositive { .. })
+    ));
+    assert!(matches!(
+        r.param("mass"),
+        Err(ModelError::UnknownParameter { .. })
+    ));
 }
 
 #[test]
