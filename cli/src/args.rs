@@ -16,6 +16,22 @@ pub struct Cli {
     pub command: Command,
 }
 
+/// Which modes `modal` and `campbell` compute. Without options, models of 100 DOFs or more
+/// get the lowest 12 modes and every mode up to 2.5 × the top speed (partial solver), smaller
+/// ones every mode (dense solver).
+#[derive(Debug, Args, Clone, Default)]
+pub struct WindowArgs {
+    /// Every mode, by the dense solver (slow for large models).
+    #[arg(long, conflicts_with_all = ["modes", "max_frequency_hz"])]
+    pub all_modes: bool,
+    /// At least the lowest K modes (by undamped natural frequency), by the partial solver.
+    #[arg(long, value_name = "K")]
+    pub modes: Option<usize>,
+    /// Every mode with undamped natural frequency below HZ, by the partial solver.
+    #[arg(long, value_name = "HZ")]
+    pub max_frequency_hz: Option<f64>,
+}
+
 /// Which model, with which parameters.
 #[derive(Debug, Args, Clone)]
 pub struct ModelArgs {
@@ -101,6 +117,9 @@ pub enum Command {
             allow_negative_numbers = true
         )]
         speed_rpm: f64,
+        /// Which modes (large models: a frequency window by default).
+        #[command(flatten)]
+        window: WindowArgs,
     },
     /// The Campbell diagram: tracked modes over a speed sweep.
     Campbell {
@@ -113,6 +132,9 @@ pub enum Command {
         /// Also write the diagram as SVG.
         #[arg(long, value_name = "FILE")]
         svg: Option<PathBuf>,
+        /// Which modes (large models: a frequency window by default).
+        #[command(flatten)]
+        window: WindowArgs,
     },
     /// Critical speeds: where a tracked mode meets the excitation line N × speed.
     Critical {

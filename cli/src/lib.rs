@@ -50,13 +50,30 @@ pub fn run_cli(cli: Cli) -> Result<String> {
             }
             commands::matrices::run(&m, speed_rpm, json)
         }
-        Command::Modal { model, speed_rpm } => {
+        Command::Modal {
+            model,
+            speed_rpm,
+            window,
+        } => {
             let m = load(&model)?;
-            commands::modal::run(&m, speed_rpm, json)
+            let options = commands::modal::options(&window)?;
+            commands::modal::run_with(&m, speed_rpm, &options, json)
         }
-        Command::Campbell { model, speeds, svg } => {
+        Command::Campbell {
+            model,
+            speeds,
+            svg,
+            window,
+        } => {
             let m = load(&model)?;
-            commands::campbell::run_campbell(&m, speeds.as_deref(), svg.as_deref(), json)
+            let options = commands::modal::options(&window)?;
+            commands::campbell::run_campbell_with(
+                &m,
+                speeds.as_deref(),
+                svg.as_deref(),
+                &options,
+                json,
+            )
         }
         Command::Critical {
             model,

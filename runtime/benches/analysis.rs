@@ -1,4 +1,5 @@
-//! Benchmarks of the analyses on the 8-DOF model and on beam models up to 336 DOFs.
+//! Benchmarks of the analyses on the 8-DOF model, on beam models up to 336 DOFs and on a
+//! 1000-DOF chain rotor: the dense solver (every mode) beside the partial one (a window).
 //!
 //! `cargo bench -p rotorgen --bench analysis -- --warm-up-time 1 --measurement-time 3`
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
@@ -32,11 +33,56 @@ fn scaling(c: &mut Criterion) {
     for nodes in [2usize, 10, 40, 84] {
         let model = common::beam_model(nodes);
         group.bench_with_input(BenchmarkId::from_parameter(4 * nodes), &model, |b, m| {
-            b.iter(|| modal_analysis(black_box(m), black_box(1000.0)))
+            b.iter(|| modal_analysis_with(black_box(m), black_box(1000.0), &ModalOptions::all_modes()))
         });
     }
     group.finish();
 }
 
-criterion_group!(benches, eight_dof, scaling);
+/// The lowest 12 modes of the 336-DOF beam at one speed: partial against dense.
+fn partial_modal(c: &mut Criterion) {
+    let model = common::beam_model(84);
+    let mut group = c.benchmark_group("lowest_12_modes_336");
+    group.sample_size(10);
+    let partial = ModalOptions {
+        method: EigenMethod::Krylov,
+        window: ModeWindow::lowest(12),
+        ..Default::default()
+    };
+    group.bench_function("krylov", |b| {
+        b.iter(|| modal_analysis_with(black_box(&model), black_box(1000.0), &partial))
+    });
+    group.bench_function("dense", |b| {
+        b.iter(|| modal_analysis_with(black_box(&model), black_box(1000.0), &ModalOptions::all_modes()))
+    });
+    group.finish();
+}
+
+/// 61-speed tracked Campbell diagrams: the 336-DOF beam (4775 to 10504 rpm, the issue's
+/// sweep; default window: the lowest 12 modes and every mode up to 2.5 × the top speed) and
+/// the 1000-DOF chain of `rotorgen campbell chain:250`; dense beside them (for the chain, one
+/// dense modal analysis: the whole dense sweep takes minutes).
+fn partial_campbell(c: &mut Criterion) {
+    let beam = common::beam_model(84);
+    let speeds = SpeedRange::rpm(4775.0, 10504.0, 61).speeds().unwrap();
+    let mut group = c.benchmark_group("campbell_61_speeds");
+    group.sample_size(10);
+    group.bench_function("krylov_336", |b| {
+        b.iter(|| campbell(black_box(&beam), black_box(&speeds)))
+    });
+    group.bench_function("dense_336", |b| {
+        b.iter(|| campbell_with(black_box(&beam), black_box(&speeds), &ModalOptions::all_modes()))
+    });
+    let chain = common::chain_model(250);
+    let chain_speeds = SpeedRange::rpm(0.0, 30_000.0, 61).speeds().unwrap();
+    group.bench_function("krylov_chain250", |b| {
+        b.iter(|| campbell(black_box(&chain), black_box(&chain_speeds)))
+    });
+    group.bench_function("dense_chain250_one_speed", |b| {
+        b.iter(|| modal_analysis_with(black_box(&chain), black_box(1000.0), &ModalOptions::all_modes()))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, eight_dof, scaling, partial_modal, partial_campbell);
 criterion_main!(benches);

@@ -7,8 +7,8 @@ use std::path::Path;
 use serde::Serialize;
 
 use rotorgen::analysis::{
-    CampbellDiagram, CriticalSpeed, StabilityOnset, WhirlDirection, campbell, critical_speeds,
-    plot, stability_onset,
+    CampbellDiagram, CriticalSpeed, ModalOptions, StabilityOnset, WhirlDirection, WindowInfo,
+    campbell_with, critical_speeds, plot, stability_onset,
 };
 
 use crate::commands::modal::whirl_name;
@@ -55,6 +55,9 @@ pub struct CampbellJson {
     pub modes: Vec<TrackJson>,
     /// 1X critical speeds (as `critical --json` gives them).
     pub critical_speeds: Vec<CriticalJson>,
+    /// The frequency window of a partial analysis at each speed (empty: every mode, dense).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub window: Vec<WindowInfo>,
 }
 
 /// One critical speed.
@@ -115,7 +118,16 @@ pub struct StabilityJson {
 
 /// The Campbell diagram of `model` over `spec`.
 pub fn diagram(model: &Loaded, spec: &SpeedSpec) -> Result<CampbellDiagram> {
-    campbell(model.as_dyn(), &spec.rad_s()).map_err(|e| model.analysis_error(e))
+    diagram_with(model, spec, &ModalOptions::default())
+}
+
+/// The Campbell diagram of `model` over `spec` with solver options.
+pub fn diagram_with(
+    model: &Loaded,
+    spec: &SpeedSpec,
+    options: &ModalOptions,
+) -> Result<CampbellDiagram> {
+    campbell_with(model.as_dyn(), &spec.rad_s(), options).map_err(|e| model.analysis_error(e))
 }
 
 /// Critical speeds for `orders`.
@@ -180,6 +192,7 @@ pub fn campbell_json(model: &Loaded, d: &CampbellDiagram, c: &[CriticalSpeed]) -
         max_real_part: d.max_real_part.clone(),
         modes,
         critical_speeds: critical_json(c),
+        window: d.modal.iter().filter_map(|m| m.window).collect(),
     }
 }
 
@@ -323,15 +336,26 @@ pub fn write_file(path: &Path, text: &str) -> Result<()> {
     write(path, text)
 }
 
-/// Runs `campbell`.
+/// Runs `campbell` (default solver options).
 pub fn run_campbell(
     model: &Loaded,
     speeds: Option<&str>,
     svg: Option<&Path>,
     json: bool,
 ) -> Result<String> {
+    run_campbell_with(model, speeds, svg, &ModalOptions::default(), json)
+}
+
+/// Runs `campbell` with solver options.
+pub fn run_campbell_with(
+    model: &Loaded,
+    speeds: Option<&str>,
+    svg: Option<&Path>,
+    options: &ModalOptions,
+    json: bool,
+) -> Result<String> {
     let spec = speeds_or_default(model, speeds, DEFAULT_COUNT)?;
-    let d = diagram(model, &spec)?;
+    let d = diagram_with(model, &spec, options)?;
     let c = criticals(model, &d, &[1.0])?;
     let j = campbell_json(model, &d, &c);
     if let Some(path) = svg {
@@ -349,6 +373,19 @@ pub fn run_campbell(
         spec.stop_rpm,
         j.modes.len()
     );
+    if let (Some(first), Some(last)) = (j.window.first(), j.window.last()) {
+        let fmax = j.window.iter().map(|w| w.max_frequency_hz).fold(0.0, f64::max);
+        out.push_str(&format!(
+            "partial solver: modes with undamped natural frequency below {} Hz at each speed \
+             (argument-principle count of {} to {} eigenvalues; --all-modes for every mode)\n",
+            output::num(fmax),
+            first.eigenvalues_counted,
+            last.eigenvalues_counted
+        ));
+        if j.modes.is_empty() {
+            out.push_str("no modes in the window\n");
+        }
+    }
     out.push_str(&campbell_table(&j));
     if !j.critical_speeds.is_empty() {
         out.push_str("\n1X critical speeds\n");

@@ -3,10 +3,14 @@
 
 use serde::Serialize;
 
-use rotorgen::analysis::{ModalAnalysis, WhirlDirection, modal_analysis};
+use rotorgen::analysis::{
+    EigenMethod, ModalAnalysis, ModalOptions, ModeWindow, WhirlDirection, WindowInfo,
+    modal_analysis_with,
+};
 
+use crate::args::WindowArgs;
 use crate::commands::{check_speed, rpm_to_rad_s};
-use crate::error::Result;
+use crate::error::{CliError, Result};
 use crate::model::Loaded;
 use crate::output;
 
@@ -65,6 +69,11 @@ pub struct ModalJson {
     pub modes: Vec<ModeJson>,
     /// Real eigenvalues (overdamped or rigid-body roots), ascending (1/s).
     pub real_eigenvalues: Vec<f64>,
+    /// The eigen-solver (`small`, `faer`, `faer_after_small_failed`, `krylov`).
+    pub eigen_solver: rotorgen::analysis::EigenSolverPath,
+    /// The frequency window of a partial analysis (null: every mode); see the runtime's
+    /// `WindowInfo`.
+    pub window: Option<WindowInfo>,
 }
 
 /// The JSON form of a modal analysis.
@@ -105,7 +114,65 @@ pub fn to_json(model: &Loaded, speed_rpm: f64, m: &ModalAnalysis) -> ModalJson {
             })
             .collect(),
         real_eigenvalues: m.real_eigenvalues.clone(),
+        eigen_solver: m.eigen_solver,
+        window: m.window,
     }
+}
+
+/// The solver options of `--all-modes`, `--modes K`, `--max-frequency-hz F`: dense for the
+/// first, partial with the window for the others, automatic without any.
+pub fn options(w: &WindowArgs) -> Result<ModalOptions> {
+    if w.all_modes {
+        return Ok(ModalOptions::all_modes());
+    }
+    if w.modes.is_none() && w.max_frequency_hz.is_none() {
+        return Ok(ModalOptions::default());
+    }
+    let max = match w.max_frequency_hz {
+        Some(f) if !(f.is_finite() && f > 0.0) => {
+            return Err(CliError::Argument(format!(
+                "--max-frequency-hz must be a positive number, got {f}"
+            )));
+        }
+        Some(f) => Some(f * std::f64::consts::TAU),
+        None => None,
+    };
+    Ok(ModalOptions {
+        method: EigenMethod::Krylov,
+        window: ModeWindow {
+            min_modes: w.modes.unwrap_or(0),
+            max_frequency_rad_s: max,
+            speed_factor: 0.0,
+        },
+        ..Default::default()
+    })
+}
+
+/// One line on a partial analysis's window: which modes, and the proof that none is missing.
+pub fn window_line(w: &WindowInfo, modes: usize) -> String {
+    let mut s = if modes == 0 {
+        format!(
+            "no modes in the window (undamped natural frequency below {} Hz)",
+            output::num(w.max_frequency_hz)
+        )
+    } else {
+        format!(
+            "partial solver: the {modes} modes with undamped natural frequency below {} Hz",
+            output::num(w.max_frequency_hz)
+        )
+    };
+    s.push_str(&format!(
+        " ({} eigenvalues inside, counted by the argument principle",
+        w.eigenvalues_counted
+    ));
+    if w.rigid_body_eigenvalues > 0 {
+        s.push_str(&format!(
+            "; {} at zero, rigid-body, not listed",
+            w.rigid_body_eigenvalues
+        ));
+    }
+    s.push_str("; --all-modes for every mode)\n");
+    s
 }
 
 /// The name of a whirl direction.
@@ -153,11 +220,22 @@ pub fn table(j: &ModalJson) -> String {
     output::table(&HEADERS, &rows(j))
 }
 
-/// Runs the command.
+/// Runs the command (default solver options).
 pub fn run(model: &Loaded, speed_rpm: f64, json: bool) -> Result<String> {
+    run_with(model, speed_rpm, &ModalOptions::default(), json)
+}
+
+/// Runs the command with solver options.
+pub fn run_with(
+    model: &Loaded,
+    speed_rpm: f64,
+    options: &ModalOptions,
+    json: bool,
+) -> Result<String> {
     let speed_rpm = check_speed("speed-rpm", speed_rpm)?;
     let spin = rpm_to_rad_s(speed_rpm);
-    let m = modal_analysis(model.as_dyn(), spin).map_err(|e| model.analysis_error(e))?;
+    let m = modal_analysis_with(model.as_dyn(), spin, options)
+        .map_err(|e| model.analysis_error(e))?;
     let j = to_json(model, speed_rpm, &m);
     if json {
         return Ok(output::json(&j));
@@ -171,7 +249,13 @@ pub fn run(model: &Loaded, speed_rpm: f64, json: bool) -> Result<String> {
         if j.stable { "stable" } else { "UNSTABLE" },
         output::num(j.max_real_part)
     );
-    out.push_str(&table(&j));
+    if let Some(w) = &j.window {
+        out.push_str(&window_line(w, j.modes.len()));
+        out.push('\n');
+    }
+    if !j.modes.is_empty() {
+        out.push_str(&table(&j));
+    }
     if !j.real_eigenvalues.is_empty() {
         out.push_str(&format!(
             "\nreal eigenvalues (1/s): {}\n",

@@ -9,6 +9,7 @@ use super::speeds::{check_speeds, rad_s_to_rpm};
 use super::stations::Station;
 use super::tracking::match_modes;
 use super::whirl::WhirlDirection;
+use super::window::ModalOptions;
 use crate::state_space::DynMatrices;
 
 /// One point of a tracked mode.
@@ -114,12 +115,27 @@ pub struct CampbellDiagram {
 /// assert!(a[20].frequency_hz < a[0].frequency_hz && b[20].frequency_hz > b[0].frequency_hz);
 /// # Ok::<(), rotorgen::analysis::AnalysisError>(())
 /// ```
+///
+/// Large models get the modes of the default window ([`ModalOptions`], the top speed being
+/// the sweep's last): see [`campbell_with`].
 pub fn campbell<M: DynMatrices + ?Sized>(
     model: &M,
     speeds: &[f64],
 ) -> Result<CampbellDiagram, AnalysisError> {
+    campbell_with(model, speeds, &ModalOptions::default())
+}
+
+/// [`campbell`] with a choice of solver and window (one window radius for the whole sweep,
+/// from its top speed; `min_modes` at every speed). Bandwidth detected once for a model
+/// whose matrices do not depend on the speed.
+pub fn campbell_with<M: DynMatrices + ?Sized>(
+    model: &M,
+    speeds: &[f64],
+    options: &ModalOptions,
+) -> Result<CampbellDiagram, AnalysisError> {
     check_speeds(speeds)?;
-    let eval = ModalEvaluator::new(model)?;
+    let top = speeds.iter().fold(0.0f64, |a, s| a.max(s.abs()));
+    let eval = ModalEvaluator::with_options(model, options, top)?;
     let modal: Vec<ModalAnalysis> = speeds
         .par_iter()
         .map(|&s| eval.at(s))

@@ -66,7 +66,7 @@ pub fn critical_speeds<M: DynMatrices + ?Sized>(
             )));
         }
     }
-    let eval = ModalEvaluator::new(model)?;
+    let eval = ModalEvaluator::like(model, diagram.modal.first())?;
     let mut out = Vec::new();
     for track in &diagram.tracks {
         for &h in harmonics {

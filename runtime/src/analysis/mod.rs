@@ -36,8 +36,9 @@ pub mod time_response;
 pub mod tracking;
 pub mod unbalance;
 pub mod whirl;
+pub mod window;
 
-pub use campbell::{CampbellDiagram, ModeTrack, TrackPoint, campbell};
+pub use campbell::{CampbellDiagram, ModeTrack, TrackPoint, campbell, campbell_with};
 pub use critical::{CriticalSpeed, critical_speeds};
 pub use examples::{eight_dof_example, jeffcott_example, rigid_disk_example};
 pub use peaks::{
@@ -57,7 +58,13 @@ pub use unbalance::{
 pub use eigen::EigenSolverPath;
 pub use error::AnalysisError;
 pub use matrix_model::MatrixModel;
-pub use modal::{MARGINAL_TOLERANCE, ModalAnalysis, Mode, modal_analysis, modal_from_matrices};
+pub use modal::{
+    MARGINAL_TOLERANCE, ModalAnalysis, Mode, modal_analysis, modal_analysis_with,
+    modal_from_matrices,
+};
 pub use speeds::{SpeedRange, check_speeds, rad_s_to_rpm, rpm_to_rad_s};
 pub use stations::{Station, WithStations, detect_stations};
 pub use whirl::{StationWhirl, Whirl, WhirlDirection};
+pub use window::{
+    EigenMethod, KRYLOV_MIN_STATE, KrylovSettings, ModalOptions, ModeWindow, WindowInfo,
+};

@@ -4,11 +4,15 @@ use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use serde::Serialize;
 
-use super::eigen::{EigenSolverPath, PencilRef, eigenpairs, eigenpairs_lifted};
+use super::eigen::{
+    Band, BandedPencil, EigenSolverPath, Eigenpairs, PartialRequest, PencilRef, eigenpairs,
+    eigenpairs_lifted, partial_eigenpairs,
+};
 use super::error::{AnalysisError, above, finite};
 use super::speeds::rad_s_to_rpm;
 use super::stations::Station;
 use super::whirl::{Whirl, circular_basis, classify};
+use super::window::{ModalOptions, WindowInfo};
 use crate::error::ModelError;
 use crate::massless::{StateForm, state_form};
 use crate::state_space::{DynMatrices, SystemMatrices, check_finite};
@@ -106,6 +110,9 @@ pub struct ModalAnalysis {
     pub stable: bool,
     /// The eigen-solver back end that computed the modes.
     pub eigen_solver: EigenSolverPath,
+    /// The frequency window of a partial analysis (`None`, JSON `null`: every mode). The
+    /// modes, real eigenvalues and the verdict then cover the window's eigenvalues only.
+    pub window: Option<WindowInfo>,
 }
 
 /// Relative size (to the largest |λ| at that speed) under which the real part of a real
@@ -131,13 +138,24 @@ pub const MARGINAL_TOLERANCE: f64 = 1e-9;
 /// assert!((modal.modes[0].eigenvalue.re + 1.0).abs() < 1e-9); // −c/2m
 /// # Ok::<(), rotorgen::analysis::AnalysisError>(())
 /// ```
+///
+/// Large models (state dimension ≥ [`KRYLOV_MIN_STATE`](super::KRYLOV_MIN_STATE)) get the
+/// modes of the default window only ([`ModalOptions`]; see [`modal_analysis_with`]).
 pub fn modal_analysis<M: DynMatrices + ?Sized>(
     model: &M,
     spin: f64,
 ) -> Result<ModalAnalysis, AnalysisError> {
-    let spin = checked_speed(model, spin)?;
-    let mats = model.matrices_at(spin)?;
-    modal_from_matrices(&mats, spin, &model.stations()).map_err(|e| named(e, model))
+    modal_analysis_with(model, spin, &ModalOptions::default())
+}
+
+/// [`modal_analysis`] with a choice of solver and window: dense (every mode) or partial (the
+/// modes of `options.window`, the top speed being `spin`).
+pub fn modal_analysis_with<M: DynMatrices + ?Sized>(
+    model: &M,
+    spin: f64,
+    options: &ModalOptions,
+) -> Result<ModalAnalysis, AnalysisError> {
+    ModalEvaluator::with_options(model, options, spin)?.at(spin)
 }
 
 /// `e` with massless coordinates named after `model`'s coordinates (see [`ModelError::named`]).
@@ -209,7 +227,8 @@ pub(crate) fn checked_speed<M: DynMatrices + ?Sized>(
     }
 }
 
-/// Modal analysis of given matrices at spin speed `spin` (rad/s), whirl at `stations`.
+/// Modal analysis of given matrices at spin speed `spin` (rad/s), whirl at `stations`: every
+/// mode, by the dense solver.
 pub fn modal_from_matrices(
     mats: &SystemMatrices,
     spin: f64,
@@ -224,7 +243,7 @@ pub fn modal_from_matrices(
         spin,
         k: &mats.stiffness,
     };
-    let mut pairs = match state_of(mats, spin)? {
+    let pairs = match state_of(mats, spin)? {
         State::Regular(a) => eigenpairs(&a, &pencil, spin)?,
         State::Massless(form) => {
             let cond = &form.condensation;
@@ -233,6 +252,65 @@ pub fn modal_from_matrices(
             eigenpairs_lifted(&a, &pencil, spin, Some((form.retained(), &lift)))?
         }
     };
+    Ok(finish(pairs, n, spin, stations, None))
+}
+
+/// Modal analysis of given matrices by the partial solver: the eigenvalues of `request`'s
+/// window, `band` the matrices' bandwidth (detected when `None`).
+pub(crate) fn modal_partial(
+    mats: &SystemMatrices,
+    spin: f64,
+    stations: &[Station],
+    request: PartialRequest,
+    band: Option<Band>,
+) -> Result<ModalAnalysis, AnalysisError> {
+    mats.check_shapes()?;
+    for (name, x) in [
+        ("M", &mats.mass),
+        ("C", &mats.damping),
+        ("G", &mats.gyroscopic),
+        ("K", &mats.stiffness),
+    ] {
+        check_finite(name, x)?;
+    }
+    let band = band.unwrap_or_else(|| band_of(mats));
+    let pencil = BandedPencil::new(mats, spin, band);
+    let partial = partial_eigenpairs(&pencil, spin, request)?;
+    let info = WindowInfo {
+        radius_rad_s: partial.radius,
+        max_frequency_hz: partial.radius / std::f64::consts::TAU,
+        requested_radius_rad_s: request.radius,
+        min_modes: request.min_modes,
+        eigenvalues_counted: partial.counted,
+        rigid_body_eigenvalues: partial.rigid_body,
+        shift: partial.shift,
+    };
+    Ok(finish(partial.pairs, mats.ndof(), spin, stations, Some(info)))
+}
+
+/// Whether banded solves pay off: the band (lower + upper) at most an eighth of n, plus 8.
+fn narrow(band: Band, n: usize) -> bool {
+    band.lower + band.upper <= n / 8 + 8
+}
+
+/// The bandwidth of a model's four matrices.
+pub(crate) fn band_of(mats: &SystemMatrices) -> Band {
+    Band::of(&[
+        &mats.mass,
+        &mats.damping,
+        &mats.gyroscopic,
+        &mats.stiffness,
+    ])
+}
+
+/// The modal analysis of computed eigenpairs: whirl, normalized shapes, verdict.
+fn finish(
+    mut pairs: Eigenpairs,
+    n: usize,
+    spin: f64,
+    stations: &[Station],
+    window: Option<WindowInfo>,
+) -> ModalAnalysis {
     circular_basis(&mut pairs.oscillatory, stations);
     let largest = pairs
         .real
@@ -253,7 +331,8 @@ pub fn modal_from_matrices(
                 .zip(&pairs.error_bounds)
                 .map(|((l, _), &b)| (l.re, b.unwrap_or(0.0), b.unwrap_or(real_tolerance))),
         );
-    let (mut max_real_part, mut marginal_tolerance, mut stability_margin) = if n == 0 {
+    let empty = n == 0 || (pairs.real.is_empty() && pairs.oscillatory.is_empty());
+    let (mut max_real_part, mut marginal_tolerance, mut stability_margin) = if empty {
         (0.0, 0.0, 0.0)
     } else {
         (f64::NEG_INFINITY, 0.0, f64::NEG_INFINITY)
@@ -292,7 +371,7 @@ pub fn modal_from_matrices(
             .then(a.eigenvalue.re.total_cmp(&b.eigenvalue.re))
     });
     real_eigenvalues.sort_by(f64::total_cmp);
-    Ok(ModalAnalysis {
+    ModalAnalysis {
         speed_rad_s: spin,
         speed_rpm: rad_s_to_rpm(spin),
         modes,
@@ -302,7 +381,8 @@ pub fn modal_from_matrices(
         stability_margin,
         stable: stability_margin <= 0.0,
         eigen_solver: pairs.solver,
-    })
+        window,
+    }
 }
 
 fn mode_from(
@@ -397,21 +477,80 @@ pub(crate) struct ModalEvaluator<'a, M: ?Sized> {
     model: &'a M,
     stations: Vec<Station>,
     constant: Option<SystemMatrices>,
+    /// The partial solver's window and the constant matrices' bandwidth (detected once);
+    /// `None`: dense.
+    partial: Option<(PartialRequest, Option<Band>)>,
 }
 
 impl<'a, M: DynMatrices + ?Sized> ModalEvaluator<'a, M> {
-    pub(crate) fn new(model: &'a M) -> Result<Self, AnalysisError> {
+    /// The evaluator of `options` for an analysis whose top speed is `top` (rad/s).
+    pub(crate) fn with_options(
+        model: &'a M,
+        options: &ModalOptions,
+        top: f64,
+    ) -> Result<Self, AnalysisError> {
         let constant = if model.speed_dependent() {
             None
         } else {
             let probe = model.speed_limits().map_or(0.0, |(lo, _)| lo);
             Some(model.matrices_at(probe)?)
         };
+        let ndof = || match &constant {
+            Some(m) => m.ndof(),
+            None => model.dof_names().len(),
+        };
+        let wants_partial = match options.method {
+            super::window::EigenMethod::Dense => false,
+            super::window::EigenMethod::Krylov => true,
+            // Large and banded: a dense matrix file's band is the whole matrix, and banded
+            // solves of it cost more than the dense eigen-solver.
+            super::window::EigenMethod::Auto => {
+                options.partial_for(ndof()) && {
+                    let band = match &constant {
+                        Some(m) => band_of(m),
+                        None => {
+                            let probe = model.speed_limits().map_or(0.0, |(lo, _)| lo);
+                            band_of(&model.matrices_at(probe)?)
+                        }
+                    };
+                    narrow(band, ndof())
+                }
+            }
+        };
+        let partial = wants_partial.then(|| {
+            let request = PartialRequest {
+                radius: options.window.radius_for(top),
+                min_modes: options.window.min_modes,
+                subspace: options.krylov.subspace,
+                enlargements: options.krylov.enlargements,
+            };
+            (request, constant.as_ref().map(band_of))
+        });
         Ok(ModalEvaluator {
             model,
             stations: model.stations(),
             constant,
+            partial,
         })
+    }
+
+    /// The evaluator that continues a sweep's analyses (critical speeds, onset): the same
+    /// solver and window as `reference` (dense when it has no window).
+    pub(crate) fn like(model: &'a M, reference: Option<&ModalAnalysis>) -> Result<Self, AnalysisError> {
+        let window = reference.and_then(|m| m.window);
+        let options = match window {
+            None => ModalOptions::all_modes(),
+            Some(w) => ModalOptions {
+                method: super::window::EigenMethod::Krylov,
+                window: super::window::ModeWindow {
+                    min_modes: w.min_modes,
+                    max_frequency_rad_s: Some(w.requested_radius_rad_s),
+                    speed_factor: 0.0,
+                },
+                ..Default::default()
+            },
+        };
+        Self::with_options(model, &options, 0.0)
     }
 
     pub(crate) fn stations(&self) -> &[Station] {
@@ -420,9 +559,17 @@ impl<'a, M: DynMatrices + ?Sized> ModalEvaluator<'a, M> {
 
     pub(crate) fn at(&self, spin: f64) -> Result<ModalAnalysis, AnalysisError> {
         let spin = checked_speed(self.model, spin)?;
-        match &self.constant {
-            Some(m) => modal_from_matrices(m, spin, &self.stations),
-            None => modal_from_matrices(&self.model.matrices_at(spin)?, spin, &self.stations),
+        let fetched;
+        let mats = match &self.constant {
+            Some(m) => m,
+            None => {
+                fetched = self.model.matrices_at(spin)?;
+                &fetched
+            }
+        };
+        match self.partial {
+            None => modal_from_matrices(mats, spin, &self.stations),
+            Some((request, band)) => modal_partial(mats, spin, &self.stations, request, band),
         }
         .map_err(|e| named(e, self.model))
     }

@@ -84,7 +84,7 @@ pub fn stability_onset<M: DynMatrices + ?Sized>(
             at_speed_rpm: diagram.speeds_rpm[i],
         });
     };
-    let eval = ModalEvaluator::new(model)?;
+    let eval = ModalEvaluator::like(model, diagram.modal.first())?;
     let (lo, hi) = bisect(
         |s| {
             let m = eval.at(s)?;

@@ -365,3 +365,75 @@ pub fn station_rotor_56() -> String {
     s += "[[unbalance]]\nn = 28\nmagnitude = 1e-4\n";
     s
 }
+
+/// The CLI's `chain:N` built-in as a matrix model (the same as the engine derives from
+/// `rotorgen_lagrange::chain`, assembled by hand): N stations along a 0.8 m steel shaft
+/// (EI = 61359.23 N m²), station mass 40/N kg, It = 0.17/N, Ip = 0.34/N kg m², Euler–Bernoulli
+/// elements between neighbours, the 8-coefficient bearings of the built-in at stations 1
+/// and N. Coordinates x, y, θx, θy per station.
+pub fn chain_model(stations: usize) -> MatrixModel {
+    let n = 4 * stations;
+    let le = 0.8 / (stations - 1) as f64;
+    let ei = 61359.23151542566 / le.powi(3);
+    let (m, it, ip) = (
+        40.0 / stations as f64,
+        0.17 / stations as f64,
+        0.34 / stations as f64,
+    );
+    let mut mass = DMatrix::zeros(n, n);
+    let mut stiff = DMatrix::zeros(n, n);
+    let mut gyro = DMatrix::zeros(n, n);
+    let mut damp = DMatrix::zeros(n, n);
+    for s in 0..stations {
+        let o = 4 * s;
+        mass[(o, o)] = m;
+        mass[(o + 1, o + 1)] = m;
+        mass[(o + 2, o + 2)] = it;
+        mass[(o + 3, o + 3)] = it;
+        gyro[(o + 2, o + 3)] = ip;
+        gyro[(o + 3, o + 2)] = -ip;
+    }
+    #[rustfmt::skip]
+    let ke = [
+        12.0, 6.0 * le, -12.0, 6.0 * le,
+        6.0 * le, 4.0 * le * le, -6.0 * le, 2.0 * le * le,
+        -12.0, -6.0 * le, 12.0, -6.0 * le,
+        6.0 * le, 2.0 * le * le, -6.0 * le, 4.0 * le * le,
+    ];
+    for el in 0..stations - 1 {
+        let (a, b) = (4 * el, 4 * (el + 1));
+        let xz = [a, a + 3, b, b + 3];
+        let yz = [a + 1, a + 2, b + 1, b + 2];
+        let sign = [1.0, -1.0, 1.0, -1.0];
+        for r in 0..4 {
+            for c in 0..4 {
+                stiff[(xz[r], xz[c])] += ei * ke[4 * r + c];
+                stiff[(yz[r], yz[c])] += sign[r] * sign[c] * ei * ke[4 * r + c];
+            }
+        }
+    }
+    let bearings = [
+        (0, [1.0e7, 2.0e6, -2.0e6, 1.5e7, 2000.0, 100.0, 100.0, 2500.0]),
+        (4 * (stations - 1), [1.2e7, 1.5e6, -1.5e6, 1.8e7, 2500.0, 50.0, 50.0, 3000.0]),
+    ];
+    for (o, c) in bearings {
+        stiff[(o, o)] += c[0];
+        stiff[(o, o + 1)] += c[1];
+        stiff[(o + 1, o)] += c[2];
+        stiff[(o + 1, o + 1)] += c[3];
+        damp[(o, o)] += c[4];
+        damp[(o, o + 1)] += c[5];
+        damp[(o + 1, o)] += c[6];
+        damp[(o + 1, o + 1)] += c[7];
+    }
+    let mut dof_names = Vec::with_capacity(n);
+    for i in 1..=stations {
+        for p in ["x", "y", "theta_x", "theta_y"] {
+            dof_names.push(format!("{p}_{i}"));
+        }
+    }
+    let positions: Vec<f64> = (0..stations).map(|i| i as f64 * le).collect();
+    MatrixModel::new(dof_names, mass, damp, gyro, stiff)
+        .and_then(|m| m.with_station_positions(&positions))
+        .expect("valid chain model")
+}

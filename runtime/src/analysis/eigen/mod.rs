@@ -18,6 +18,11 @@
 //!   those are recomputed by inverse iteration on the pencil, orthogonalised within the
 //!   cluster, as on the small path.
 //!
+//! - partial (large banded models, a frequency window): shift-invert Krylov–Schur on the
+//!   linearized pencil with banded LU solves of `P(σ)` ([`krylov`], [`banded`]), each Ritz
+//!   pair refined on the pencil, the window proved complete by the argument principle
+//!   ([`contour`], [`partial`]).
+//!
 //! Every oscillatory eigenvalue comes with a first-order error bound `2n ε ‖B‖ κ_B(λ)`
 //! (B the balanced state matrix the QR ran on, κ_B the eigenvalue's condition number from its
 //! left and right vectors): the stability verdict of a mode judges its real part against it.
@@ -33,8 +38,15 @@ use std::cell::RefCell;
 use super::error::AnalysisError;
 
 mod balance;
+mod banded;
+mod contour;
 mod hqr;
+mod krylov;
+mod partial;
 mod pencil;
+
+pub(crate) use banded::{Band, BandedPencil};
+pub(crate) use partial::{PartialRequest, partial_eigenpairs};
 
 #[cfg(test)]
 use hqr::HqrWork;
@@ -44,7 +56,7 @@ pub(crate) use pencil::PencilRef;
 use pencil::{PencilWork, capped_bound, pencil_vector_loaded};
 
 /// Which back end computed a modal analysis (JSON: `"small"`, `"faer"`,
-/// `"faer_after_small_failed"`).
+/// `"faer_after_small_failed"`, `"krylov"`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum EigenSolverPath {
@@ -54,6 +66,10 @@ pub enum EigenSolverPath {
     Faer,
     /// A small model whose inverse iteration did not converge, solved by faer instead.
     FaerAfterSmallFailed,
+    /// The partial solver: the modes of a frequency window by shift-invert Krylov–Schur
+    /// iteration with banded solves of the pencil (see
+    /// [`ModalAnalysis::window`](crate::analysis::ModalAnalysis::window)).
+    Krylov,
 }
 
 /// faer runs sequentially: sweeps already run one speed per core, and on the 2-core test

@@ -1,0 +1,424 @@
+//! Partial eigen-solutions of large banded models: every eigenvalue of
+//! `P(λ) = λ²M + λ(C_b + ΩG) + K` inside the disc `|λ| < R` of the window, with proof that
+//! none is missed.
+//!
+//! 1. Shift-invert Krylov–Schur ([`krylov`](super::krylov)) around a real shift σ = −ρ < 0
+//!    (the eigenvalues nearest to it are, for light damping, those of lowest |ω|): the
+//!    Ritz pairs nearest the shift.
+//! 2. Each Ritz pair refined on the n × n pencil by Rayleigh-quotient inverse iteration
+//!    ([`refine`]), its left vector from the transposed solve, and its error bound.
+//! 3. The window's radius: the largest of the requested radius and the one that holds the
+//!    lowest `min_modes` modes.
+//! 4. The proof: the eigenvalues inside the disc counted by the argument principle
+//!    ([`contour`](super::contour)) must equal the found ones inside; otherwise the subspace
+//!    grows and the iteration runs again, and an error says so if it never agrees.
+//!
+//! A singular `P(σ)` (an eigenvalue at the shift) moves the shift. Eigenvalues at zero
+//! (rigid-body motion) are found and counted like any other, but [`is_rigid_body`] keeps them
+//! out of the reported modes and the verdict.
+
+use num_complex::Complex64;
+
+use super::banded::BandedPencil;
+use super::contour::missing_inside;
+use super::krylov::{KrylovSize, Ritz, ShiftInvert, krylov_schur};
+use super::{CLUSTER_TOLERANCE, EigenSolverPath, Eigenpairs, cluster_bound, same_eigenvalue};
+use crate::analysis::error::AnalysisError;
+
+/// What the partial solver is asked for.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct PartialRequest {
+    /// Every eigenvalue with |λ| below this (rad/s) at least.
+    pub radius: f64,
+    /// At least the lowest this many modes (Im λ > 0).
+    pub min_modes: usize,
+    /// The first run's number of wanted eigenvalues (`None`: from the request).
+    pub subspace: Option<usize>,
+    /// How many times the subspace may grow after the count disagrees.
+    pub enlargements: usize,
+}
+
+/// The result: the window's eigenpairs and how they were proved complete.
+pub(crate) struct PartialEigen {
+    /// Modes (Im λ > 0) and real eigenvalues inside the window, rigid-body ones left out.
+    pub pairs: Eigenpairs,
+    /// The window radius R (rad/s): every eigenvalue with |λ| < R is in `pairs` or rigid.
+    pub radius: f64,
+    /// Eigenvalues inside |λ| < R counted by the argument principle (conjugates included).
+    pub counted: usize,
+    /// Of those, eigenvalues at zero (rigid-body), left out of `pairs`.
+    pub rigid_body: usize,
+    /// The final shift σ (1/s).
+    pub shift: f64,
+}
+
+/// The rigid-body tolerance of a model: |λ| below `1e-7 √(‖K‖/‖M‖)` counts as zero (the
+/// eigenvalues of a free rotor's rigid-body motion are defective and come out of any solver
+/// as ~√ε times the model's frequency scale).
+pub(crate) fn rigid_body_tolerance(pencil: &BandedPencil) -> f64 {
+    let [m, _, k] = pencil.norms;
+    if m > 0.0 && k > 0.0 {
+        1e-7 * (k / m).sqrt()
+    } else {
+        0.0
+    }
+}
+
+/// Whether λ is a rigid-body (zero) eigenvalue: outside the window's modes and verdict. The
+/// one place the partial path decides it (to be unified with the dense path's rigid-body
+/// reporting).
+pub(crate) fn is_rigid_body(lambda: Complex64, tolerance: f64) -> bool {
+    lambda.norm() <= tolerance
+}
+
+/// An eigenvalue and vectors refined on the pencil.
+struct Refined {
+    lambda: Complex64,
+    shape: Vec<Complex64>,
+    bound: f64,
+}
+
+/// Every eigenvalue inside the window of `request`, proved complete.
+pub(crate) fn partial_eigenpairs(
+    pencil: &BandedPencil,
+    speed: f64,
+    request: PartialRequest,
+) -> Result<PartialEigen, AnalysisError> {
+    let dim = 2 * pencil.n;
+    let rigid = rigid_body_tolerance(pencil);
+    if dim == 0 {
+        return Ok(assemble(Vec::new(), Vec::new(), request.radius, rigid, 0.0));
+    }
+    let mut rho = initial_rho(pencil, request.radius);
+    let mut wanted = request
+        .subspace
+        .unwrap_or((2 * request.min_modes + 8).max(24))
+        .clamp(1, dim);
+    let mut last = String::from("no run");
+    for _ in 0..=request.enlargements {
+        let scale = request.radius.max(rho);
+        let op = shift_invert(pencil, &mut rho, scale, speed)?;
+        let size = KrylovSize {
+            wanted,
+            basis: (2 * wanted).max(wanted + 20).min(dim),
+            restarts: 40,
+        };
+        let ritz = krylov_schur(&op, size);
+        let (found, refined) = refine_all(pencil, &ritz, rigid);
+        let radius = match window_radius(&refined, rigid, request) {
+            Some(r) => r,
+            None if wanted >= dim => {
+                return Err(AnalysisError::EigenSolver {
+                    speed,
+                    reason: format!(
+                        "the model has fewer than {} modes; ask for fewer (--modes)",
+                        request.min_modes + 1
+                    ),
+                });
+            }
+            None => {
+                last = format!("{} modes found, {} asked for", refined.len(), request.min_modes);
+                wanted = grow(wanted, dim);
+                continue;
+            }
+        };
+        let radius = off_found(radius, &found);
+        let inside = found.iter().filter(|l| l.norm() < radius).count();
+        match missing_inside(pencil, radius, &found) {
+            Some(0) => {
+                return Ok(assemble(refined, found, radius, rigid, op.sigma()));
+            }
+            Some(missing) => {
+                last = format!(
+                    "the contour |λ| = {radius} rad/s counts {} eigenvalues inside, the Krylov \
+                     iteration found {inside}",
+                    inside as i64 + missing
+                );
+            }
+            None => last = format!("the contour |λ| = {radius} rad/s could not be resolved"),
+        }
+        if wanted >= dim {
+            break;
+        }
+        wanted = grow(wanted, dim);
+    }
+    Err(AnalysisError::EigenSolver {
+        speed,
+        reason: format!(
+            "the partial eigen-solver could not prove its window complete ({last}); use the \
+             dense solver (--all-modes)"
+        ),
+    })
+}
+
+fn grow(wanted: usize, dim: usize) -> usize {
+    (wanted * 3 / 2 + 8).min(dim)
+}
+
+/// ρ of the shift σ = −ρ: 0.3 × the window's radius, or without one, 1e-4 × the smallest
+/// `√(K_ii/M_ii)` (an upper bound of the lowest undamped frequency: a shift below the
+/// spectrum orders the lowest modes best and converges fastest).
+fn initial_rho(pencil: &BandedPencil, radius: f64) -> f64 {
+    if radius > 0.0 {
+        return 0.3 * radius;
+    }
+    let min = pencil
+        .diagonals()
+        .filter(|(m, k)| *m > 0.0 && *k > 0.0)
+        .map(|(m, k)| (k / m).sqrt())
+        .fold(f64::INFINITY, f64::min);
+    if min.is_finite() { 1e-4 * min } else { 1.0 }
+}
+
+/// Factors `P(−ρ)`, moving ρ while the pencil is singular there (an eigenvalue at the shift).
+fn shift_invert<'a>(
+    pencil: &'a BandedPencil,
+    rho: &mut f64,
+    scale: f64,
+    speed: f64,
+) -> Result<ShiftInvert<'a>, AnalysisError> {
+    for step in 0..12 {
+        if let Ok(op) = ShiftInvert::new(pencil, -*rho, scale.max(f64::MIN_POSITIVE)) {
+            if op.pivot_ratio() > 1e-13 {
+                return Ok(op);
+            }
+        }
+        *rho *= 1.1 + 0.05 * step as f64;
+    }
+    Err(AnalysisError::EigenSolver {
+        speed,
+        reason: "the pencil is singular at every shift tried".into(),
+    })
+}
+
+/// Refines every Ritz pair: the found eigenvalues closed under conjugation (every one, for
+/// the count) and the refined non-rigid ones (Im λ ≥ 0).
+fn refine_all(
+    pencil: &BandedPencil,
+    ritz: &[Ritz],
+    rigid: f64,
+) -> (Vec<Complex64>, Vec<Refined>) {
+    let mut found = Vec::with_capacity(2 * ritz.len());
+    let mut refined: Vec<Refined> = Vec::with_capacity(ritz.len());
+    for r in ritz {
+        let real = r.lambda.im == 0.0;
+        if is_rigid_body(r.lambda, rigid) {
+            found.push(r.lambda);
+            if !real {
+                found.push(r.lambda.conj());
+            }
+            continue;
+        }
+        let Some(mut x) = refine(pencil, r.lambda, &r.shape, real) else {
+            continue;
+        };
+        // Numerically equal eigenvalues: a vector independent of the earlier ones.
+        let near = CLUSTER_TOLERANCE * x.lambda.norm();
+        let earlier: Vec<&Vec<Complex64>> = refined
+            .iter()
+            .filter(|e| same_eigenvalue(e.lambda, x.lambda, near))
+            .map(|e| &e.shape)
+            .collect();
+        if !earlier.is_empty() {
+            if !independent(&mut x.shape, &earlier) {
+                continue;
+            }
+            x.bound = cluster_bound(x.lambda, Some(x.bound)).unwrap_or(x.bound);
+        }
+        found.push(x.lambda);
+        if !real {
+            found.push(x.lambda.conj());
+        }
+        refined.push(x);
+    }
+    (found, refined)
+}
+
+/// Gram–Schmidt of `v` against `earlier`; false if nothing independent is left.
+fn independent(v: &mut [Complex64], earlier: &[&Vec<Complex64>]) -> bool {
+    let norm = |v: &[Complex64]| v.iter().map(|c| c.norm_sqr()).sum::<f64>().sqrt();
+    let before = norm(v);
+    for _ in 0..2 {
+        for u in earlier {
+            let uu: f64 = u.iter().map(|c| c.norm_sqr()).sum();
+            if uu == 0.0 {
+                continue;
+            }
+            let d: Complex64 = u.iter().zip(v.iter()).map(|(a, b)| a.conj() * b).sum();
+            let f = d / uu;
+            v.iter_mut().zip(u.iter()).for_each(|(x, a)| *x -= f * a);
+        }
+    }
+    norm(v) > 1e-6 * before
+}
+
+/// The window's radius: the requested one, widened to hold the lowest `min_modes` modes
+/// (half-way to the next found one); `None` when fewer than `min_modes + 1` modes were found.
+fn window_radius(refined: &[Refined], rigid: f64, request: PartialRequest) -> Option<f64> {
+    if request.min_modes == 0 {
+        return Some(request.radius);
+    }
+    let mut sizes: Vec<f64> = refined
+        .iter()
+        .filter(|r| r.lambda.im > 0.0 && !is_rigid_body(r.lambda, rigid))
+        .map(|r| r.lambda.norm())
+        .collect();
+    sizes.sort_by(f64::total_cmp);
+    let k = request.min_modes;
+    if sizes.len() <= k {
+        return None;
+    }
+    Some(request.radius.max(0.5 * (sizes[k - 1] + sizes[k])))
+}
+
+/// `radius`, moved out by a little while a found eigenvalue sits on the circle.
+fn off_found(mut radius: f64, found: &[Complex64]) -> f64 {
+    for _ in 0..8 {
+        if found
+            .iter()
+            .all(|l| (l.norm() - radius).abs() > 1e-6 * radius)
+        {
+            break;
+        }
+        radius *= 1.0 + 1e-4;
+    }
+    radius
+}
+
+fn assemble(
+    refined: Vec<Refined>,
+    found: Vec<Complex64>,
+    radius: f64,
+    rigid: f64,
+    shift: f64,
+) -> PartialEigen {
+    let counted = found.iter().filter(|l| l.norm() < radius).count();
+    let rigid_body = found
+        .iter()
+        .filter(|l| l.norm() < radius && is_rigid_body(**l, rigid))
+        .count();
+    let mut pairs = Eigenpairs {
+        oscillatory: Vec::new(),
+        error_bounds: Vec::new(),
+        real: Vec::new(),
+        solver: EigenSolverPath::Krylov,
+    };
+    for r in refined.into_iter().filter(|r| r.lambda.norm() < radius) {
+        if r.lambda.im > 0.0 {
+            pairs.oscillatory.push((r.lambda, r.shape));
+            pairs.error_bounds.push(Some(r.bound));
+        } else {
+            pairs.real.push(r.lambda.re);
+        }
+    }
+    PartialEigen {
+        pairs,
+        radius,
+        counted,
+        rigid_body,
+        shift,
+    }
+}
+
+/// Rayleigh-quotient iterations at most.
+const REFINE_STEPS: usize = 6;
+
+/// Refines a Ritz pair on the pencil: inverse iteration `x ← P(λ)⁻¹P'(λ)x` alternating with
+/// the one-sided Rayleigh quotient (the root nearest λ of `xᴴP(μ)x = 0`), then the left
+/// vector by the transposed solve and the error bound
+/// `(‖P(λ)x‖ + 2nε(|λ|²‖M‖ + |λ|‖C‖ + ‖K‖)‖x‖)·‖y‖ / |yᵀP'(λ)x|` (first order: backward
+/// error times condition), at most |λ|.
+fn refine(
+    pencil: &BandedPencil,
+    lambda0: Complex64,
+    x0: &[Complex64],
+    real: bool,
+) -> Option<Refined> {
+    let n = pencil.n;
+    let one = Complex64::new(1.0, 0.0);
+    let zero = Complex64::new(0.0, 0.0);
+    let mut lambda = lambda0;
+    let mut x = unit(x0.to_vec())?;
+    let mut tmp = vec![zero; n];
+    let mut lu = None;
+    for step in 0..REFINE_STEPS {
+        let f = match pencil.factor(lambda) {
+            Ok(f) => f,
+            Err(_) => pencil
+                .factor(lambda * (1.0 + 1e-13))
+                .ok()?,
+        };
+        pencil.combine_mul([2.0 * lambda, one, zero], &x, &mut tmp);
+        f.solve(&mut tmp);
+        x = unit(std::mem::replace(&mut tmp, vec![zero; n]))?;
+        lu = Some(f);
+        let mu = rayleigh(pencil, &x, lambda)?;
+        let mu = if real { Complex64::new(mu.re, 0.0) } else { mu };
+        let delta = (mu - lambda).norm();
+        lambda = mu;
+        if step > 0 && delta <= 1e-14 * lambda.norm() {
+            break;
+        }
+    }
+    let lu = lu?;
+    // Left vector: transposed inverse iteration from x.
+    let mut y = x.clone();
+    for _ in 0..2 {
+        pencil.combine_mul_transposed([2.0 * lambda, one, zero], &y, &mut tmp);
+        lu.solve_transposed(&mut tmp);
+        y = unit(std::mem::replace(&mut tmp, vec![zero; n]))?;
+    }
+    let mut r = vec![zero; n];
+    pencil.combine_mul([lambda * lambda, lambda, one], &x, &mut r);
+    let res = r.iter().map(|c| c.norm_sqr()).sum::<f64>().sqrt();
+    pencil.combine_mul([2.0 * lambda, one, zero], &x, &mut r);
+    let den: Complex64 = y.iter().zip(&r).map(|(a, b)| a * b).sum();
+    let rounding = (2 * n) as f64 * f64::EPSILON * pencil.scale_at(lambda);
+    let bound = (res + rounding) / den.norm();
+    let bound = if bound.is_finite() {
+        bound.min(lambda.norm())
+    } else {
+        lambda.norm()
+    };
+    Some(Refined {
+        lambda,
+        shape: x,
+        bound,
+    })
+}
+
+/// `v / ‖v‖`, `None` for a zero or non-finite vector.
+fn unit(mut v: Vec<Complex64>) -> Option<Vec<Complex64>> {
+    let norm = v.iter().map(|c| c.norm_sqr()).sum::<f64>().sqrt();
+    if !(norm > 0.0 && norm.is_finite()) {
+        return None;
+    }
+    v.iter_mut().for_each(|c| *c /= norm);
+    Some(v)
+}
+
+/// The root nearest `near` of `a μ² + b μ + c = 0`, `a = xᴴMx`, `b = xᴴCx`, `c = xᴴKx`.
+fn rayleigh(pencil: &BandedPencil, x: &[Complex64], near: Complex64) -> Option<Complex64> {
+    let n = pencil.n;
+    let (one, zero) = (Complex64::new(1.0, 0.0), Complex64::new(0.0, 0.0));
+    let mut t = vec![zero; n];
+    let mut form = |coef: [Complex64; 3]| {
+        pencil.combine_mul(coef, x, &mut t);
+        x.iter().zip(&t).map(|(a, b)| a.conj() * b).sum::<Complex64>()
+    };
+    let a = form([one, zero, zero]);
+    let b = form([zero, one, zero]);
+    let c = form([zero, zero, one]);
+    let root = if a.norm() <= 1e-14 * (b.norm() / near.norm().max(f64::MIN_POSITIVE) + c.norm() / near.norm_sqr().max(f64::MIN_POSITIVE)) {
+        -c / b
+    } else {
+        let disc = (b * b - 4.0 * a * c).sqrt();
+        let r1 = (-b + disc) / (2.0 * a);
+        let r2 = (-b - disc) / (2.0 * a);
+        // The root far from the other, by Vieta, for accuracy.
+        let (big, small) = if r1.norm() >= r2.norm() { (r1, r2) } else { (r2, r1) };
+        let small = if big.norm() > 0.0 { c / (a * big) } else { small };
+        if (big - near).norm() <= (small - near).norm() { big } else { small }
+    };
+    root.is_finite().then_some(root)
+}
