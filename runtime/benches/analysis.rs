@@ -33,7 +33,9 @@ fn scaling(c: &mut Criterion) {
     for nodes in [2usize, 10, 40, 84] {
         let model = common::beam_model(nodes);
         group.bench_with_input(BenchmarkId::from_parameter(4 * nodes), &model, |b, m| {
-            b.iter(|| modal_analysis_with(black_box(m), black_box(1000.0), &ModalOptions::all_modes()))
+            b.iter(|| {
+                modal_analysis_with(black_box(m), black_box(1000.0), &ModalOptions::all_modes())
+            })
         });
     }
     group.finish();
@@ -53,7 +55,13 @@ fn partial_modal(c: &mut Criterion) {
         b.iter(|| modal_analysis_with(black_box(&model), black_box(1000.0), &partial))
     });
     group.bench_function("dense", |b| {
-        b.iter(|| modal_analysis_with(black_box(&model), black_box(1000.0), &ModalOptions::all_modes()))
+        b.iter(|| {
+            modal_analysis_with(
+                black_box(&model),
+                black_box(1000.0),
+                &ModalOptions::all_modes(),
+            )
+        })
     });
     group.finish();
 }
@@ -71,7 +79,13 @@ fn partial_campbell(c: &mut Criterion) {
         b.iter(|| campbell(black_box(&beam), black_box(&speeds)))
     });
     group.bench_function("dense_336", |b| {
-        b.iter(|| campbell_with(black_box(&beam), black_box(&speeds), &ModalOptions::all_modes()))
+        b.iter(|| {
+            campbell_with(
+                black_box(&beam),
+                black_box(&speeds),
+                &ModalOptions::all_modes(),
+            )
+        })
     });
     let chain = common::chain_model(250);
     let chain_speeds = SpeedRange::rpm(0.0, 30_000.0, 61).speeds().unwrap();
@@ -79,7 +93,13 @@ fn partial_campbell(c: &mut Criterion) {
         b.iter(|| campbell(black_box(&chain), black_box(&chain_speeds)))
     });
     group.bench_function("dense_chain250_one_speed", |b| {
-        b.iter(|| modal_analysis_with(black_box(&chain), black_box(1000.0), &ModalOptions::all_modes()))
+        b.iter(|| {
+            modal_analysis_with(
+                black_box(&chain),
+                black_box(1000.0),
+                &ModalOptions::all_modes(),
+            )
+        })
     });
     group.finish();
 }

@@ -14,7 +14,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     )))
     .map_err(|e| format!("{e:?}"))?;
     let mut out = String::from("{\"speeds\": [\n");
-    let speeds = [0.0, 900.0];
+    let speeds = [500.0, 1100.0];
     for (k, &spin) in speeds.iter().enumerate() {
         let m = modal_analysis_with(&rotor, spin, &ModalOptions::all_modes())?;
         write!(out, "{{\"speed_rad_s\": {spin:?}, \"modes\": [\n")?;
@@ -31,12 +31,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 mode.eigenvalue.im,
                 mode.error_bound.unwrap_or(0.0),
                 shape.join(", "),
-                if i + 1 < m.modes.len().min(14) { "," } else { "" }
+                if i + 1 < m.modes.len().min(14) {
+                    ","
+                } else {
+                    ""
+                }
             )?;
         }
         write!(out, "]}}{}\n", if k + 1 < speeds.len() { "," } else { "" })?;
     }
     out.push_str("]}\n");
-    std::fs::write(format!("{root}/runtime/tests/data/compressor_dense_modes.json"), out)?;
+    std::fs::write(
+        format!("{root}/runtime/tests/data/compressor_dense_modes.json"),
+        out,
+    )?;
     Ok(())
 }

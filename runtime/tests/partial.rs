@@ -25,16 +25,17 @@ fn krylov(window: ModeWindow) -> ModalOptions {
 /// `|a − b| ≤ 1e-10 |b|`, or within the two solvers' own error bounds where those are larger
 /// (the dense QR's bound on a stiff beam is about 1e-10 relative).
 fn close(a: &rotorgen::analysis::Mode, b: &rotorgen::analysis::Mode) -> bool {
-    let tol = 1e-10 * b.eigenvalue.norm()
-        + a.error_bound.unwrap_or(0.0)
-        + b.error_bound.unwrap_or(0.0);
+    let tol =
+        1e-10 * b.eigenvalue.norm() + a.error_bound.unwrap_or(0.0) + b.error_bound.unwrap_or(0.0);
     (a.eigenvalue - b.eigenvalue).norm() <= tol
 }
 
 /// Every dense mode inside the window is a partial mode with the same eigenvalue and shape
 /// (MAC 1 − 1e-10, or inside the span of a repeated eigenvalue's dense shapes), and no other.
 fn assert_matches_dense(partial: &ModalAnalysis, dense: &ModalAnalysis, rigid: f64) {
-    let window = partial.window.expect("a partial analysis reports its window");
+    let window = partial
+        .window
+        .expect("a partial analysis reports its window");
     assert_eq!(partial.eigen_solver, EigenSolverPath::Krylov);
     let r = window.radius_rad_s;
     let inside: Vec<_> = dense
@@ -58,9 +59,15 @@ fn assert_matches_dense(partial: &ModalAnalysis, dense: &ModalAnalysis, rigid: f
             assert!(m > 1.0 - 1e-10, "MAC {m}");
         } else {
             let residual = span_residual(&p.shape, &cluster);
-            assert!(residual < 1e-7, "shape outside the cluster's span: {residual:e}");
+            assert!(
+                residual < 1e-7,
+                "shape outside the cluster's span: {residual:e}"
+            );
         }
-        assert!(p.error_bound.is_some_and(|b| b < 1e-8 * p.eigenvalue.norm()));
+        assert!(
+            p.error_bound
+                .is_some_and(|b| b < 1e-8 * p.eigenvalue.norm())
+        );
         assert_eq!(p.whirl.direction, d.whirl.direction);
     }
     let real_inside = dense
@@ -110,9 +117,15 @@ fn isotropic_beam(nodes: usize) -> MatrixModel {
         m.damping[(o + 1, o + 1)] = m.damping[(o, o)];
     }
     let positions: Vec<f64> = base.stations().iter().filter_map(|s| s.position).collect();
-    MatrixModel::new(base.dof_names(), m.mass, m.damping, m.gyroscopic, m.stiffness)
-        .and_then(|x| x.with_station_positions(&positions))
-        .unwrap()
+    MatrixModel::new(
+        base.dof_names(),
+        m.mass,
+        m.damping,
+        m.gyroscopic,
+        m.stiffness,
+    )
+    .and_then(|x| x.with_station_positions(&positions))
+    .unwrap()
 }
 
 #[test]
@@ -127,7 +140,10 @@ fn repeated_and_near_repeated_pairs_are_resolved() {
         let split = (a.eigenvalue - b.eigenvalue).norm() / a.eigenvalue.norm();
         assert!(split < 1e-3, "{split:e}");
         if spin == 0.0 {
-            assert!(mac(&a.shape, &b.shape) < 1e-6, "independent circular shapes");
+            assert!(
+                mac(&a.shape, &b.shape) < 1e-6,
+                "independent circular shapes"
+            );
         }
     }
 }
@@ -148,7 +164,10 @@ fn the_count_proof_catches_a_too_small_subspace() {
     let err = modal_analysis_with(&model, 500.0, &starved).unwrap_err();
     let text = err.to_string();
     assert!(matches!(err, AnalysisError::EigenSolver { .. }), "{text}");
-    assert!(text.contains("counts") && text.contains("--all-modes"), "{text}");
+    assert!(
+        text.contains("counts") && text.contains("--all-modes"),
+        "{text}"
+    );
     // Allowed to grow, the same request succeeds and finds every mode below f.
     let grown = ModalOptions {
         krylov: KrylovSettings {
@@ -174,9 +193,15 @@ fn free_beam(nodes: usize) -> MatrixModel {
     }
     m.damping.fill(0.0);
     let positions: Vec<f64> = base.stations().iter().filter_map(|s| s.position).collect();
-    MatrixModel::new(base.dof_names(), m.mass, m.damping, m.gyroscopic, m.stiffness)
-        .and_then(|x| x.with_station_positions(&positions))
-        .unwrap()
+    MatrixModel::new(
+        base.dof_names(),
+        m.mass,
+        m.damping,
+        m.gyroscopic,
+        m.stiffness,
+    )
+    .and_then(|x| x.with_station_positions(&positions))
+    .unwrap()
 }
 
 #[test]
@@ -222,7 +247,10 @@ fn a_real_eigenvalue_at_the_shift_moves_the_shift() {
     .unwrap();
     let partial = modal_analysis_with(&model, 0.0, &krylov(ModeWindow::below(r))).unwrap();
     assert!(
-        partial.real_eigenvalues.iter().any(|v| (v + rho).abs() < 1e-9 * rho),
+        partial
+            .real_eigenvalues
+            .iter()
+            .any(|v| (v + rho).abs() < 1e-9 * rho),
         "{:?}",
         partial.real_eigenvalues
     );
@@ -279,12 +307,20 @@ fn campbell_and_critical_speeds_on_the_partial_solver() {
     }
     let cp = critical_speeds(&model, &part, &[1.0]).unwrap();
     let cd = critical_speeds(&model, &dense, &[1.0]).unwrap();
-    let top = part.modal.iter().map(|m| m.window.unwrap().radius_rad_s).fold(f64::INFINITY, f64::min);
-    let cd: Vec<_> = cd.into_iter().filter(|c| c.frequency_hz * std::f64::consts::TAU < 0.9 * top).collect();
+    let top = part
+        .modal
+        .iter()
+        .map(|m| m.window.unwrap().radius_rad_s)
+        .fold(f64::INFINITY, f64::min);
+    let cd: Vec<_> = cd
+        .into_iter()
+        .filter(|c| c.frequency_hz * std::f64::consts::TAU < 0.9 * top)
+        .collect();
     assert!(!cd.is_empty());
     for c in &cd {
         assert!(
-            cp.iter().any(|p| (p.speed_rad_s - c.speed_rad_s).abs() < 1e-6 * c.speed_rad_s),
+            cp.iter()
+                .any(|p| (p.speed_rad_s - c.speed_rad_s).abs() < 1e-6 * c.speed_rad_s),
             "dense critical speed {} rad/s missing",
             c.speed_rad_s
         );
@@ -297,8 +333,8 @@ fn campbell_and_critical_speeds_on_the_partial_solver() {
 /// states is too slow for a debug-build test).
 #[test]
 fn compressor_station_rotor_matches_dense_fixture() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../examples/rotors/compressor.toml");
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/rotors/compressor.toml");
     let rotor = rotorgen::rotor::load_station_path(&path).unwrap();
     let fixture: serde_json::Value =
         serde_json::from_str(include_str!("data/compressor_dense_modes.json")).unwrap();
@@ -311,14 +347,25 @@ fn compressor_station_rotor_matches_dense_fixture() {
         assert!(partial.modes.len() >= 12);
         // The dense modes below the window's radius, in the same order.
         let r = partial.window.unwrap().radius_rad_s;
-        let inside: Vec<_> = modes.iter().filter(|m| c(&m["eigenvalue"]).norm() < r).collect();
-        assert!(inside.len() >= 12 && inside.len() < modes.len(), "the fixture covers the window");
+        let inside: Vec<_> = modes
+            .iter()
+            .filter(|m| c(&m["eigenvalue"]).norm() < r)
+            .collect();
+        assert!(
+            inside.len() >= 12 && inside.len() < modes.len(),
+            "the fixture covers the window"
+        );
         assert_eq!(partial.modes.len(), inside.len());
         for (p, d) in partial.modes.iter().zip(inside) {
             let l = c(&d["eigenvalue"]);
             let bound = d["error_bound"].as_f64().unwrap() + p.error_bound.unwrap();
             let err = (p.eigenvalue - l).norm();
-            assert!(err <= 1e-10 * l.norm() + bound, "{} vs {l}: {:e}", p.eigenvalue, err / l.norm());
+            assert!(
+                err <= 1e-10 * l.norm() + bound,
+                "{} vs {l}: {:e}",
+                p.eigenvalue,
+                err / l.norm()
+            );
             let shape: Vec<Complex64> = d["shape"].as_array().unwrap().iter().map(c).collect();
             let m = mac(&p.shape, &shape);
             assert!(m > 1.0 - 1e-10, "MAC {m}");

@@ -374,7 +374,11 @@ pub fn run_campbell_with(
         j.modes.len()
     );
     if let (Some(first), Some(last)) = (j.window.first(), j.window.last()) {
-        let fmax = j.window.iter().map(|w| w.max_frequency_hz).fold(0.0, f64::max);
+        let fmax = j
+            .window
+            .iter()
+            .map(|w| w.max_frequency_hz)
+            .fold(0.0, f64::max);
         out.push_str(&format!(
             "partial solver: modes with undamped natural frequency below {} Hz at each speed \
              (argument-principle count of {} to {} eigenvalues; --all-modes for every mode)\n",

@@ -234,8 +234,8 @@ pub fn run_with(
 ) -> Result<String> {
     let speed_rpm = check_speed("speed-rpm", speed_rpm)?;
     let spin = rpm_to_rad_s(speed_rpm);
-    let m = modal_analysis_with(model.as_dyn(), spin, options)
-        .map_err(|e| model.analysis_error(e))?;
+    let m =
+        modal_analysis_with(model.as_dyn(), spin, options).map_err(|e| model.analysis_error(e))?;
     let j = to_json(model, speed_rpm, &m);
     if json {
         return Ok(output::json(&j));

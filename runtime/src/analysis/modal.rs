@@ -285,7 +285,13 @@ pub(crate) fn modal_partial(
         rigid_body_eigenvalues: partial.rigid_body,
         shift: partial.shift,
     };
-    Ok(finish(partial.pairs, mats.ndof(), spin, stations, Some(info)))
+    Ok(finish(
+        partial.pairs,
+        mats.ndof(),
+        spin,
+        stations,
+        Some(info),
+    ))
 }
 
 /// Whether banded solves pay off: the band (lower + upper) at most an eighth of n, plus 8.
@@ -295,12 +301,7 @@ fn narrow(band: Band, n: usize) -> bool {
 
 /// The bandwidth of a model's four matrices.
 pub(crate) fn band_of(mats: &SystemMatrices) -> Band {
-    Band::of(&[
-        &mats.mass,
-        &mats.damping,
-        &mats.gyroscopic,
-        &mats.stiffness,
-    ])
+    Band::of(&[&mats.mass, &mats.damping, &mats.gyroscopic, &mats.stiffness])
 }
 
 /// The modal analysis of computed eigenpairs: whirl, normalized shapes, verdict.
@@ -536,7 +537,10 @@ impl<'a, M: DynMatrices + ?Sized> ModalEvaluator<'a, M> {
 
     /// The evaluator that continues a sweep's analyses (critical speeds, onset): the same
     /// solver and window as `reference` (dense when it has no window).
-    pub(crate) fn like(model: &'a M, reference: Option<&ModalAnalysis>) -> Result<Self, AnalysisError> {
+    pub(crate) fn like(
+        model: &'a M,
+        reference: Option<&ModalAnalysis>,
+    ) -> Result<Self, AnalysisError> {
         let window = reference.and_then(|m| m.window);
         let options = match window {
             None => ModalOptions::all_modes(),

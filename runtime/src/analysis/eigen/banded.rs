@@ -386,13 +386,18 @@ mod tests {
                 .collect();
             let mut x = b.clone();
             lu.solve(&mut x);
-            let r = &dense * DMatrix::from_column_slice(n, 1, &x) - DMatrix::from_column_slice(n, 1, &b);
-            assert!(r.norm() < 1e-12 * dense.norm() * (1.0 + x.iter().map(|v| v.norm()).sum::<f64>()));
+            let r = &dense * DMatrix::from_column_slice(n, 1, &x)
+                - DMatrix::from_column_slice(n, 1, &b);
+            assert!(
+                r.norm() < 1e-12 * dense.norm() * (1.0 + x.iter().map(|v| v.norm()).sum::<f64>())
+            );
             let mut y = b.clone();
             lu.solve_transposed(&mut y);
             let r = dense.transpose() * DMatrix::from_column_slice(n, 1, &y)
                 - DMatrix::from_column_slice(n, 1, &b);
-            assert!(r.norm() < 1e-12 * dense.norm() * (1.0 + y.iter().map(|v| v.norm()).sum::<f64>()));
+            assert!(
+                r.norm() < 1e-12 * dense.norm() * (1.0 + y.iter().map(|v| v.norm()).sum::<f64>())
+            );
             let det = dense.clone().lu().determinant();
             let ld = lu.log_det();
             let ours = ld.exp();
@@ -421,7 +426,10 @@ mod tests {
             stiffness: z,
         };
         let p = BandedPencil::new(&s, 0.0, Band { lower: 0, upper: 0 });
-        assert_eq!(p.factor(Complex64::new(0.0, 0.0)).err(), Some(SingularPencil));
+        assert_eq!(
+            p.factor(Complex64::new(0.0, 0.0)).err(),
+            Some(SingularPencil)
+        );
         assert!(p.factor(Complex64::new(0.5, 0.0)).is_ok());
     }
 }

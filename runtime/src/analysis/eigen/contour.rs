@@ -16,7 +16,7 @@ use num_complex::Complex64;
 use super::banded::BandedPencil;
 
 /// Initial samples over the half circle.
-const INITIAL_STEPS: usize = 16;
+const INITIAL_STEPS: usize = 8;
 /// Halvings of a step at most.
 const MAX_DEPTH: usize = 16;
 /// Largest accepted change of arg g per step.

@@ -65,7 +65,8 @@ impl<'a> ShiftInvert<'a> {
         let (u, w) = z.split_at(n);
         let (s, sigma) = (self.scale, self.sigma);
         work.t.clear();
-        work.t.extend(u.iter().zip(w).map(|(a, b)| s * b + sigma * a));
+        work.t
+            .extend(u.iter().zip(w).map(|(a, b)| s * b + sigma * a));
         work.mv.resize(n, 0.0);
         work.cv.resize(n, 0.0);
         self.pencil.mul_real(Which::M, &work.t, &mut work.mv);

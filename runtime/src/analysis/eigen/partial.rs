@@ -92,7 +92,7 @@ pub(crate) fn partial_eigenpairs(
     let mut rho = initial_rho(pencil, request.radius);
     let mut wanted = request
         .subspace
-        .unwrap_or((2 * request.min_modes + 8).max(24))
+        .unwrap_or((2 * request.min_modes + 4).max(24))
         .clamp(1, dim);
     let mut last = String::from("no run");
     for _ in 0..=request.enlargements {
@@ -100,12 +100,15 @@ pub(crate) fn partial_eigenpairs(
         let op = shift_invert(pencil, &mut rho, scale, speed)?;
         let size = KrylovSize {
             wanted,
-            basis: (2 * wanted).max(wanted + 20).min(dim),
+            basis: (wanted + (wanted / 2).max(16)).min(dim),
             restarts: 40,
         };
         let ritz = krylov_schur(&op, size);
-        let (found, refined) = refine_all(pencil, &ritz, rigid);
-        let radius = match window_radius(&refined, rigid, request) {
+        // The window from the Ritz values; only the pairs that can fall inside are refined.
+        let estimate = window_radius_of(ritz.iter().map(|r| r.lambda), rigid, request);
+        let reach = estimate.map_or(f64::INFINITY, |r| r * 1.01);
+        let (found, refined) = refine_all(pencil, &ritz, rigid, reach);
+        let radius = match estimate {
             Some(r) => r,
             None if wanted >= dim => {
                 return Err(AnalysisError::EigenSolver {
@@ -117,7 +120,11 @@ pub(crate) fn partial_eigenpairs(
                 });
             }
             None => {
-                last = format!("{} modes found, {} asked for", refined.len(), request.min_modes);
+                last = format!(
+                    "{} eigenvalues found, {} modes asked for",
+                    found.len(),
+                    request.min_modes
+                );
                 wanted = grow(wanted, dim);
                 continue;
             }
@@ -191,18 +198,20 @@ fn shift_invert<'a>(
     })
 }
 
-/// Refines every Ritz pair: the found eigenvalues closed under conjugation (every one, for
-/// the count) and the refined non-rigid ones (Im λ ≥ 0).
+/// Refines the Ritz pairs with |λ| below `reach`: the found eigenvalues closed under
+/// conjugation (every one, for the count; those beyond `reach` as Ritz values) and the
+/// refined non-rigid ones (Im λ ≥ 0).
 fn refine_all(
     pencil: &BandedPencil,
     ritz: &[Ritz],
     rigid: f64,
+    reach: f64,
 ) -> (Vec<Complex64>, Vec<Refined>) {
     let mut found = Vec::with_capacity(2 * ritz.len());
     let mut refined: Vec<Refined> = Vec::with_capacity(ritz.len());
     for r in ritz {
         let real = r.lambda.im == 0.0;
-        if is_rigid_body(r.lambda, rigid) {
+        if is_rigid_body(r.lambda, rigid) || r.lambda.norm() >= reach {
             found.push(r.lambda);
             if !real {
                 found.push(r.lambda.conj());
@@ -253,15 +262,19 @@ fn independent(v: &mut [Complex64], earlier: &[&Vec<Complex64>]) -> bool {
 }
 
 /// The window's radius: the requested one, widened to hold the lowest `min_modes` modes
-/// (half-way to the next found one); `None` when fewer than `min_modes + 1` modes were found.
-fn window_radius(refined: &[Refined], rigid: f64, request: PartialRequest) -> Option<f64> {
+/// (half-way to the next found one) of `values` (Im λ ≥ 0 representatives); `None` when
+/// fewer than `min_modes + 1` modes were found.
+fn window_radius_of(
+    values: impl Iterator<Item = Complex64>,
+    rigid: f64,
+    request: PartialRequest,
+) -> Option<f64> {
     if request.min_modes == 0 {
         return Some(request.radius);
     }
-    let mut sizes: Vec<f64> = refined
-        .iter()
-        .filter(|r| r.lambda.im > 0.0 && !is_rigid_body(r.lambda, rigid))
-        .map(|r| r.lambda.norm())
+    let mut sizes: Vec<f64> = values
+        .filter(|l| l.im > 0.0 && !is_rigid_body(*l, rigid))
+        .map(|l| l.norm())
         .collect();
     sizes.sort_by(f64::total_cmp);
     let k = request.min_modes;
@@ -344,9 +357,7 @@ fn refine(
     for step in 0..REFINE_STEPS {
         let f = match pencil.factor(lambda) {
             Ok(f) => f,
-            Err(_) => pencil
-                .factor(lambda * (1.0 + 1e-13))
-                .ok()?,
+            Err(_) => pencil.factor(lambda * (1.0 + 1e-13)).ok()?,
         };
         pencil.combine_mul([2.0 * lambda, one, zero], &x, &mut tmp);
         f.solve(&mut tmp);
@@ -356,7 +367,12 @@ fn refine(
         let mu = if real { Complex64::new(mu.re, 0.0) } else { mu };
         let delta = (mu - lambda).norm();
         lambda = mu;
-        if step > 0 && delta <= 1e-14 * lambda.norm() {
+        // Backward error at the rounding level: converged.
+        pencil.combine_mul([lambda * lambda, lambda, one], &x, &mut tmp);
+        let res = tmp.iter().map(|c| c.norm_sqr()).sum::<f64>().sqrt();
+        if res <= 1e3 * f64::EPSILON * pencil.scale_at(lambda)
+            || (step > 0 && delta <= 1e-14 * lambda.norm())
+        {
             break;
         }
     }
@@ -404,21 +420,40 @@ fn rayleigh(pencil: &BandedPencil, x: &[Complex64], near: Complex64) -> Option<C
     let mut t = vec![zero; n];
     let mut form = |coef: [Complex64; 3]| {
         pencil.combine_mul(coef, x, &mut t);
-        x.iter().zip(&t).map(|(a, b)| a.conj() * b).sum::<Complex64>()
+        x.iter()
+            .zip(&t)
+            .map(|(a, b)| a.conj() * b)
+            .sum::<Complex64>()
     };
     let a = form([one, zero, zero]);
     let b = form([zero, one, zero]);
     let c = form([zero, zero, one]);
-    let root = if a.norm() <= 1e-14 * (b.norm() / near.norm().max(f64::MIN_POSITIVE) + c.norm() / near.norm_sqr().max(f64::MIN_POSITIVE)) {
+    let root = if a.norm()
+        <= 1e-14
+            * (b.norm() / near.norm().max(f64::MIN_POSITIVE)
+                + c.norm() / near.norm_sqr().max(f64::MIN_POSITIVE))
+    {
         -c / b
     } else {
         let disc = (b * b - 4.0 * a * c).sqrt();
         let r1 = (-b + disc) / (2.0 * a);
         let r2 = (-b - disc) / (2.0 * a);
         // The root far from the other, by Vieta, for accuracy.
-        let (big, small) = if r1.norm() >= r2.norm() { (r1, r2) } else { (r2, r1) };
-        let small = if big.norm() > 0.0 { c / (a * big) } else { small };
-        if (big - near).norm() <= (small - near).norm() { big } else { small }
+        let (big, small) = if r1.norm() >= r2.norm() {
+            (r1, r2)
+        } else {
+            (r2, r1)
+        };
+        let small = if big.norm() > 0.0 {
+            c / (a * big)
+        } else {
+            small
+        };
+        if (big - near).norm() <= (small - near).norm() {
+            big
+        } else {
+            small
+        }
     };
     root.is_finite().then_some(root)
 }
