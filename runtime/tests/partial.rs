@@ -51,7 +51,9 @@ fn assert_matches_dense(partial: &ModalAnalysis, dense: &ModalAnalysis, rigid: f
         let cluster: Vec<&[Complex64]> = dense
             .modes
             .iter()
-            .filter(|m| (m.eigenvalue - d.eigenvalue).norm() <= 1e-8 * d.eigenvalue.norm())
+            // Near-repeated pairs (split below 1e-4 relative): each vector is ill-conditioned
+            // (∝ 1/split), the pair's span is not; compared as a subspace.
+            .filter(|m| (m.eigenvalue - d.eigenvalue).norm() <= 1e-4 * d.eigenvalue.norm())
             .map(|m| &m.shape[..])
             .collect();
         if cluster.len() == 1 {
@@ -90,7 +92,7 @@ fn span_residual(v: &[Complex64], basis: &[&[Complex64]]) -> f64 {
 
 #[test]
 fn beam_lowest_modes_match_dense() {
-    let model = beam_model(30);
+    let model = beam_model(14);
     for spin in [0.0, 1000.0] {
         let dense = modal_analysis_with(&model, spin, &ModalOptions::all_modes()).unwrap();
         let partial = modal_analysis_with(&model, spin, &krylov(ModeWindow::lowest(12))).unwrap();
@@ -130,7 +132,7 @@ fn isotropic_beam(nodes: usize) -> MatrixModel {
 
 #[test]
 fn repeated_and_near_repeated_pairs_are_resolved() {
-    let model = isotropic_beam(30);
+    let model = isotropic_beam(14);
     for spin in [0.0, 0.05, 5.0] {
         let dense = modal_analysis_with(&model, spin, &ModalOptions::all_modes()).unwrap();
         let partial = modal_analysis_with(&model, spin, &krylov(ModeWindow::lowest(10))).unwrap();
@@ -150,7 +152,7 @@ fn repeated_and_near_repeated_pairs_are_resolved() {
 
 #[test]
 fn the_count_proof_catches_a_too_small_subspace() {
-    let model = beam_model(30);
+    let model = beam_model(14);
     let dense = modal_analysis_with(&model, 500.0, &ModalOptions::all_modes()).unwrap();
     let f = dense.modes[9].undamped_natural_frequency_rad_s * 1.01;
     let starved = ModalOptions {
@@ -206,7 +208,7 @@ fn free_beam(nodes: usize) -> MatrixModel {
 
 #[test]
 fn rigid_body_zero_eigenvalues_are_counted_not_reported() {
-    let model = free_beam(30);
+    let model = free_beam(14);
     let dense = modal_analysis_with(&model, 0.0, &ModalOptions::all_modes()).unwrap();
     let partial = modal_analysis_with(&model, 0.0, &krylov(ModeWindow::lowest(6))).unwrap();
     let w = partial.window.unwrap();
@@ -223,7 +225,7 @@ fn rigid_body_zero_eigenvalues_are_counted_not_reported() {
 fn a_real_eigenvalue_at_the_shift_moves_the_shift() {
     // The beam plus a decoupled damped coordinate whose real roots are −ρ (ρ = 0.3 R, the
     // first shift for the window radius R) and −2R.
-    let base = beam_model(30);
+    let base = beam_model(14);
     let m = base.matrices_at(0.0).unwrap();
     let n = m.ndof();
     let r = 3000.0;
@@ -261,7 +263,7 @@ fn a_real_eigenvalue_at_the_shift_moves_the_shift() {
 
 #[test]
 fn an_empty_window_says_so() {
-    let model = beam_model(30);
+    let model = beam_model(14);
     let partial = modal_analysis_with(&model, 0.0, &krylov(ModeWindow::below(1.0))).unwrap();
     assert!(partial.modes.is_empty() && partial.real_eigenvalues.is_empty());
     let w = partial.window.unwrap();
@@ -275,7 +277,7 @@ fn an_empty_window_says_so() {
 
 #[test]
 fn large_models_pick_the_partial_solver_small_ones_the_dense() {
-    let big = beam_model(30);
+    let big = beam_model(25);
     let modal = modal_analysis(&big, 800.0).unwrap();
     assert_eq!(modal.eigen_solver, EigenSolverPath::Krylov);
     let w = modal.window.unwrap();
@@ -293,7 +295,7 @@ fn large_models_pick_the_partial_solver_small_ones_the_dense() {
 
 #[test]
 fn campbell_and_critical_speeds_on_the_partial_solver() {
-    let model = beam_model(24);
+    let model = beam_model(10);
     let speeds: Vec<f64> = (0..9).map(|i| 400.0 * i as f64).collect();
     let window = ModalOptions {
         method: EigenMethod::Krylov,

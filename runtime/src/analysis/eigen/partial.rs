@@ -367,12 +367,7 @@ fn refine(
         let mu = if real { Complex64::new(mu.re, 0.0) } else { mu };
         let delta = (mu - lambda).norm();
         lambda = mu;
-        // Backward error at the rounding level: converged.
-        pencil.combine_mul([lambda * lambda, lambda, one], &x, &mut tmp);
-        let res = tmp.iter().map(|c| c.norm_sqr()).sum::<f64>().sqrt();
-        if res <= 1e3 * f64::EPSILON * pencil.scale_at(lambda)
-            || (step > 0 && delta <= 1e-14 * lambda.norm())
-        {
+        if step > 0 && delta <= 1e-14 * lambda.norm() {
             break;
         }
     }
