@@ -273,6 +273,7 @@ impl BandLu {
     }
 
     /// Solves `P(λ) x = b` in place.
+    #[allow(clippy::needless_range_loop)] // band offsets index both the factor and b
     pub(crate) fn solve(&self, b: &mut [Complex64]) {
         let (n, kl) = (self.n, self.kl);
         for c in 0..n {
@@ -295,6 +296,7 @@ impl BandLu {
     }
 
     /// Solves `P(λ)ᵀ x = b` in place (no conjugation).
+    #[allow(clippy::needless_range_loop)] // band offsets index both the factor and b
     pub(crate) fn solve_transposed(&self, b: &mut [Complex64]) {
         let (n, kl) = (self.n, self.kl);
         for c in 0..n {

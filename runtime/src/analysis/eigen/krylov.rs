@@ -122,6 +122,7 @@ const RITZ_TOLERANCE: f64 = 1e-10;
 /// The converged Ritz pairs among the `size.wanted` eigenvalues of `op` of largest |θ| (those
 /// nearest the shift); unconverged ones are left out (the caller's count decides whether the
 /// run was enough).
+#[allow(clippy::needless_range_loop)] // k indexes the residual row and the Ritz vectors
 pub(crate) fn krylov_schur(op: &ShiftInvert<'_>, size: KrylovSize) -> Vec<Ritz> {
     let dim = op.dim();
     let m = size.basis.min(dim).max(1);

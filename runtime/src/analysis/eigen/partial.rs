@@ -185,10 +185,10 @@ fn shift_invert<'a>(
     speed: f64,
 ) -> Result<ShiftInvert<'a>, AnalysisError> {
     for step in 0..12 {
-        if let Ok(op) = ShiftInvert::new(pencil, -*rho, scale.max(f64::MIN_POSITIVE)) {
-            if op.pivot_ratio() > 1e-13 {
-                return Ok(op);
-            }
+        if let Ok(op) = ShiftInvert::new(pencil, -*rho, scale.max(f64::MIN_POSITIVE))
+            && op.pivot_ratio() > 1e-13
+        {
+            return Ok(op);
         }
         *rho *= 1.1 + 0.05 * step as f64;
     }
