@@ -92,6 +92,20 @@ impl DynMatrices for Compiled {
     fn angular_dofs(&self) -> Vec<usize> {
         self.meta.angular_dofs()
     }
+    /// The compiled model's declared description, else the model file's.
+    fn description(&self) -> Option<String> {
+        ModelInfo::description(&*self.model)
+            .map(str::to_string)
+            .or_else(|| DynMatrices::description(&self.meta))
+    }
+    /// The compiled model's declared range, else the model file's.
+    fn speed_range_rpm(&self) -> Option<(f64, f64)> {
+        ModelInfo::speed_range_rpm(&*self.model).or_else(|| self.meta.speed_range_rpm())
+    }
+    /// The compiled model's declared range, else the model file's.
+    fn operating_range_rpm(&self) -> Option<(f64, f64)> {
+        ModelInfo::operating_range_rpm(&*self.model).or_else(|| self.meta.operating_range_rpm())
+    }
 }
 
 fn owned(m: &MatrixEquations) -> Printed {

@@ -213,15 +213,15 @@ pub fn nice_ceil(x: f64) -> f64 {
 
 /// The default speed range (rpm) of a model: for a model defined on a limited range of
 /// speeds (coefficient tables), that range (a station rotor's: the range common to its
-/// tables); 0 to 30 000 rpm for the 8-DOF rotor (the model doc's speeds of interest);
-/// otherwise 0 to 1.5 × the second-lowest damped natural frequency at rest (or 2 × the
+/// tables); the range the model declares (`speed_range_rpm`: 0 to 30 000 rpm for the 8-DOF
+/// rotor, the model doc's speeds of interest); otherwise 0 to 1.5 × the second-lowest damped natural frequency at rest (or 2 × the
 /// lowest when there is one mode), in rpm, rounded up.
 pub fn default_range(model: &Loaded) -> Result<(f64, f64)> {
     if let Some((lo, hi)) = model.as_dyn().speed_limits() {
         return Ok(limits_rpm(lo, hi));
     }
-    if model.name().starts_with("EightDof") {
-        return Ok((0.0, 30_000.0));
+    if let Some(range) = model.as_dyn().speed_range_rpm() {
+        return Ok(range);
     }
     let modal = rotorgen::analysis::modal_analysis(model.as_dyn(), 0.0)
         .map_err(|e| model.analysis_error(e))?;

@@ -79,6 +79,14 @@ pub enum Item {
         /// The forces.
         rhs: Expr,
     },
+    /// `description = "..."`, `speed_range_rpm = (lo, hi)` or `operating_range_rpm = (lo, hi)`:
+    /// metadata, checked when the model is built.
+    Metadata {
+        /// The key.
+        key: Ident,
+        /// The value as written.
+        value: Expr,
+    },
     /// `crate = path`.
     Crate {
         /// The `crate` key.
@@ -265,6 +273,13 @@ fn struct_item(input: ParseStream) -> syn::Result<Item> {
             lhs,
             rhs,
         })
+    } else if k == symbol::DESCRIPTION
+        || k == symbol::SPEED_RANGE_RPM
+        || k == symbol::OPERATING_RANGE_RPM
+    {
+        input.parse::<Token![=]>()?;
+        let value: Expr = input.parse()?;
+        Ok(Item::Metadata { key, value })
     } else if k == symbol::CRATE {
         input.parse::<Token![=]>()?;
         let path = input.call(syn::Path::parse_mod_style)?;

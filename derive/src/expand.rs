@@ -53,9 +53,10 @@ fn expand(input: &DeriveInput) -> TokenStream {
     let model = model::build(&typed, &mut spans, &mut errors);
     let ident = &typed.ident;
     let opts = codegen::Options {
-        type_name: ident.to_string(),
+        type_name: ident.clone(),
         crate_path: model.crate_path.clone(),
         param_access: model.param_access.clone(),
+        metadata: model.metadata.clone(),
     };
     let syntax_ok = errors.declarations.is_empty() && errors.expressions.is_empty();
     let mut all: Vec<syn::Error> = errors.declarations.drain(..).collect();
@@ -102,9 +103,8 @@ fn expand(input: &DeriveInput) -> TokenStream {
     // A generic struct is itself an error; stub impls without its generics would only add
     // the compiler's own follow-on errors.
     let generic = !input.generics.params.is_empty() || input.generics.where_clause.is_some();
-    let stub = codegen::wrap(&codegen::stub(&names, &opts), "");
-    if let (false, Ok(stub)) = (generic, stub.parse::<TokenStream>()) {
-        tokens.extend(stub);
+    if !generic {
+        tokens.extend(codegen::wrap(&codegen::stub(&names, &opts), ""));
     }
     tokens
 }
@@ -112,15 +112,11 @@ fn expand(input: &DeriveInput) -> TokenStream {
 /// The generated impls as tokens, with their pretty-printed source embedded.
 fn emit(d: &Derivation, opts: &codegen::Options) -> Result<TokenStream, String> {
     let items = codegen::generate(d, opts).map_err(|e| e.to_string())?;
-    let file =
-        syn::parse_file(&items).map_err(|e| format!("the generated code does not parse: {e}"))?;
-    let pretty = prettyplease::unparse(&file);
+    let pretty = codegen::pretty(&items).map_err(|e| e.to_string())?;
     if let Some(dir) = std::env::var_os(DUMP_VAR) {
-        dump(Path::new(&dir), d, &opts.type_name, &pretty);
+        dump(Path::new(&dir), d, &opts.type_name.to_string(), &pretty);
     }
-    codegen::wrap(&items, &pretty)
-        .parse::<TokenStream>()
-        .map_err(|e| format!("the generated code does not lex: {e}"))
+    Ok(codegen::wrap(&items, &pretty))
 }
 
 /// Writes the source and the equations; a failure to write is not an error of the model.

@@ -13,7 +13,7 @@ pub struct Param {
     /// The field that declares it.
     pub span: Span,
     /// The place expression that reads it (`self.bearing1.kxx`).
-    pub access: String,
+    pub access: proc_macro2::TokenStream,
 }
 
 /// What a field of the struct is.
@@ -113,7 +113,7 @@ fn field(
     let kind = match (classify(ty), nested) {
         (Some(FieldKind::Scalar), None) => {
             out.params.push(Param {
-                access: format!("self.{raw}"),
+                access: quote::quote!(self.#name),
                 key: field_name,
                 span,
             });
@@ -124,7 +124,10 @@ fn field(
                 out.params.push(Param {
                     key: format!("{field_name}.{f}"),
                     span,
-                    access: format!("self.{raw}.{f}"),
+                    access: {
+                        let f = quote::format_ident!("{f}");
+                        quote::quote!(self.#name.#f)
+                    },
                 });
             }
             FieldKind::Bearing
@@ -144,7 +147,7 @@ fn field(
                 out.params.push(Param {
                     key: format!("{field_name}.{}", sub.to_string().trim_start_matches("r#")),
                     span: sub.span(),
-                    access: format!("self.{raw}.{sub}"),
+                    access: quote::quote!(self.#name.#sub),
                 });
             }
             FieldKind::Nested

@@ -17,6 +17,7 @@ mod attr;
 mod expand;
 mod expr;
 mod input;
+mod metadata;
 mod model;
 mod spans;
 mod symbol;
@@ -42,7 +43,10 @@ use proc_macro::TokenStream;
 /// `kinetic = expr`, `potential = expr` (each may repeat: the terms are summed),
 /// `force(q) = expr`, `bearing(x, y, field)`, `gyroscopic(theta_x, theta_y, polar_inertia)`,
 /// `define(name = expr)`, `equation(q) = lhs => rhs` (the direct form) and
-/// `crate = path` (where the `rotorgen` crate is, default `::rotorgen`). On a field of a
+/// `crate = path` (where the `rotorgen` crate is, default `::rotorgen`), and the model's
+/// metadata `description = "..."`, `speed_range_rpm = (lo, hi)` (the default speed range of
+/// sweeps) and `operating_range_rpm = (lo, hi)` (rpm, `0 ≤ lo < hi`; read back through
+/// `ModelInfo`). On a field of a
 /// nested parameter struct: `#[rotorgen(params(a, b, ...))]`.
 ///
 /// Errors are spanned at the sub-expression at fault, all of them in one build, next to

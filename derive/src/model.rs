@@ -1,6 +1,7 @@
 //! The typed input to the engine's [`ModelSpec`].
 
 use quote::ToTokens;
+use rotorgen_lagrange::codegen::Metadata;
 use rotorgen_lagrange::{
     Ast, BearingDecl, Decl, Definition, ForceDecl, GyroscopicDecl, ModelSpec, NewtonDecl,
 };
@@ -17,9 +18,11 @@ pub struct Model {
     /// The declaration.
     pub spec: ModelSpec,
     /// The runtime crate's path (`::rotorgen`).
-    pub crate_path: String,
+    pub crate_path: proc_macro2::TokenStream,
     /// How each parameter is read from `self`.
-    pub param_access: Vec<String>,
+    pub param_access: Vec<proc_macro2::TokenStream>,
+    /// The declared description and speed ranges.
+    pub metadata: Metadata,
 }
 
 /// The errors found while building, by how much of the model they leave intact.
@@ -39,7 +42,8 @@ pub fn build(input: &Input, spans: &mut Spans, errors: &mut Errors) -> Model {
         name: input.ident.to_string(),
         ..ModelSpec::default()
     };
-    let mut crate_path: Option<String> = None;
+    let mut crate_path: Option<proc_macro2::TokenStream> = None;
+    let mut metadata = Metadata::default();
     let mut coordinates_key: Option<&Ident> = None;
     for p in &input.params {
         let loc = spans.span(p.span);
@@ -173,12 +177,15 @@ pub fn build(input: &Input, spans: &mut Spans, errors: &mut Errors) -> Model {
                     });
                 }
             }
+            Item::Metadata { key, value } => {
+                crate::metadata::record(&mut metadata, key, value, &mut errors.declarations);
+            }
             Item::Crate { key, path } => {
                 if crate_path.is_some() {
                     errors.declarations.push(twice(key, "`crate`"));
                     continue;
                 }
-                crate_path = Some(path.to_token_stream().to_string().replace(' ', ""));
+                crate_path = Some(path.to_token_stream());
             }
         }
     }
@@ -191,8 +198,9 @@ pub fn build(input: &Input, spans: &mut Spans, errors: &mut Errors) -> Model {
     }
     Model {
         spec,
-        crate_path: crate_path.unwrap_or_else(|| "::rotorgen".to_string()),
+        crate_path: crate_path.unwrap_or_else(|| quote::quote!(::rotorgen)),
         param_access,
+        metadata,
     }
 }
 

@@ -37,12 +37,18 @@ pub const DEFINE: Symbol = Symbol("define");
 pub const EQUATION: Symbol = Symbol("equation");
 /// `crate = path`
 pub const CRATE: Symbol = Symbol("crate");
+/// `description = "..."`
+pub const DESCRIPTION: Symbol = Symbol("description");
+/// `speed_range_rpm = (lo, hi)`: the default speed range of sweeps.
+pub const SPEED_RANGE_RPM: Symbol = Symbol("speed_range_rpm");
+/// `operating_range_rpm = (lo, hi)`: the operating speed range.
+pub const OPERATING_RANGE_RPM: Symbol = Symbol("operating_range_rpm");
 /// `params(a, b)` on a field.
 pub const PARAMS: Symbol = Symbol("params");
 
 /// The keys accepted on the struct, with their syntax, in the order they are listed in
 /// error messages.
-pub const STRUCT_KEYS: [(Symbol, &str); 13] = [
+pub const STRUCT_KEYS: [(Symbol, &str); 16] = [
     (COORDINATES, "coordinates = [q1, q2, ...]"),
     (ANGLES, "angles = [q1, ...]"),
     (VARIABLES, "variables = [z, ...]"),
@@ -56,6 +62,9 @@ pub const STRUCT_KEYS: [(Symbol, &str); 13] = [
     (DEFINE, "define(name = expr)"),
     (EQUATION, "equation(q) = lhs => rhs"),
     (CRATE, "crate = path"),
+    (DESCRIPTION, "description = \"...\""),
+    (SPEED_RANGE_RPM, "speed_range_rpm = (lo, hi)"),
+    (OPERATING_RANGE_RPM, "operating_range_rpm = (lo, hi)"),
 ];
 
 /// The keys accepted on a field.

@@ -79,6 +79,20 @@ pub trait ModelInfo {
     fn validate(&self) -> Result<(), ModelError> {
         check_params(self.params(), |key| self.param(key))
     }
+
+    /// One line saying what the model is, if declared (`description = "..."`).
+    fn description(&self) -> Option<&'static str> {
+        None
+    }
+    /// The default speed range of sweeps, rpm `(lo, hi)`, if declared
+    /// (`speed_range_rpm = (lo, hi)`).
+    fn speed_range_rpm(&self) -> Option<(f64, f64)> {
+        None
+    }
+    /// The operating speed range, rpm `(lo, hi)`, if declared (`operating_range_rpm = (lo, hi)`).
+    fn operating_range_rpm(&self) -> Option<(f64, f64)> {
+        None
+    }
 }
 
 /// A linear model of `N` degrees of freedom: `M q̈ + (C_b + Ω G) q̇ + K q = R(t)`.

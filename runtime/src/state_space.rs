@@ -140,6 +140,21 @@ pub trait DynMatrices: Send + Sync {
     fn is_angle(&self, dof: usize) -> bool {
         self.angular_dofs().contains(&dof)
     }
+
+    /// One line saying what the model is, if its declaration says. Default: none.
+    fn description(&self) -> Option<String> {
+        None
+    }
+    /// The default speed range of sweeps, rpm `(lo, hi)`, if the model declares one
+    /// (`speed_range_rpm`). Default: none.
+    fn speed_range_rpm(&self) -> Option<(f64, f64)> {
+        None
+    }
+    /// The operating speed range, rpm `(lo, hi)`, if the model declares one
+    /// (`operating_range_rpm`). Default: none.
+    fn operating_range_rpm(&self) -> Option<(f64, f64)> {
+        None
+    }
 }
 
 impl<T: crate::ModelInfo + Send + Sync> DynMatrices for T {
@@ -164,6 +179,15 @@ impl<T: crate::ModelInfo + Send + Sync> DynMatrices for T {
     }
     fn angular_dofs(&self) -> Vec<usize> {
         crate::ModelInfo::angular_dofs(self).to_vec()
+    }
+    fn description(&self) -> Option<String> {
+        crate::ModelInfo::description(self).map(str::to_string)
+    }
+    fn speed_range_rpm(&self) -> Option<(f64, f64)> {
+        crate::ModelInfo::speed_range_rpm(self)
+    }
+    fn operating_range_rpm(&self) -> Option<(f64, f64)> {
+        crate::ModelInfo::operating_range_rpm(self)
     }
 }
 

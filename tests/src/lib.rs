@@ -1,5 +1,8 @@
-//! Seed models and cross-check references of rotorgen.
+//! Cross-checks and independent references of rotorgen. The seed models themselves live in
+//! `rotorgen-models`; they are re-exported here as [`models`] and [`chain`] for the tests.
 
-pub mod chain;
-pub mod models;
+pub mod convert;
 pub mod reference;
+
+pub use rotorgen_models as models;
+pub use rotorgen_models::chain;

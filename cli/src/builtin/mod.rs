@@ -2,7 +2,7 @@
 //! `eight-dof-newton` (F = m a), `jeffcott`, `double-pendulum` and `chain` (N stations).
 //!
 //! Each is backed by one [`Backend`] constructor in [`load_builtin`]:
-//! the fixed-size models are compiled with the macro (`rotorgen_tests::models`), with defaults, units,
+//! the fixed-size models are compiled with the macro (`rotorgen_models`), with defaults, units,
 //! unbalance and stations from their model files in `examples/models/` (embedded here);
 //! `chain` (any N) is derived at run time from `rotorgen_lagrange::chain::chain_spec`.
 //! Switching a model between its compiled and its run-time form is one line.
@@ -11,8 +11,7 @@ mod chain;
 
 use crate::error::{CliError, Result};
 use crate::model::{Backend, Compiled};
-use rotorgen_tests::models::{DoublePendulum, EightDof, EightDofEuler, EightDofNewton, Jeffcott};
-use rotorgen_tests::reference::{DoublePendulumParams, JeffcottParams};
+use rotorgen_models::{DoublePendulum, EightDof, EightDofEuler, EightDofNewton, Jeffcott};
 
 /// A built-in model's name and one-line description.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -123,11 +122,8 @@ pub fn load_builtin(name: &str, stations: Option<usize>) -> Option<Result<Backen
         "eight-dof" => compiled(base, Box::<EightDof>::default()),
         "eight-dof-euler" => compiled(base, Box::<EightDofEuler>::default()),
         "eight-dof-newton" => compiled(base, Box::<EightDofNewton>::default()),
-        "jeffcott" => compiled(base, Box::new(Jeffcott::from(&JeffcottParams::default()))),
-        "double-pendulum" => compiled(
-            base,
-            Box::new(DoublePendulum::from(&DoublePendulumParams::default())),
-        ),
+        "jeffcott" => compiled(base, Box::<Jeffcott>::default()),
+        "double-pendulum" => compiled(base, Box::<DoublePendulum>::default()),
         // A run-time derivation instead: `from_file(base).map(Backend::Derived)`.
         "chain" => {
             let n = match n {

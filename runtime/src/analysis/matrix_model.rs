@@ -41,10 +41,14 @@
 //!   speed and **replace** the top-level `stiffness`/`damping`. Between tabulated speeds each
 //!   entry is interpolated linearly; a speed outside `[first, last]` is an error
 //!   ([`AnalysisError::SpeedOutsideTable`]).
+//! - `description` (optional): one line saying what the model is; `speed_range_rpm` and
+//!   `operating_range_rpm` (optional): `[lo, hi]` in rpm, `0 ≤ lo < hi`, the default speed
+//!   range of sweeps and the operating range (see [`DynMatrices::speed_range_rpm`]).
 
 use std::path::Path;
 
 use nalgebra::DMatrix;
+use rotorgen_lagrange::codegen::{Metadata, range_problem};
 use serde::{Deserialize, Serialize};
 
 use super::error::AnalysisError;
@@ -70,6 +74,7 @@ pub struct MatrixModel {
     mats: SystemMatrices,
     table: Option<SpeedTable>,
     unbalance: Option<Forcing>,
+    metadata: Metadata,
 }
 
 impl MatrixModel {
@@ -110,6 +115,7 @@ impl MatrixModel {
             },
             table: None,
             unbalance: None,
+            metadata: Metadata::default(),
         })
     }
 
@@ -223,8 +229,26 @@ impl MatrixModel {
                 damping: t.damping.as_ref().map(|l| l.iter().map(rows).collect()),
             }),
             unbalance: self.unbalance.clone(),
+            description: self.metadata.description.clone(),
+            speed_range_rpm: self.metadata.speed_range_rpm,
+            operating_range_rpm: self.metadata.operating_range_rpm,
         };
         serde_json::to_string_pretty(&file).map_err(|e| AnalysisError::MatrixFile(e.to_string()))
+    }
+
+    /// Attaches the model's description and speed ranges (rpm); a range must have
+    /// `0 ≤ lo < hi`.
+    pub fn with_metadata(mut self, metadata: Metadata) -> Result<Self, AnalysisError> {
+        for (key, r) in [
+            ("speed_range_rpm", metadata.speed_range_rpm),
+            ("operating_range_rpm", metadata.operating_range_rpm),
+        ] {
+            if let Some(problem) = r.and_then(|(lo, hi)| range_problem(lo, hi)) {
+                return Err(AnalysisError::MatrixFile(format!("`{key}`: {problem}")));
+            }
+        }
+        self.metadata = metadata;
+        Ok(self)
     }
 
     /// Attaches the model's unbalance (kept with the model and written to its JSON).
@@ -295,6 +319,18 @@ impl DynMatrices for MatrixModel {
 
     fn angular_dofs(&self) -> Vec<usize> {
         self.angles.clone()
+    }
+
+    fn description(&self) -> Option<String> {
+        self.metadata.description.clone()
+    }
+
+    fn speed_range_rpm(&self) -> Option<(f64, f64)> {
+        self.metadata.speed_range_rpm
+    }
+
+    fn operating_range_rpm(&self) -> Option<(f64, f64)> {
+        self.metadata.operating_range_rpm
     }
 
     fn speed_limits(&self) -> Option<(f64, f64)> {
@@ -427,6 +463,12 @@ struct MatrixFile {
     speed_table: Option<SpeedTableJson>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     unbalance: Option<Forcing>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    description: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    speed_range_rpm: Option<(f64, f64)>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    operating_range_rpm: Option<(f64, f64)>,
 }
 
 impl MatrixFile {
@@ -487,6 +529,10 @@ impl MatrixFile {
         if let Some(u) = self.unbalance {
             model = model.with_unbalance(u);
         }
-        Ok(model)
+        model.with_metadata(Metadata {
+            description: self.description,
+            speed_range_rpm: self.speed_range_rpm,
+            operating_range_rpm: self.operating_range_rpm,
+        })
     }
 }

@@ -125,6 +125,8 @@ pub struct DerivedModel {
     values: Vec<f64>,
     stations: Vec<StationPlace>,
     unbalance: Vec<UnbalanceLoad>,
+    speed_range_rpm: Option<(f64, f64)>,
+    operating_range_rpm: Option<(f64, f64)>,
 }
 
 impl DerivedModel {
@@ -162,12 +164,25 @@ impl DerivedModel {
             values,
             stations: Vec::new(),
             unbalance: Vec::new(),
+            speed_range_rpm: None,
+            operating_range_rpm: None,
         })
     }
 
     /// Sets the one-line description.
     pub fn with_description(mut self, description: impl Into<String>) -> Self {
         self.description = description.into();
+        self
+    }
+
+    /// Sets the declared default sweep range and operating range (rpm).
+    pub fn with_speed_ranges(
+        mut self,
+        speed_range_rpm: Option<(f64, f64)>,
+        operating_range_rpm: Option<(f64, f64)>,
+    ) -> Self {
+        self.speed_range_rpm = speed_range_rpm;
+        self.operating_range_rpm = operating_range_rpm;
         self
     }
 
@@ -457,5 +472,17 @@ impl DynMatrices for DerivedModel {
     /// The file's `angles = [...]` and the coordinates of its `[[gyroscopic]]` pairs.
     fn angular_dofs(&self) -> Vec<usize> {
         self.derivation().angles.clone()
+    }
+    /// The file's `description`, when not empty.
+    fn description(&self) -> Option<String> {
+        (!self.description.is_empty()).then(|| self.description.clone())
+    }
+    /// The file's `speed_range_rpm`.
+    fn speed_range_rpm(&self) -> Option<(f64, f64)> {
+        self.speed_range_rpm
+    }
+    /// The file's `operating_range_rpm`.
+    fn operating_range_rpm(&self) -> Option<(f64, f64)> {
+        self.operating_range_rpm
     }
 }

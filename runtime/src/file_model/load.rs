@@ -12,9 +12,11 @@ use super::error::{FileError, FileErrorKind, FileErrors};
 use super::walk::{Source, Table, Value};
 
 /// The top-level keys of a model file.
-pub const MODEL_KEYS: [&str; 17] = [
+pub const MODEL_KEYS: [&str; 19] = [
     "name",
     "description",
+    "speed_range_rpm",
+    "operating_range_rpm",
     "coordinates",
     "angles",
     "spin",
@@ -72,6 +74,10 @@ pub struct ModelFile {
     pub spec: ModelSpec,
     /// The one-line description.
     pub description: String,
+    /// `speed_range_rpm = [lo, hi]`: the default speed range of sweeps.
+    pub speed_range_rpm: Option<(f64, f64)>,
+    /// `operating_range_rpm = [lo, hi]`: the operating speed range.
+    pub operating_range_rpm: Option<(f64, f64)>,
     /// Every parameter with its default, unit and description (bearing coefficients
     /// included), in file order.
     pub params: Vec<ParamMeta>,
@@ -158,6 +164,8 @@ impl ModelFile {
                     ..ModelSpec::default()
                 },
                 description: String::new(),
+                speed_range_rpm: None,
+                operating_range_rpm: None,
                 params: Vec::new(),
                 param_offsets: Vec::new(),
                 stations: Vec::new(),
@@ -346,6 +354,7 @@ impl ModelFile {
         }
         Ok(model
             .with_description(self.description.clone())
+            .with_speed_ranges(self.speed_range_rpm, self.operating_range_rpm)
             .with_stations(stations)
             .with_unbalance(unbalance))
     }
@@ -431,6 +440,8 @@ impl<'s> Reader<'s> {
         if let Some((d, _)) = root.string("description")? {
             self.file.description = d;
         }
+        self.file.speed_range_rpm = root.with("speed_range_rpm", |v| v.as_range_rpm())?;
+        self.file.operating_range_rpm = root.with("operating_range_rpm", |v| v.as_range_rpm())?;
         self.file.spec.coordinates = root.required("coordinates", |v| self.names(v))?;
         self.file.spec.spin = root.with("spin", |v| self.name(v))?;
         self.file.spec.time = root.with("time", |v| self.name(v))?;

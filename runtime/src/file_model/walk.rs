@@ -131,6 +131,32 @@ impl<'a, 's> Value<'a, 's> {
         })
     }
 
+    /// A speed range in rpm, `[lo, hi]`: two numbers, `0 ≤ lo < hi`.
+    pub fn as_range_rpm(&self) -> Result<(f64, f64), FileError> {
+        let items = self.as_array()?;
+        let [lo, hi] = items else {
+            return Err(self.error(FileErrorKind::Invalid(format!(
+                "expected two speeds in rpm, `[lo, hi]`, got {} values",
+                items.len()
+            ))));
+        };
+        let num = |v: &'a Spanned<DeValue<'s>>| {
+            Value {
+                src: self.src,
+                path: self.path,
+                v,
+            }
+            .as_number()
+        };
+        let (lo, hi) = (num(lo)?, num(hi)?);
+        match rotorgen_lagrange::codegen::range_problem(lo, hi) {
+            Some(problem) => Err(self.error(FileErrorKind::Invalid(format!(
+                "`[{lo}, {hi}]`: {problem}"
+            )))),
+            None => Ok((lo, hi)),
+        }
+    }
+
     /// True when the value is a number.
     pub fn is_number(&self) -> bool {
         matches!(self.v.get_ref(), DeValue::Integer(_) | DeValue::Float(_))

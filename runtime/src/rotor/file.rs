@@ -65,9 +65,11 @@ use crate::file_model::walk::{Source, Table, Value, type_name};
 use crate::file_model::{FileError, FileErrorKind, FileErrors, closest, read_text};
 
 /// The top-level keys of a station file.
-pub const STATION_KEYS: [&str; 8] = [
+pub const STATION_KEYS: [&str; 10] = [
     "name",
     "description",
+    "speed_range_rpm",
+    "operating_range_rpm",
     "z0",
     "materials",
     "shaft",
@@ -191,6 +193,8 @@ fn read_spec(src: Source<'_>) -> Result<(RotorSpec, Spans), FileErrors> {
     let header = (|| {
         spec.name = root.string("name")?.map(|s| s.0).unwrap_or_default();
         spec.description = root.string("description")?.map(|s| s.0).unwrap_or_default();
+        spec.speed_range_rpm = root.with("speed_range_rpm", |v| v.as_range_rpm())?;
+        spec.operating_range_rpm = root.with("operating_range_rpm", |v| v.as_range_rpm())?;
         spec.z0 = root.with("z0", |v| v.as_number())?.unwrap_or(0.0);
         Ok(())
     })();

@@ -215,6 +215,15 @@ impl Rotor {
 }
 
 impl DynMatrices for Rotor {
+    fn description(&self) -> Option<String> {
+        (!self.spec.description.is_empty()).then(|| self.spec.description.clone())
+    }
+    fn speed_range_rpm(&self) -> Option<(f64, f64)> {
+        self.spec.speed_range_rpm
+    }
+    fn operating_range_rpm(&self) -> Option<(f64, f64)> {
+        self.spec.operating_range_rpm
+    }
     fn dof_names(&self) -> Vec<String> {
         (0..self.node_count())
             .flat_map(|n| {

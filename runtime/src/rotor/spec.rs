@@ -17,6 +17,12 @@ pub struct RotorSpec {
     /// One line describing it.
     #[serde(default)]
     pub description: String,
+    /// The default speed range of sweeps, rpm `[lo, hi]`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speed_range_rpm: Option<(f64, f64)>,
+    /// The operating speed range, rpm `[lo, hi]`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub operating_range_rpm: Option<(f64, f64)>,
     /// Axial position of node 0 (m).
     #[serde(default)]
     pub z0: f64,

@@ -16,6 +16,7 @@ use rotorgen::{Bearing, Model};
 /// `[x1, y1, x2, y2, theta_x, theta_y, x3, y3]`; SI units.
 #[derive(Debug, Clone, Copy, PartialEq, Model)]
 #[rotorgen(coordinates = [x1, y1, x2, y2, theta_x, theta_y, x3, y3], spin = omega)]
+#[rotorgen(speed_range_rpm = (0, 30000), operating_range_rpm = (22500, 30000))]
 #[rotorgen(kinetic = 0.5 * (m1 * (dot(x1).powi(2) + dot(y1).powi(2))
     + m2 * (dot(x2).powi(2) + dot(y2).powi(2))
     + it * (dot(theta_x).powi(2) + dot(theta_y).powi(2))
@@ -128,6 +129,7 @@ eight_dof_params!(
     /// full trigonometric form of Eq. 2.28 (φ = Ωt), and no gyroscopic generalized force.
     #[derive(Debug, Clone, Copy, PartialEq, Model)]
     #[rotorgen(coordinates = [x1, y1, x2, y2, theta_x, theta_y, x3, y3], spin = omega)]
+    #[rotorgen(speed_range_rpm = (0, 30000), operating_range_rpm = (22500, 30000))]
     #[rotorgen(angles = [theta_x, theta_y])]
     #[rotorgen(define(phi = omega * t))]
     #[rotorgen(define(wx = dot(theta_y) * phi.sin() * theta_x.cos() + dot(theta_x) * phi.cos()))]
@@ -149,6 +151,7 @@ eight_dof_params!(
     /// The 8-DOF rotor, approach (ii) in the small-angle form of Eq. 2.29.
     #[derive(Debug, Clone, Copy, PartialEq, Model)]
     #[rotorgen(coordinates = [x1, y1, x2, y2, theta_x, theta_y, x3, y3], spin = omega)]
+    #[rotorgen(speed_range_rpm = (0, 30000), operating_range_rpm = (22500, 30000))]
     #[rotorgen(angles = [theta_x, theta_y])]
     #[rotorgen(kinetic = 0.5 * (m1 * (dot(x1).powi(2) + dot(y1).powi(2))
         + m2 * (dot(x2).powi(2) + dot(y2).powi(2)) + m3 * (dot(x3).powi(2) + dot(y3).powi(2))))]
@@ -168,6 +171,7 @@ eight_dof_params!(
     /// Eq. 2.32 (k = 3EI/L³), bearing forces and gyroscopic moments as in approach (i).
     #[derive(Debug, Clone, Copy, PartialEq, Model)]
     #[rotorgen(coordinates = [x1, y1, x2, y2, theta_x, theta_y, x3, y3], spin = omega)]
+    #[rotorgen(speed_range_rpm = (0, 30000), operating_range_rpm = (22500, 30000))]
     #[rotorgen(define(k = 3.0 * ei / l.powi(3)))]
     #[rotorgen(equation(x1) = m1 * ddot(x1) => k * (-x1 + x2 - l * theta_y))]
     #[rotorgen(equation(y1) = m1 * ddot(y1) => k * (-y1 + y2 + l * theta_x))]
@@ -187,6 +191,7 @@ eight_dof_params!(
     /// curvature of each half shaft, and V = (EI/2)∫(x''² + y''²) dz over [0, L] and [L, 2L].
     #[derive(Debug, Clone, Copy, PartialEq, Model)]
     #[rotorgen(coordinates = [x1, y1, x2, y2, theta_x, theta_y, x3, y3], spin = omega, variables = [z])]
+    #[rotorgen(speed_range_rpm = (0, 30000), operating_range_rpm = (22500, 30000))]
     #[rotorgen(kinetic = 0.5 * (m1 * (dot(x1).powi(2) + dot(y1).powi(2))
         + m2 * (dot(x2).powi(2) + dot(y2).powi(2))
         + it * (dot(theta_x).powi(2) + dot(theta_y).powi(2))
@@ -237,54 +242,26 @@ pub struct DoublePendulum {
     pub g: f64,
 }
 
-fn bearing(b: &[f64; 8]) -> Bearing {
-    let [kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy] = *b;
-    Bearing {
-        kxx,
-        kxy,
-        kyx,
-        kyy,
-        cxx,
-        cxy,
-        cyx,
-        cyy,
-    }
-}
-
-impl From<&crate::reference::EightDofParams> for EightDof {
-    fn from(p: &crate::reference::EightDofParams) -> Self {
-        EightDof {
-            m1: p.m1,
-            m2: p.m2,
-            m3: p.m3,
-            it: p.it,
-            ip: p.ip,
-            ei: p.ei,
-            l: p.l,
-            bearing1: bearing(&p.bearing1),
-            bearing2: bearing(&p.bearing2),
-        }
-    }
-}
-
-impl From<&crate::reference::JeffcottParams> for Jeffcott {
-    fn from(p: &crate::reference::JeffcottParams) -> Self {
+impl Default for Jeffcott {
+    /// An arbitrary lightly damped rotor: m = 10 kg, k = 1e6 N/m, c = 100 N s/m (ζ ≈ 0.016).
+    fn default() -> Self {
         Jeffcott {
-            m: p.m,
-            k: p.k,
-            c: p.c,
+            m: 10.0,
+            k: 1.0e6,
+            c: 100.0,
         }
     }
 }
 
-impl From<&crate::reference::DoublePendulumParams> for DoublePendulum {
-    fn from(p: &crate::reference::DoublePendulumParams) -> Self {
+impl Default for DoublePendulum {
+    /// Equal unit masses and lengths, g = 9.81 m/s².
+    fn default() -> Self {
         DoublePendulum {
-            m1: p.m1,
-            m2: p.m2,
-            l1: p.l1,
-            l2: p.l2,
-            g: p.g,
+            m1: 1.0,
+            m2: 1.0,
+            l1: 1.0,
+            l2: 1.0,
+            g: 9.81,
         }
     }
 }

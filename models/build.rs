@@ -43,12 +43,16 @@ fn main() {
         );
     }
     let _ = writeln!(src, "}}");
-    let options = codegen::Options::new(name.clone(), &derivation.names);
+    let options = codegen::Options::new(&name, &derivation.names);
     let items = match codegen::generate(&derivation, &options) {
         Ok(items) => items,
         Err(e) => panic!("the chain model does not generate: {e}"),
     };
-    src.push_str(&codegen::wrap(&items, &items));
+    let source = match codegen::pretty(&items) {
+        Ok(source) => source,
+        Err(e) => panic!("the chain model's code does not print: {e}"),
+    };
+    src.push_str(&codegen::wrap(&items, &source).to_string());
     let out = std::path::PathBuf::from(std::env::var("OUT_DIR").unwrap_or_else(|_| ".".into()));
     if let Err(e) = std::fs::write(out.join("chain.rs"), src) {
         panic!("cannot write the generated chain model: {e}");
