@@ -193,7 +193,7 @@ pub enum Command {
         /// The output directory (created if needed).
         #[arg(long, value_name = "DIR", default_value = "report")]
         out: PathBuf,
-        /// Speeds in rpm, START:STOP:COUNT (default: 0 to 30000 rpm for the 8-DOF rotor,
+        /// Speeds in rpm, START:STOP:COUNT (default: the model's `speed_range_rpm`,
         /// else from the first modes; 301 speeds).
         #[arg(long, value_name = "START:STOP:COUNT", allow_hyphen_values = true)]
         speeds: Option<String>,
@@ -201,5 +201,12 @@ pub enum Command {
         /// quarter of the sweep).
         #[arg(long, value_name = "MIN:MAX", allow_hyphen_values = true)]
         operating_rpm: Option<String>,
+    },
+    /// Print a shell completion script for `rotorgen` (e.g. `rotorgen completions bash >
+    /// ~/.local/share/bash-completion/completions/rotorgen`).
+    Completions {
+        /// The shell.
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
     },
 }

@@ -5,6 +5,7 @@
 //! and benchmarks drive it in-process.
 
 pub mod args;
+pub mod backend;
 pub mod builtin;
 pub mod commands;
 pub mod error;
@@ -20,12 +21,21 @@ use clap::Parser;
 use args::{Cli, Command};
 pub use error::{CliError, Result};
 
+/// The completion script of `shell` for the `rotorgen` command line.
+pub fn completions(shell: clap_complete::Shell) -> String {
+    use clap::CommandFactory;
+    let mut out = Vec::new();
+    clap_complete::generate(shell, &mut Cli::command(), "rotorgen", &mut out);
+    String::from_utf8_lossy(&out).into_owned()
+}
+
 /// Parses `args` (program name first) and runs the command; returns what goes to stdout.
 /// Usage errors are returned as clap errors.
 pub fn run_cli(cli: Cli) -> Result<String> {
     let json = cli.json;
     match cli.command {
         Command::Models => commands::models::run(json),
+        Command::Completions { shell } => Ok(completions(shell)),
         Command::Params { model } => {
             let m = load(&model)?;
             commands::params::run(&m, json)

@@ -9,104 +9,11 @@ use rotorgen::file_model::{DerivedModel, apply_param_file, load_model_path, type
 use rotorgen::lagrange::Derivation;
 use rotorgen::lagrange::print::{Printed, PrintedEquations};
 use rotorgen::rotor::{FileKind, Rotor, file_kind, load_station_path};
-use rotorgen::{DynMatrices, MatrixEquations, ModelError, ModelInfo, SystemMatrices};
+use rotorgen::{DynMatrices, MatrixEquations, ModelError, SystemMatrices};
 
 use crate::builtin;
+pub use crate::backend::{Backend, Compiled, CompiledModel};
 use crate::error::{CliError, Result};
-
-/// The implementations behind a model. Every command goes through this enum, so a built-in
-/// can switch between its run-time derivation and its macro-compiled form in one place.
-#[derive(Debug)]
-pub enum Backend {
-    /// Derived at run time by the engine (model files, `chain`).
-    Derived(DerivedModel),
-    /// Compiled with `#[derive(Model)]` (the fixed built-ins).
-    Compiled(Compiled),
-    /// A matrix file (`.json`, the [`MatrixModel`] schema): numbers only, no symbolic
-    /// equations and no parameters.
-    Matrix(MatrixModel),
-    /// A station file (`.toml` with `[[shaft]]`): a shaft line of elements, disks, bearings
-    /// and seals at nodes, assembled numerically; no symbolic equations and no parameters.
-    Station(Box<Rotor>),
-}
-
-/// A macro-compiled model, used through its object-safe trait.
-pub trait CompiledModel: ModelInfo + Send + Sync + std::fmt::Debug {}
-impl<T: ModelInfo + Send + Sync + std::fmt::Debug> CompiledModel for T {}
-
-/// A macro-compiled model with the metadata of its model file (defaults, units,
-/// descriptions, unbalance, stations). Parameters are kept equal in both.
-#[derive(Debug)]
-pub struct Compiled {
-    model: Box<dyn CompiledModel>,
-    meta: DerivedModel,
-}
-
-impl Compiled {
-    /// Pairs a compiled model with its file's metadata, setting the file's defaults.
-    pub fn new(mut model: Box<dyn CompiledModel>, meta: DerivedModel) -> Result<Self, ModelError> {
-        for p in model.params() {
-            model.set_param(p.key, meta.param(p.key)?)?;
-        }
-        Ok(Compiled { model, meta })
-    }
-
-    /// The compiled model.
-    pub fn model(&self) -> &dyn CompiledModel {
-        self.model.as_ref()
-    }
-
-    /// Sets a parameter in both (the metadata model validates it first).
-    pub fn set_param(&mut self, key: &str, value: f64) -> Result<(), ModelError> {
-        self.meta.set_param(key, value)?;
-        if self.model.params().iter().any(|p| p.key == key) {
-            self.model.set_param(key, value)?;
-        }
-        Ok(())
-    }
-}
-
-impl DynMatrices for Compiled {
-    fn dof_names(&self) -> Vec<String> {
-        self.model
-            .dof_names()
-            .iter()
-            .map(|s| s.to_string())
-            .collect()
-    }
-
-    fn matrices_at(&self, _spin: f64) -> Result<SystemMatrices, ModelError> {
-        self.model.validate()?;
-        Ok(self.model.system_matrices())
-    }
-
-    fn speed_dependent(&self) -> bool {
-        false
-    }
-
-    /// The stations of the model file, with their axial positions.
-    fn stations(&self) -> Vec<Station> {
-        self.meta.stations()
-    }
-    /// The angles of the model file (its `angles` and `[[gyroscopic]]` pairs).
-    fn angular_dofs(&self) -> Vec<usize> {
-        self.meta.angular_dofs()
-    }
-    /// The compiled model's declared description, else the model file's.
-    fn description(&self) -> Option<String> {
-        ModelInfo::description(&*self.model)
-            .map(str::to_string)
-            .or_else(|| DynMatrices::description(&self.meta))
-    }
-    /// The compiled model's declared range, else the model file's.
-    fn speed_range_rpm(&self) -> Option<(f64, f64)> {
-        ModelInfo::speed_range_rpm(&*self.model).or_else(|| self.meta.speed_range_rpm())
-    }
-    /// The compiled model's declared range, else the model file's.
-    fn operating_range_rpm(&self) -> Option<(f64, f64)> {
-        ModelInfo::operating_range_rpm(&*self.model).or_else(|| self.meta.operating_range_rpm())
-    }
-}
 
 fn owned(m: &MatrixEquations) -> Printed {
     Printed {
@@ -154,7 +61,7 @@ impl Loaded {
     pub(crate) fn meta(&self) -> Option<&DerivedModel> {
         match &self.backend {
             Backend::Derived(m) => Some(m),
-            Backend::Compiled(c) => Some(&c.meta),
+            Backend::Compiled(c) => Some(c.meta()),
             Backend::Matrix(_) | Backend::Station(_) => None,
         }
     }
@@ -171,7 +78,7 @@ impl Loaded {
     pub fn name(&self) -> String {
         match &self.backend {
             Backend::Derived(m) => m.name().to_string(),
-            Backend::Compiled(c) => c.model.name().to_string(),
+            Backend::Compiled(c) => c.model().name().to_string(),
             Backend::Station(r) => r.name().to_string(),
             Backend::Matrix(_) => {
                 let stem = Path::new(&self.label)
@@ -229,14 +136,14 @@ impl Loaded {
             Backend::Matrix(_) | Backend::Station(_) => None,
             Backend::Derived(m) => Some(PrintedEquations::new(m.derivation())),
             Backend::Compiled(c) => {
-                let e = c.model.equations();
+                let e = c.model().equations();
                 Some(PrintedEquations {
                     mass: owned(&e.mass),
                     damping: owned(&e.damping),
                     gyroscopic: owned(&e.gyroscopic),
                     stiffness: owned(&e.stiffness),
                     forcing: owned(&e.forcing),
-                    coordinates: format!("q = [{}]", c.model.dof_names().join(", ")),
+                    coordinates: format!("q = [{}]", c.model().dof_names().join(", ")),
                 })
             }
         }
@@ -251,7 +158,7 @@ impl Loaded {
     pub fn spin_symbol(&self) -> Option<&str> {
         match &self.backend {
             Backend::Derived(m) => m.spin_symbol(),
-            Backend::Compiled(c) => c.model.spin_symbol(),
+            Backend::Compiled(c) => c.model().spin_symbol(),
             Backend::Matrix(_) | Backend::Station(_) => None,
         }
     }

@@ -2,6 +2,8 @@
 
 use std::fmt::Write;
 
+use rotorgen::analysis::WhirlDirection;
+
 /// A table with a header row, columns aligned (numbers right, text left).
 pub fn table(headers: &[&str], rows: &[Vec<String>]) -> String {
     let n = headers.len();
@@ -183,5 +185,17 @@ mod tests {
             ],
         );
         assert_eq!(t, "a     value\n----  -----\nx       1.5\nlong     10\n");
+    }
+}
+
+/// The name of a whirl direction, in tables and JSON (one home for `modal`, `campbell` and
+/// `report`).
+pub fn whirl_name(w: WhirlDirection) -> &'static str {
+    match w {
+        WhirlDirection::Forward => "forward",
+        WhirlDirection::Backward => "backward",
+        WhirlDirection::Planar => "planar",
+        WhirlDirection::Mixed => "mixed",
+        WhirlDirection::None => "none",
     }
 }

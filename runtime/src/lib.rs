@@ -44,6 +44,7 @@ mod model;
 pub mod rotor;
 pub mod shaft;
 mod state_space;
+mod station;
 
 pub use bearing::Bearing;
 pub use error::ModelError;

@@ -3,6 +3,7 @@
 use nalgebra::{DMatrix, Dim, Matrix, Storage};
 
 use crate::error::ModelError;
+use crate::station::{self, Station};
 
 /// M, C_b, G and K of a model at one set of parameters, dynamically sized.
 #[derive(Debug, Clone, PartialEq)]
@@ -108,11 +109,11 @@ pub trait DynMatrices: Send + Sync {
 
     /// The x–y coordinate pairs at which whirl and orbits are evaluated. Default: detected from
     /// the coordinate names (`x<s>` with `y<s>`), see
-    /// [`detect_stations`](crate::analysis::detect_stations), leaving out pairs with an
+    /// [`detect_stations`](crate::station::detect_stations), leaving out pairs with an
     /// [angle](DynMatrices::angular_dofs); no axial positions.
-    fn stations(&self) -> Vec<crate::analysis::Station> {
-        let mut st = crate::analysis::detect_stations(&self.dof_names());
-        crate::analysis::stations::drop_angles(&mut st, &self.angular_dofs());
+    fn stations(&self) -> Vec<Station> {
+        let mut st = station::detect_stations(&self.dof_names());
+        station::drop_angles(&mut st, &self.angular_dofs());
         st
     }
 
@@ -171,10 +172,9 @@ impl<T: crate::ModelInfo + Send + Sync> DynMatrices for T {
     fn speed_dependent(&self) -> bool {
         false
     }
-    fn stations(&self) -> Vec<crate::analysis::Station> {
-        let mut st =
-            crate::analysis::stations::stations_of_names(crate::ModelInfo::dof_names(self));
-        crate::analysis::stations::drop_angles(&mut st, crate::ModelInfo::angular_dofs(self));
+    fn stations(&self) -> Vec<Station> {
+        let mut st = station::stations_of_names(crate::ModelInfo::dof_names(self));
+        station::drop_angles(&mut st, crate::ModelInfo::angular_dofs(self));
         st
     }
     fn angular_dofs(&self) -> Vec<usize> {

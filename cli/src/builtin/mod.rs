@@ -10,7 +10,7 @@
 mod chain;
 
 use crate::error::{CliError, Result};
-use crate::model::{Backend, Compiled};
+use crate::backend::{Backend, Compiled, CompiledModel};
 use rotorgen_models::{DoublePendulum, EightDof, EightDofEuler, EightDofNewton, Jeffcott};
 
 /// A built-in model's name and one-line description.
@@ -107,7 +107,7 @@ pub fn load_builtin(name: &str, stations: Option<usize>) -> Option<Result<Backen
         rotorgen::file_model::load_model(file, text)
             .map_err(|e| CliError::Builtin(name.to_string(), e.to_string()))
     };
-    let compiled = |name: &str, model: Box<dyn crate::model::CompiledModel>| -> Result<Backend> {
+    let compiled = |name: &str, model: Box<dyn CompiledModel>| -> Result<Backend> {
         let meta = from_file(name)?;
         Compiled::new(model, meta)
             .map(Backend::Compiled)

@@ -11,10 +11,9 @@ use rotorgen::analysis::{
     plot, stability_onset,
 };
 
-use crate::commands::modal::whirl_name;
 use crate::error::{CliError, Result};
 use crate::model::Loaded;
-use crate::output;
+use crate::output::{self, whirl_name};
 use crate::sweep::{SpeedSpec, parse_orders, speeds_or_default};
 
 /// Default number of speeds of a Campbell sweep.
@@ -202,12 +201,6 @@ pub fn stability(model: &Loaded, d: &mut CampbellDiagram) -> Result<StabilityJso
         onset,
         max_real_part: d.max_real_part.clone(),
     })
-}
-
-/// The runtime's model-wide summary `ModalAnalysis::marginal_tolerance` at one speed: the
-/// tolerance the eigenvalue with the largest real part is judged against (its error bound).
-pub fn marginal_tolerance(m: &rotorgen::analysis::ModalAnalysis) -> f64 {
-    m.marginal_tolerance
 }
 
 /// One line on stability.

@@ -8,7 +8,7 @@ use rotorgen::analysis::{ModalAnalysis, WhirlDirection, modal_analysis};
 use crate::commands::{check_speed, rpm_to_rad_s};
 use crate::error::Result;
 use crate::model::Loaded;
-use crate::output;
+use crate::output::{self, whirl_name};
 
 /// A complex number as JSON `{"re", "im"}`.
 #[derive(Debug, Clone, Copy, Serialize)]
@@ -105,17 +105,6 @@ pub fn to_json(model: &Loaded, speed_rpm: f64, m: &ModalAnalysis) -> ModalJson {
             })
             .collect(),
         real_eigenvalues: m.real_eigenvalues.clone(),
-    }
-}
-
-/// The name of a whirl direction.
-pub fn whirl_name(w: WhirlDirection) -> &'static str {
-    match w {
-        WhirlDirection::Forward => "forward",
-        WhirlDirection::Backward => "backward",
-        WhirlDirection::Planar => "planar",
-        WhirlDirection::Mixed => "mixed",
-        WhirlDirection::None => "none",
     }
 }
 

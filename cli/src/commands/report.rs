@@ -14,7 +14,8 @@ use crate::commands::campbell::{
     CampbellJson, CriticalJson, StabilityJson, campbell_json, critical_json, criticals, diagram,
     stability, stability_line,
 };
-use crate::commands::modal::{ModalJson, whirl_name};
+use crate::commands::modal::ModalJson;
+use crate::output::whirl_name;
 use crate::commands::time::{Initial, TimeJson, TimeSpec};
 use crate::commands::unbalance::{
     Operating, PEAK_HEADERS, PeakJson, UnbalanceJson, amplitude_text, default_plot_dofs, peak_rows,
