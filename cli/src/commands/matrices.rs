@@ -99,7 +99,13 @@ pub fn matrix_model(model: &Loaded, speed_rpm: f64) -> Result<rotorgen::analysis
     if let Some(f) = model.forcing() {
         mm = mm.with_unbalance(f);
     }
-    Ok(mm)
+    let d = model.as_dyn();
+    mm.with_metadata(rotorgen::lagrange::codegen::Metadata {
+        description: d.description(),
+        speed_range_rpm: d.speed_range_rpm(),
+        operating_range_rpm: d.operating_range_rpm(),
+    })
+    .map_err(err)
 }
 
 /// The speeds (rad/s) of a station rotor's bearing tables inside its speed limits, sorted,

@@ -14,6 +14,7 @@
 //! | --- | --- | --- |
 //! | `name` | string | type name (default: the file stem in CamelCase) |
 //! | `description` | string | one line |
+//! | `speed_range_rpm`, `operating_range_rpm` | array of two numbers | `[lo, hi]` in rpm, `0 ≤ lo < hi`: the default speed range of sweeps (`--speeds`), and the operating range; the same keys as the macro's `#[rotorgen(speed_range_rpm = (lo, hi))]` |
 //! | `coordinates` | array of names | the generalized coordinates, in order (**required**) |
 //! | `angles` | array of names | the coordinates that are angles (rad); the others are lengths (m). The `[[gyroscopic]]` pairs are angles without being listed. Results print units by it, never by a coordinate's name |
 //! | `spin` | name | the spin-speed symbol Ω (rad/s), if any |

@@ -6,6 +6,7 @@
 //! | key | type | meaning |
 //! | --- | --- | --- |
 //! | `name`, `description` | string | the rotor's name and one line about it |
+//! | `speed_range_rpm`, `operating_range_rpm` | array of two numbers | `[lo, hi]` in rpm, `0 ≤ lo < hi`: the default speed range of sweeps (`--speeds`), and the operating range; the same keys as the macro's `#[rotorgen(speed_range_rpm = (lo, hi))]` |
 //! | `z0` | number | axial position of node 0 (m, default 0) |
 //! | `[[materials]]` | array of tables | `name`, `rho` (kg/m³), `e` (Pa), and `g` (Pa) or `poisson` |
 //! | `[[shaft]]` | array of tables | one element from node `n` to `n + 1`: `length`, `od`, `id` (default 0) in m, `material`; `shear`, `rotary_inertia`, `gyroscopic` (default true); `shear_coefficient` (`"cowper"`, `"hutchinson"` or a number). Several with the same `n` are layers |
