@@ -824,7 +824,8 @@ fn model_info(
     let krate = &opts.crate_path;
     let ty = &opts.type_name;
     let np = Literal::usize_unsuffixed(names.params.len());
-    let name = str_lit(&ty.to_string().trim_start_matches("r#").to_string());
+    let ty_text = ty.to_string();
+    let name = str_lit(ty_text.trim_start_matches("r#"));
     let angles = angles.iter().map(|a| Literal::usize_unsuffixed(*a));
     let params = names.params.iter().enumerate().map(|(i, key)| {
         let c = constraints

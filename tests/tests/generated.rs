@@ -1,7 +1,7 @@
 //! The code `#[derive(Model)]` generates for the 8-DOF rotor: a snapshot of its source, and
 //! the behaviour of the generated impls (matrices, parameters, equations).
 //!
-//! The model is the seed's, declared in `tests/src/models.rs` exactly as a user would; the
+//! The model is the seed's, declared in `models/src/seeds.rs` exactly as a user would; the
 //! cross-check tests compare its matrices with the independent reference routes.
 
 use rotorgen::{LinearModel, ModelError, ModelInfo};

@@ -4,7 +4,7 @@
 //! Each is backed by one [`Backend`] constructor in [`load_builtin`]:
 //! the fixed-size models are compiled with the macro (`rotorgen_models`), with defaults, units,
 //! unbalance and stations from their model files in `examples/models/` (embedded here);
-//! `chain` (any N) is derived at run time from `rotorgen_lagrange::chain::chain_spec`.
+//! `chain` (any N) is derived at run time (`rotorgen_models::chain::derived`).
 //! Switching a model between its compiled and its run-time form is one line.
 
 mod chain;
