@@ -11,8 +11,8 @@ use rotorgen::lagrange::print::{Printed, PrintedEquations};
 use rotorgen::rotor::{FileKind, Rotor, file_kind, load_station_path};
 use rotorgen::{DynMatrices, MatrixEquations, ModelError, SystemMatrices};
 
-use crate::builtin;
 pub use crate::backend::{Backend, Compiled, CompiledModel};
+use crate::builtin;
 use crate::error::{CliError, Result};
 
 fn owned(m: &MatrixEquations) -> Printed {

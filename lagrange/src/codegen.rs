@@ -639,7 +639,10 @@ fn validate_fn(d: &Derivation, opts: &Options) -> TokenStream {
                 .filter_map(|(a, x)| match a {
                     Atom::Param(p) if *x == 1 => Some(opts.access(*p as usize, &d.names)),
                     Atom::Param(p) => {
-                        let (access, x) = (opts.access(*p as usize, &d.names), Literal::i32_unsuffixed(*x));
+                        let (access, x) = (
+                            opts.access(*p as usize, &d.names),
+                            Literal::i32_unsuffixed(*x),
+                        );
                         Some(quote!(#access.powi(#x)))
                     }
                     _ => None,
@@ -979,7 +982,6 @@ mod tests {
         pretty(&generate(&d, &Options::new("Two", &d.names)).unwrap()).unwrap()
     }
 
-
     /// The body of method `name` in pretty-printed impls (indented by four spaces).
     fn function<'a>(code: &'a str, name: &str) -> &'a str {
         let start = code
@@ -998,10 +1000,7 @@ mod tests {
     fn literals_are_exact() {
         assert_eq!(text(float_literal(&Rational::int(3))), "3.0");
         assert_eq!(text(float_literal(&Rational::new(3, 2))), "1.5");
-        assert_eq!(
-            text(float_literal(&Rational::new(1, 1024))),
-            "0.0009765625"
-        );
+        assert_eq!(text(float_literal(&Rational::new(1, 1024))), "0.0009765625");
         assert_eq!(text(float_literal(&Rational::new(1, 3))), "(1.0 / 3.0)");
         assert_eq!(text(float_literal(&Rational::new(1, 10))), "(1.0 / 10.0)");
         assert_eq!(
@@ -1117,8 +1116,10 @@ mod tests {
     fn equations_are_embedded_as_literals() {
         let code = generated();
         assert!(
-            code.contains(r#"stiffness: ::rotorgen::MatrixEquations {
-                text: "[ 3*ei/l^3 + b.kxx"#),
+            code.contains(
+                r#"stiffness: ::rotorgen::MatrixEquations {
+                text: "[ 3*ei/l^3 + b.kxx"#
+            ),
             "{code}"
         );
     }

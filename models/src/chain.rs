@@ -79,11 +79,10 @@ pub fn derived(n: usize) -> Result<DerivedModel, ChainError> {
         ParamMeta::new("unbalance.static", 1.0e-4, "kg m")
             .describe("static unbalance at the middle station"),
     );
-    let model = DerivedModel::from_spec(&spec, meta)
-        .map_err(|e| ChainError::Derive {
-            n,
-            message: e.to_string(),
-        })?;
+    let model = DerivedModel::from_spec(&spec, meta).map_err(|e| ChainError::Derive {
+        n,
+        message: e.to_string(),
+    })?;
     let names = &model.derivation().names;
     let index = |c: &str| names.coordinates.iter().position(|x| x == c).unwrap_or(0);
     let param = |k: &str| {

@@ -17,7 +17,6 @@ fn bearing(b: &[f64; 8]) -> Bearing {
     }
 }
 
-
 impl From<&crate::reference::EightDofParams> for EightDof {
     fn from(p: &crate::reference::EightDofParams) -> Self {
         EightDof {

@@ -9,8 +9,8 @@
 
 mod chain;
 
-use crate::error::{CliError, Result};
 use crate::backend::{Backend, Compiled, CompiledModel};
+use crate::error::{CliError, Result};
 use rotorgen_models::{DoublePendulum, EightDof, EightDofEuler, EightDofNewton, Jeffcott};
 
 /// A built-in model's name and one-line description.

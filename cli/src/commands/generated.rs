@@ -29,9 +29,8 @@ pub fn source(model: &Loaded) -> Result<String> {
                 speed_range_rpm: m.speed_range_rpm(),
                 operating_range_rpm: m.operating_range_rpm(),
             };
-            let unsupported = |e: codegen::CodegenError| {
-                CliError::Unsupported(format!("{}: {e}", model.label))
-            };
+            let unsupported =
+                |e: codegen::CodegenError| CliError::Unsupported(format!("{}: {e}", model.label));
             let items = codegen::generate(d, &opts).map_err(unsupported)?;
             let items_pretty = codegen::pretty(&items).map_err(unsupported)?;
             let wrapped = codegen::wrap(&items, &items_pretty);
@@ -63,7 +62,12 @@ fn doc(text: &str) -> TokenStream {
 
 /// The parameters of a run-time model grouped as its struct(s) will hold them: the top-level
 /// fields in order (a group has no value of its own), and each group's fields.
-fn grouped(model: &Loaded) -> (Vec<(String, Option<f64>, String)>, Vec<(String, Vec<Field>)>) {
+fn grouped(
+    model: &Loaded,
+) -> (
+    Vec<(String, Option<f64>, String)>,
+    Vec<(String, Vec<Field>)>,
+) {
     let mut groups: Vec<(String, Vec<Field>)> = Vec::new();
     let mut top: Vec<(String, Option<f64>, String)> = Vec::new();
     for p in &model.params() {
@@ -124,11 +128,8 @@ fn structs(model: &Loaded) -> Vec<TokenStream> {
         if is_bearing(fields) {
             quote!(::rotorgen::Bearing)
         } else {
-            let ty: Ident = format_ident!(
-                "{}{}",
-                name,
-                rotorgen::file_model::type_name_from_stem(g)
-            );
+            let ty: Ident =
+                format_ident!("{}{}", name, rotorgen::file_model::type_name_from_stem(g));
             quote!(#ty)
         }
     };

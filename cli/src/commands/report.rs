@@ -15,7 +15,6 @@ use crate::commands::campbell::{
     stability, stability_line,
 };
 use crate::commands::modal::ModalJson;
-use crate::output::whirl_name;
 use crate::commands::time::{Initial, TimeJson, TimeSpec};
 use crate::commands::unbalance::{
     Operating, PEAK_HEADERS, PeakJson, UnbalanceJson, amplitude_text, default_plot_dofs, peak_rows,
@@ -25,6 +24,7 @@ use crate::commands::{equations, matrices, modal, params, station, time, unbalan
 use crate::error::{CliError, Result};
 use crate::model::Loaded;
 use crate::output;
+use crate::output::whirl_name;
 use crate::svg::{Series, esc, line_plot};
 use crate::sweep::speeds_or_default;
 

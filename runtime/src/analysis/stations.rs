@@ -3,8 +3,8 @@
 use super::error::AnalysisError;
 use crate::error::ModelError;
 use crate::state_space::{DynMatrices, SystemMatrices};
-pub use crate::station::{Station, detect_stations};
 pub(crate) use crate::station::drop_angles;
+pub use crate::station::{Station, detect_stations};
 
 /// A model with station axial positions added (for mode-shape plots), delegating everything
 /// else to the wrapped model.

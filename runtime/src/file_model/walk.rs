@@ -150,9 +150,9 @@ impl<'a, 's> Value<'a, 's> {
         };
         let (lo, hi) = (num(lo)?, num(hi)?);
         match rotorgen_lagrange::codegen::range_problem(lo, hi) {
-            Some(problem) => Err(self.error(FileErrorKind::Invalid(format!(
-                "`[{lo}, {hi}]`: {problem}"
-            )))),
+            Some(problem) => {
+                Err(self.error(FileErrorKind::Invalid(format!("`[{lo}, {hi}]`: {problem}"))))
+            }
             None => Ok((lo, hi)),
         }
     }
