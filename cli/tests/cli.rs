@@ -303,3 +303,44 @@ fn report_writes_the_page_and_results() {
     assert_eq!(j["matrices"]["K"][0][0], 1.0e6);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn version_and_shell_completions() {
+    let v = ok(&["--version"]);
+    assert_eq!(v.trim(), format!("rotorgen {}", env!("CARGO_PKG_VERSION")));
+    let bash = ok(&["completions", "bash"]);
+    assert!(bash.contains("_rotorgen()"), "{bash}");
+    assert!(bash.contains("complete -F _rotorgen"), "{bash}");
+    for sub in ["report", "campbell", "generated", "completions"] {
+        assert!(bash.contains(sub), "{sub}");
+    }
+    assert!(ok(&["completions", "zsh"]).contains("#compdef rotorgen"));
+    let o = rotorgen(&["completions", "tcsh"]);
+    assert_eq!(o.code, 2, "{}", o.stderr);
+    assert!(o.stderr.contains("invalid value 'tcsh'"), "{}", o.stderr);
+}
+
+#[test]
+fn default_speeds_come_from_the_declared_range() {
+    // the 8-DOF rotor declares 0 to 30 000 rpm in every form: macro built-in, model file,
+    // station file, matrix file
+    for model in [
+        "eight-dof",
+        "../examples/models/eight_dof.toml",
+        "../examples/rotors/eight_dof.toml",
+        "../examples/models/eight_dof_matrices.json",
+    ] {
+        let text = ok(&["campbell", model]);
+        assert!(text.contains("from 0 to 30000 rpm"), "{model}: {text}");
+    }
+    // a model file without a declared range: from its modes
+    let p = tmp("osc_range.toml", OSC);
+    let text = ok(&["campbell", p.to_str().unwrap()]);
+    assert!(!text.contains("to 30000 rpm"), "{text}");
+    let declared = tmp(
+        "osc_declared.toml",
+        &format!("speed_range_rpm = [100, 700]\n{OSC}"),
+    );
+    let text = ok(&["campbell", declared.to_str().unwrap()]);
+    assert!(text.contains("from 100 to 700 rpm"), "{text}");
+}

@@ -174,3 +174,51 @@ fn double_pendulum_matches_the_closed_form() {
     assert!((m.stiffness[(1, 1)] - 9.81).abs() < 1e-12);
     assert_eq!(m.stiffness[(0, 1)], 0.0);
 }
+
+#[test]
+fn speed_ranges_are_read_and_checked() {
+    let base = "coordinates = [\"x\"]\nkinetic = \"0.5 * m * dot(x).powi(2)\"\npotential = \"0.5 * k * x * x\"\n[parameters]\nm = 1.0\nk = 2.0\n";
+    // none declared: none
+    let m = load_model("m.toml", base).unwrap();
+    assert_eq!(m.speed_range_rpm(), None);
+    assert_eq!(m.operating_range_rpm(), None);
+    let with = format!(
+        "description = \"an oscillator\"\nspeed_range_rpm = [0, 3000.5]\noperating_range_rpm = [1000, 2000]\n{base}"
+    );
+    let m = load_model("m.toml", &with).unwrap();
+    assert_eq!(m.speed_range_rpm(), Some((0.0, 3000.5)));
+    assert_eq!(m.operating_range_rpm(), Some((1000.0, 2000.0)));
+    assert_eq!(
+        DynMatrices::description(&m).as_deref(),
+        Some("an oscillator")
+    );
+    // bad values: located errors
+    let bad = |range: &str| err(&format!("speed_range_rpm = {range}\n{base}"));
+    let e = bad("[3000, 1000]");
+    assert!(
+        e.starts_with("m.toml:1:19: speed_range_rpm: ")
+            && e.contains("the first speed must be below the second"),
+        "{e}"
+    );
+    let e = bad("[-5, 1000]");
+    assert!(e.contains("must not be negative"), "{e}");
+    let e = bad("[0, 1000, 2000]");
+    assert!(e.contains("expected two speeds in rpm"), "{e}");
+    let e = bad("[0, \"fast\"]");
+    assert!(e.contains("a number"), "{e}");
+    let e = bad("3000");
+    assert!(e.contains("an array"), "{e}");
+}
+
+#[test]
+fn the_shipped_eight_dof_files_declare_the_sweep_range() {
+    for f in [
+        "eight_dof.toml",
+        "eight_dof_euler.toml",
+        "eight_dof_newton.toml",
+    ] {
+        let m = load_model_path(example(f)).unwrap();
+        assert_eq!(m.speed_range_rpm(), Some((0.0, 30000.0)), "{f}");
+        assert_eq!(m.operating_range_rpm(), Some((22500.0, 30000.0)), "{f}");
+    }
+}

@@ -587,3 +587,26 @@ fn matrix_file_angles_are_declared_by_name_and_round_trip() {
             .is_empty()
     );
 }
+
+#[test]
+fn matrix_files_carry_the_model_metadata() {
+    let flat = r#"{"dof_names": ["x", "y"], "mass": [2, 0, 0, 2], "stiffness": [[800, 0], [0, 800]],
+        "description": "two masses", "speed_range_rpm": [0, 500], "operating_range_rpm": [100, 200]}"#;
+    let m = MatrixModel::from_json_str(flat).unwrap();
+    assert_eq!(m.speed_range_rpm(), Some((0.0, 500.0)));
+    assert_eq!(m.operating_range_rpm(), Some((100.0, 200.0)));
+    assert_eq!(m.description().as_deref(), Some("two masses"));
+    // written back and read again
+    let back = MatrixModel::from_json_str(&m.to_json_string().unwrap()).unwrap();
+    assert_eq!(back, m);
+    // optional: absent is none
+    let plain = r#"{"dof_names": ["x"], "mass": [1], "stiffness": [1]}"#;
+    assert_eq!(
+        MatrixModel::from_json_str(plain).unwrap().speed_range_rpm(),
+        None
+    );
+    let bad = flat.replace("[0, 500]", "[500, 0]");
+    assert!(
+        matches!(MatrixModel::from_json_str(&bad), Err(AnalysisError::MatrixFile(m)) if m.contains("speed_range_rpm") && m.contains("below")),
+    );
+}

@@ -506,3 +506,36 @@ fn the_spec_is_the_serde_form_of_the_file() {
     let rotor = load_station_file("s.toml", BASE).unwrap();
     assert_eq!(back.build().unwrap(), rotor);
 }
+
+#[test]
+fn speed_ranges_are_read_and_checked() {
+    assert_eq!(
+        load_station_file("s.toml", BASE).unwrap().speed_range_rpm(),
+        None
+    );
+    let with = BASE.replacen(
+        "name = \"Test\"\n",
+        "name = \"Test\"\nspeed_range_rpm = [0, 9000]\noperating_range_rpm = [4000, 6000]\n",
+        1,
+    );
+    let rotor = load_station_file("s.toml", &with).unwrap();
+    assert_eq!(rotor.speed_range_rpm(), Some((0.0, 9000.0)));
+    assert_eq!(rotor.operating_range_rpm(), Some((4000.0, 6000.0)));
+    let bad = BASE.replacen(
+        "name = \"Test\"\n",
+        "name = \"Test\"\noperating_range_rpm = [6000, 4000]\n",
+        1,
+    );
+    let e = errors(&bad).join("\n");
+    assert!(
+        e.contains("s.toml:2:23: operating_range_rpm: ")
+            && e.contains("the first speed must be below the second"),
+        "{e}"
+    );
+    let shipped = rotorgen::rotor::load_station_path(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../examples/rotors/eight_dof.toml"
+    ))
+    .unwrap();
+    assert_eq!(shipped.speed_range_rpm(), Some((0.0, 30000.0)));
+}

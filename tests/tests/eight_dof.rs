@@ -237,3 +237,35 @@ fn state_matrix_at_speed() {
     assert!((a[(8 + 4, 8 + 5)] - expect).abs() < 1e-12 * expect.abs());
     assert_eq!(<EightDof as ModelInfo>::dof_names(&m), &eq218::COORDINATES);
 }
+
+#[test]
+fn every_form_declares_its_speed_ranges() {
+    use rotorgen_tests::models::{
+        EightDofEuler, EightDofIntegral, EightDofNewton, EightDofSmallAngle,
+    };
+    let forms: [&dyn ModelInfo; 5] = [
+        &EightDof::default(),
+        &EightDofEuler::default(),
+        &EightDofSmallAngle::default(),
+        &EightDofNewton::default(),
+        &EightDofIntegral::default(),
+    ];
+    for m in forms {
+        assert_eq!(m.speed_range_rpm(), Some((0.0, 30000.0)), "{}", m.name());
+        assert_eq!(
+            m.operating_range_rpm(),
+            Some((22500.0, 30000.0)),
+            "{}",
+            m.name()
+        );
+    }
+    // the same through the analyses' trait
+    assert_eq!(
+        rotorgen::DynMatrices::speed_range_rpm(&EightDof::default()),
+        Some((0.0, 30000.0))
+    );
+    // a model that declares nothing has none
+    let j = rotorgen_tests::models::Jeffcott::default();
+    assert_eq!(ModelInfo::speed_range_rpm(&j), None);
+    assert_eq!(ModelInfo::description(&j), None);
+}
