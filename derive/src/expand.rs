@@ -185,6 +185,48 @@ mod tests {
     }
 
     #[test]
+    fn bad_metadata_values_are_errors() {
+        let src = JEFFCOTT.replace(
+            "struct Jeffcott",
+            "#[rotorgen(speed_range_rpm = (0, 30000, 5), operating_range_rpm = (9000, 3000))]
+             #[rotorgen(description = 12)]
+             struct Jeffcott",
+        );
+        let (_, text) = expand_str(&src);
+        assert_eq!(text.matches("compile_error").count(), 3, "{text}");
+        assert!(text.contains("expected two speeds in rpm: `speed_range_rpm = (lo, hi)`"));
+        assert!(text.contains(
+            "`operating_range_rpm = (9000, 3000)`: the first speed must be below the second"
+        ));
+        assert!(
+            text.contains("expected a string: `description = \\\"...\\\"`"),
+            "{text}"
+        );
+        let src = JEFFCOTT.replace(
+            "struct Jeffcott",
+            "#[rotorgen(speed_range_rpm = (-100, 3000), operating_range_rpm = (0, \"fast\"))]
+             struct Jeffcott",
+        );
+        let (_, text) = expand_str(&src);
+        assert!(text.contains("speeds must not be negative"), "{text}");
+        assert!(
+            text.contains("expected two speeds in rpm: `operating_range_rpm"),
+            "{text}"
+        );
+        // good values: the generated methods
+        let src = JEFFCOTT.replace(
+            "struct Jeffcott",
+            "#[rotorgen(speed_range_rpm = (0, 1.5e4), description = \"a rotor\")]
+             struct Jeffcott",
+        );
+        let (_, text) = expand_str(&src);
+        assert!(!text.contains("compile_error"), "{text}");
+        assert!(text.contains("fn speed_range_rpm"), "{text}");
+        assert!(text.contains("Some ((0.0 , 15000.0))"), "{text}");
+        assert!(!text.contains("fn operating_range_rpm"), "{text}");
+    }
+
+    #[test]
     fn not_a_struct() {
         let (_, text) = expand_str("enum E { A }");
         assert!(text.contains("not an enum"), "{text}");

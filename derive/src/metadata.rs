@@ -2,7 +2,6 @@
 //! `operating_range_rpm = (lo, hi)`: checked values for the generated `ModelInfo` methods.
 
 use rotorgen_lagrange::codegen::{Metadata, range_problem};
-use syn::spanned::Spanned;
 use syn::{Expr, Ident, Lit, UnOp};
 
 use crate::symbol;
@@ -58,8 +57,8 @@ fn range(key: &Ident, value: &Expr) -> syn::Result<(f64, f64)> {
     let lo = number(&t.elems[0]).ok_or_else(expected)?;
     let hi = number(&t.elems[1]).ok_or_else(expected)?;
     if let Some(problem) = range_problem(lo, hi) {
-        return Err(syn::Error::new(
-            value.span(),
+        return Err(syn::Error::new_spanned(
+            value,
             format!("`{key} = ({lo}, {hi})`: {problem}"),
         ));
     }
