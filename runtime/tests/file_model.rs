@@ -217,7 +217,7 @@ fn the_shipped_eight_dof_files_declare_the_sweep_range() {
         "eight_dof_euler.toml",
         "eight_dof_newton.toml",
     ] {
-        let m = load_model_path(example(f)).unwrap();
+        let m = load_model_path(&example(f)).unwrap();
         assert_eq!(m.speed_range_rpm(), Some((0.0, 30000.0)), "{f}");
         assert_eq!(m.operating_range_rpm(), Some((22500.0, 30000.0)), "{f}");
     }

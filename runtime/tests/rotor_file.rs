@@ -532,10 +532,10 @@ fn speed_ranges_are_read_and_checked() {
             && e.contains("the first speed must be below the second"),
         "{e}"
     );
-    let shipped = rotorgen::rotor::load_station_path(concat!(
+    let shipped = rotorgen::rotor::load_station_path(std::path::Path::new(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../examples/rotors/eight_dof.toml"
-    ))
+    )))
     .unwrap();
     assert_eq!(shipped.speed_range_rpm(), Some((0.0, 30000.0)));
 }
