@@ -42,7 +42,7 @@
 //!
 //! | Feature | Default | Adds | Dependencies |
 //! |---|---|---|---|
-//! | `analysis` | yes | `analysis` (modal analysis, Campbell, critical speeds, stability, unbalance and time response, `MatrixModel` and its JSON matrix files), `DynMatrices::stations`; turns on `serde` | faer, rayon, num-complex, serde, serde_json |
+//! | `analysis` | yes | `analysis` (modal analysis, Campbell, critical speeds, stability, unbalance and time response, `MatrixModel` and its JSON matrix files); turns on `serde` | faer, rayon, num-complex, serde, serde_json |
 //! | `plots` | yes | `analysis::plot` (SVG); turns on `analysis` | plotters |
 //! | `files` | yes | `file_model` (model files derived at run time), `rotor` (station rotors: builder and files), the re-exports `DerivedModel`, `FileError`, `FileErrors` and `lagrange`; turns on `analysis` | toml, rotorgen-lagrange |
 //! | `serde` | with `analysis` | `Serialize` on [`Bearing`] (also `Deserialize`), [`ParamInfo`], [`Equations`], [`MatrixEquations`] | serde |
@@ -66,6 +66,7 @@ mod model;
 pub mod rotor;
 pub mod shaft;
 mod state_space;
+mod station;
 
 pub use bearing::Bearing;
 pub use error::ModelError;

@@ -12,7 +12,7 @@ use crate::args::WindowArgs;
 use crate::commands::{check_speed, rpm_to_rad_s};
 use crate::error::{CliError, Result};
 use crate::model::Loaded;
-use crate::output;
+use crate::output::{self, whirl_name};
 
 /// A complex number as JSON `{"re", "im"}`.
 #[derive(Debug, Clone, Copy, Serialize)]
@@ -184,17 +184,6 @@ pub fn window_line(w: &WindowInfo, modes: usize) -> String {
     }
     s.push_str("; --all-modes for every mode)\n");
     s
-}
-
-/// The name of a whirl direction.
-pub fn whirl_name(w: WhirlDirection) -> &'static str {
-    match w {
-        WhirlDirection::Forward => "forward",
-        WhirlDirection::Backward => "backward",
-        WhirlDirection::Planar => "planar",
-        WhirlDirection::Mixed => "mixed",
-        WhirlDirection::None => "none",
-    }
 }
 
 /// The column headers of the modes table.

@@ -6,6 +6,7 @@
 //! | key | type | meaning |
 //! | --- | --- | --- |
 //! | `name`, `description` | string | the rotor's name and one line about it |
+//! | `speed_range_rpm`, `operating_range_rpm` | array of two numbers | `[lo, hi]` in rpm, `0 ≤ lo < hi`: the default speed range of sweeps (`--speeds`), and the operating range; the same keys as the macro's `#[rotorgen(speed_range_rpm = (lo, hi))]` |
 //! | `z0` | number | axial position of node 0 (m, default 0) |
 //! | `[[materials]]` | array of tables | `name`, `rho` (kg/m³), `e` (Pa), and `g` (Pa) or `poisson` |
 //! | `[[shaft]]` | array of tables | one element from node `n` to `n + 1`: `length`, `od`, `id` (default 0) in m, `material`; `shear`, `rotary_inertia`, `gyroscopic` (default true); `shear_coefficient` (`"cowper"`, `"hutchinson"` or a number). Several with the same `n` are layers |
@@ -65,9 +66,11 @@ use crate::file_model::walk::{Source, Table, Value, type_name};
 use crate::file_model::{FileError, FileErrorKind, FileErrors, closest, read_text};
 
 /// The top-level keys of a station file.
-pub const STATION_KEYS: [&str; 8] = [
+pub const STATION_KEYS: [&str; 10] = [
     "name",
     "description",
+    "speed_range_rpm",
+    "operating_range_rpm",
     "z0",
     "materials",
     "shaft",
@@ -196,6 +199,8 @@ fn read_spec(src: Source<'_>) -> Result<(RotorSpec, Spans), FileErrors> {
     let header = (|| {
         spec.name = root.string("name")?.map(|s| s.0).unwrap_or_default();
         spec.description = root.string("description")?.map(|s| s.0).unwrap_or_default();
+        spec.speed_range_rpm = root.with("speed_range_rpm", |v| v.as_range_rpm())?;
+        spec.operating_range_rpm = root.with("operating_range_rpm", |v| v.as_range_rpm())?;
         spec.z0 = root.with("z0", |v| v.as_number())?.unwrap_or(0.0);
         Ok(())
     })();
