@@ -107,7 +107,7 @@ fn owned(m: &MatrixEquations) -> Printed {
 }
 
 /// One parameter as the commands show it.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ParamEntry {
     /// The key (`m1`, `bearing1.kxx`).
     pub key: String,

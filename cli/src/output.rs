@@ -81,6 +81,12 @@ pub fn rows(m: &nalgebra::DMatrix<f64>) -> Vec<Vec<f64>> {
         .collect()
 }
 
+/// Reads a number that serde_json wrote as `null` (it writes NaN and infinities so) back as
+/// NaN: for fields that may hold no finite value (`#[serde(deserialize_with)]`).
+pub fn f64_or_nan<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(<Option<f64> as serde::Deserialize>::deserialize(d)?.unwrap_or(f64::NAN))
+}
+
 /// Pretty JSON with a trailing newline.
 pub fn json(v: &impl serde::Serialize) -> String {
     let mut s =

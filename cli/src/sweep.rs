@@ -13,7 +13,7 @@ use crate::model::Loaded;
 pub const MAX_SPEEDS: usize = 100_000;
 
 /// A speed sweep given in rpm: `count` evenly spaced speeds from `start` to `stop`.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SpeedSpec {
     /// First speed (rpm).
     pub start_rpm: f64,

@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use rotorgen::analysis::{
     CampbellDiagram, CriticalSpeed, StabilityOnset, WhirlDirection, campbell, critical_speeds,
@@ -22,7 +22,7 @@ pub const DEFAULT_COUNT: usize = 301;
 
 /// One tracked mode over the sweep: per-speed lists aligned with `speeds_rpm`, null where
 /// the track does not exist (a mode may appear or vanish, e.g. become overdamped).
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct TrackJson {
     /// Track number (0-based, by frequency at the track's first speed).
     pub id: usize,
@@ -41,7 +41,7 @@ pub struct TrackJson {
 }
 
 /// The Campbell diagram.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct CampbellJson {
     /// The model's label.
     pub model: String,
@@ -58,7 +58,7 @@ pub struct CampbellJson {
 }
 
 /// One critical speed.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct CriticalJson {
     /// Speed (rpm).
     pub rpm: f64,
@@ -81,7 +81,7 @@ pub struct CriticalJson {
 }
 
 /// The result of `critical`.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct CriticalListJson {
     /// The model's label.
     pub model: String,
@@ -94,7 +94,7 @@ pub struct CriticalListJson {
 }
 
 /// The result of `stability`.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct StabilityJson {
     /// The model's label.
     pub model: String,

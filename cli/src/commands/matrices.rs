@@ -1,28 +1,54 @@
 //! `rotorgen matrices MODEL --speed-rpm S`: the numeric M, C_b, G, K and C = C_b + ΩG.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::commands::{check_speed, rpm_to_rad_s};
 use crate::error::{CliError, Result};
 use crate::model::Loaded;
 use crate::output;
 
-#[derive(Serialize)]
-struct Json {
-    model: String,
-    speed_rpm: f64,
-    speed_rad_s: f64,
-    dofs: Vec<String>,
+/// The result of `matrices --json`: each matrix a list of rows.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct MatricesJson {
+    /// The model's label.
+    pub model: String,
+    /// Speed (rpm).
+    pub speed_rpm: f64,
+    /// Speed (rad/s).
+    pub speed_rad_s: f64,
+    /// Coordinate names (the rows and columns).
+    pub dofs: Vec<String>,
+    /// M.
     #[serde(rename = "M")]
-    mass: Vec<Vec<f64>>,
+    pub mass: Vec<Vec<f64>>,
+    /// C_b.
     #[serde(rename = "C_b")]
-    damping: Vec<Vec<f64>>,
+    pub damping: Vec<Vec<f64>>,
+    /// G.
     #[serde(rename = "G")]
-    gyroscopic: Vec<Vec<f64>>,
+    pub gyroscopic: Vec<Vec<f64>>,
+    /// K.
     #[serde(rename = "K")]
-    stiffness: Vec<Vec<f64>>,
+    pub stiffness: Vec<Vec<f64>>,
+    /// C = C_b + Ω G.
     #[serde(rename = "C")]
-    damping_at: Vec<Vec<f64>>,
+    pub damping_at: Vec<Vec<f64>>,
+}
+
+/// The JSON form of the matrices `m` of `model` at `speed_rpm`.
+pub fn to_json(model: &Loaded, speed_rpm: f64, m: &rotorgen::SystemMatrices) -> MatricesJson {
+    let spin = rpm_to_rad_s(speed_rpm);
+    MatricesJson {
+        model: model.label.clone(),
+        speed_rpm,
+        speed_rad_s: spin,
+        dofs: model.dofs(),
+        mass: output::rows(&m.mass),
+        damping: output::rows(&m.damping),
+        gyroscopic: output::rows(&m.gyroscopic),
+        stiffness: output::rows(&m.stiffness),
+        damping_at: output::rows(&m.damping_at(spin)),
+    }
 }
 
 /// Runs the command.
@@ -30,21 +56,11 @@ pub fn run(model: &Loaded, speed_rpm: f64, json: bool) -> Result<String> {
     let speed_rpm = check_speed("speed-rpm", speed_rpm)?;
     let spin = rpm_to_rad_s(speed_rpm);
     let m = model.matrices_at(spin)?;
+    if json {
+        return Ok(output::json(&to_json(model, speed_rpm, &m)));
+    }
     let c = m.damping_at(spin);
     let dofs = model.dofs();
-    if json {
-        return Ok(output::json(&Json {
-            model: model.label.clone(),
-            speed_rpm,
-            speed_rad_s: spin,
-            dofs,
-            mass: output::rows(&m.mass),
-            damping: output::rows(&m.damping),
-            gyroscopic: output::rows(&m.gyroscopic),
-            stiffness: output::rows(&m.stiffness),
-            damping_at: output::rows(&c),
-        }));
-    }
     let mut out = format!(
         "{} at {speed_rpm} rpm ({} rad/s)\n",
         model.label,

@@ -1,7 +1,7 @@
 //! `rotorgen modal MODEL --speed-rpm S`: the modes at one speed (Im λ > 0), sorted by damped
 //! natural frequency, with damping, log dec and whirl.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use rotorgen::analysis::{ModalAnalysis, WhirlDirection, modal_analysis};
 
@@ -11,7 +11,7 @@ use crate::model::Loaded;
 use crate::output;
 
 /// A complex number as JSON `{"re", "im"}`.
-#[derive(Debug, Clone, Copy, Serialize)]
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
 pub struct ComplexJson {
     /// Real part.
     pub re: f64,
@@ -20,7 +20,7 @@ pub struct ComplexJson {
 }
 
 /// One mode.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ModeJson {
     /// 0-based, in ascending damped natural frequency.
     pub index: usize,
@@ -47,7 +47,7 @@ pub struct ModeJson {
 }
 
 /// The modal analysis at one speed.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ModalJson {
     /// The model's label.
     pub model: String,

@@ -6,7 +6,7 @@ use std::fmt::Write;
 use std::path::Path;
 
 use clap::ValueEnum;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use rotorgen::analysis::{
     TimeResponse, TimeResponseOptions, steady_state_initial_conditions, time_response,
@@ -23,7 +23,7 @@ use crate::sweep::parse_initial;
 pub const MAX_STEPS: usize = 2_000_000;
 
 /// Where the motion starts.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Initial {
     /// q(0) = q̇(0) = 0 (or `--q0`): the unbalance response builds up.
@@ -33,7 +33,7 @@ pub enum Initial {
 }
 
 /// The result of `time`.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct TimeJson {
     /// The model's label.
     pub model: String,

@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use rotorgen::analysis::{
     Forcing, PeakOptions, ResponsePeak, SeparationMargin, UnbalanceResponse, find_peaks, plot,
@@ -23,12 +23,12 @@ use crate::sweep::{
 pub const DEFAULT_COUNT: usize = 301;
 
 /// Amplitude and phase of one DOF over the sweep.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct DofJson {
     /// Coordinate name.
     pub dof: String,
     /// The coordinate's unit: `rad` for a declared angle, else `m`.
-    pub unit: &'static str,
+    pub unit: String,
     /// |Q| per speed (m, or rad for an angle).
     pub amplitude: Vec<f64>,
     /// arg Q per speed (degrees), `q = |Q| cos(Ωt + arg Q)`.
@@ -36,19 +36,21 @@ pub struct DofJson {
 }
 
 /// One response peak.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct PeakJson {
     /// Coordinate.
     pub dof: String,
     /// The coordinate's unit: `rad` for a declared angle, else `m`.
-    pub unit: &'static str,
+    pub unit: String,
     /// Peak speed (rpm).
     pub rpm: f64,
     /// Peak speed (rad/s).
     pub rad_s: f64,
     /// Peak amplitude (m or rad).
+    #[serde(deserialize_with = "output::f64_or_nan")]
     pub amplitude: f64,
     /// Phase there (degrees).
+    #[serde(deserialize_with = "output::f64_or_nan")]
     pub phase_deg: f64,
     /// Half-power speeds N1, N2 (rpm), or null when the response does not fall to
     /// peak/√2 on one side.
@@ -73,7 +75,7 @@ pub struct PeakJson {
 }
 
 /// The result of `unbalance`.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct UnbalanceJson {
     /// The model's label.
     pub model: String,
@@ -199,7 +201,7 @@ pub fn compute(
             .filter(|d| dofs.is_empty() || dofs.contains(&d.dof))
             .map(|d| DofJson {
                 dof: d.dof.clone(),
-                unit: unit_of(model, &d.dof),
+                unit: unit_of(model, &d.dof).to_string(),
                 amplitude: d.amplitude.clone(),
                 phase_deg: d.phase_deg.clone(),
             })
@@ -217,7 +219,7 @@ pub fn compute(
 fn peak_json(model: &Loaded, p: &ResponsePeak) -> PeakJson {
     PeakJson {
         dof: p.dof.clone(),
-        unit: unit_of(model, &p.dof),
+        unit: unit_of(model, &p.dof).to_string(),
         rpm: p.speed_rpm,
         rad_s: p.speed_rad_s,
         amplitude: p.amplitude,
@@ -329,7 +331,7 @@ pub fn peak_rows(peaks: &[PeakJson], fails: &str) -> Vec<Vec<String>> {
                 if p.resonance {
                     "unbounded".to_string()
                 } else {
-                    amplitude_text(p.unit, p.amplitude)
+                    amplitude_text(&p.unit, p.amplitude)
                 },
                 if p.phase_deg.is_finite() {
                     format!("{:.1}", p.phase_deg)
@@ -446,7 +448,7 @@ pub fn run(
                 .fold((0, 0.0), |acc, (k, a)| if a > acc.1 { (k, a) } else { acc });
             vec![
                 d.dof.clone(),
-                amplitude_text(d.unit, a),
+                amplitude_text(&d.unit, a),
                 output::num(j.speeds_rpm.get(k).copied().unwrap_or(0.0)),
             ]
         })

@@ -15,13 +15,13 @@
 //! Actual margins: below, `100 (N_min − N_c)/N_min`; above, `100 (N_c − N_mcs)/N_mcs`;
 //! inside, `−min(100 (N_c − N_min)/N_min, 100 (N_mcs − N_c)/N_mcs)`.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// AF below this: critically damped, no separation margin required.
 pub const CRITICALLY_DAMPED_AF: f64 = 2.5;
 
 /// Which side of the operating range a peak lies on. JSON: `"below"`, `"inside"`, `"above"`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum RangeSide {
     /// Below the minimum operating speed.
@@ -35,7 +35,7 @@ pub enum RangeSide {
 /// Separation margin of a peak from the operating range (percent).
 /// JSON fields: `side`, `actual_percent`, `required_percent` (0 when none is required),
 /// `meets`, `required`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SeparationMargin {
     /// Where the peak lies.
     pub side: RangeSide,

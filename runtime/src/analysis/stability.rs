@@ -1,6 +1,6 @@
 //! Stability versus speed: the onset speed of instability.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::campbell::CampbellDiagram;
 use super::error::AnalysisError;
@@ -18,7 +18,7 @@ pub const ONSET_TOLERANCE_RPM: f64 = 0.01;
 ///
 /// JSON: an object with `"kind"` one of `"stable"`, `"unstable_at_start"`, `"onset"` and the
 /// variant's fields.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum StabilityOnset {
     /// No eigenvalue has a positive real part (beyond the marginal tolerance of

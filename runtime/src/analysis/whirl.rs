@@ -18,7 +18,7 @@
 //! so labels and order agree with those at the next speed.
 
 use num_complex::Complex64;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
 use super::stations::Station;
@@ -36,7 +36,7 @@ pub const MIXED_VOTE_FRACTION: f64 = 0.1;
 
 /// The sense in which a mode (or a station's orbit) whirls, relative to the spin (+z, from +x
 /// toward +y). JSON: `"forward"`, `"backward"`, `"planar"`, `"mixed"`, `"none"`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum WhirlDirection {
     /// With the spin: the orbit turns from +x toward +y.

@@ -1,0 +1,269 @@
+//! The one function that builds the [`Report`] from a model and the options: each analysis
+//! run once, then the plots, the summary lines and the page text.
+
+use std::time::Instant;
+
+use rotorgen::analysis::{CampbellDiagram, CriticalSpeed, ModalAnalysis, modal_analysis};
+
+use super::data::{Page, Report};
+use super::plots;
+use super::progress::Progress;
+use super::summary;
+use crate::commands::campbell::{
+    CampbellJson, StabilityJson, campbell_json, critical_json, criticals, diagram, stability,
+};
+use crate::commands::modal::{self, ModalJson};
+use crate::commands::time::{self, Initial, TimeJson, TimeSpec};
+use crate::commands::unbalance::{self, Operating, PeakJson, Unbalance, UnbalanceJson};
+use crate::commands::{equations, matrices, params, rpm_to_rad_s};
+use crate::error::Result;
+use crate::model::Loaded;
+use crate::sweep::{SpeedSpec, speeds_or_default};
+
+/// Options of the report.
+#[derive(Debug, Clone, Default)]
+pub struct Options<'a> {
+    /// `--speeds`, if given.
+    pub speeds: Option<&'a str>,
+    /// `--operating-rpm`, if given.
+    pub operating_rpm: Option<&'a str>,
+    /// Show a progress bar (on a terminal, without `--json`).
+    pub progress: bool,
+}
+
+/// Number of speeds of the report's sweeps.
+pub const SPEEDS: usize = 301;
+
+/// The results of the analyses, before the plots and the page.
+pub(super) struct Analyses {
+    /// The sweep.
+    pub spec: SpeedSpec,
+    /// The operating range of the separation margins.
+    pub operating: Operating,
+    /// The modal analyses at `modal_json`'s speeds.
+    pub modal: Vec<ModalAnalysis>,
+    /// Their JSON form.
+    pub modal_json: Vec<ModalJson>,
+    /// The Campbell diagram (its modal analyses kept for the stability onset).
+    pub diagram: CampbellDiagram,
+    /// The 1X critical speeds.
+    pub criticals: Vec<CriticalSpeed>,
+    /// The diagram's JSON form.
+    pub campbell: CampbellJson,
+    /// The stability onset.
+    pub stability: StabilityJson,
+    /// The unbalance sweep, when the model declares an unbalance.
+    pub unbalance: Option<Unbalance>,
+    /// The speed of the time response (rpm).
+    pub time_speed_rpm: f64,
+    /// The time response.
+    pub time: TimeJson,
+}
+
+/// Builds the report of `model`: runs every analysis once, draws the plots, writes the
+/// summary lines. `progress` shows the stages.
+pub fn build(model: &Loaded, opts: &Options<'_>, progress: &Progress) -> Result<Report> {
+    let started = Instant::now();
+    let spec = speeds_or_default(model, opts.speeds, SPEEDS)?;
+    let matrix_rpm = matrices_speed(model, spec.start_rpm);
+    let m0 = model.matrices_at(rpm_to_rad_s(matrix_rpm))?;
+    let operating = Operating::from_flag(opts.operating_rpm, &spec)?;
+    let a = analyses(model, spec, operating, progress)?;
+    progress.stage("plots");
+    let drawn = plots::draw(model, &a)?;
+    let unb = a.unbalance.as_ref().map(|u| &u.json);
+    let lines = summary::lines(&a, unb.and_then(largest_peak));
+    let eq = model.equations();
+    let page = Page {
+        dofs_text: dofs_text(model, &model.dofs()),
+        equations_text: eq
+            .as_ref()
+            .map(|e| e.to_text(model.spin_symbol().unwrap_or(""))),
+        no_equations_note: eq.is_none().then(|| no_equations_note(model).to_string()),
+        unbalance_outside_equations: eq
+            .as_ref()
+            .is_some_and(|e| e.forcing.entries.is_empty() && unb.is_some()),
+        parameter_file: match model.params().is_empty() {
+            true => None,
+            false => Some(params::run(model, false)?),
+        },
+        plot_dofs: drawn.plot_dofs,
+        figures: drawn.figures,
+        notes: drawn.notes,
+    };
+    Ok(Report {
+        model: model.label.clone(),
+        type_name: model.name(),
+        description: model.description(),
+        dofs: model.dofs(),
+        parameters: model.params(),
+        equations: match eq {
+            Some(_) => Some(equations::symbolic(model)?),
+            None => None,
+        },
+        matrices: matrices::to_json(model, matrix_rpm, &m0),
+        speeds: a.spec,
+        operating_range_rpm: a.operating.rpm,
+        operating_range_is_default: a.operating.is_default,
+        critical_speeds: critical_json(&a.criticals),
+        unbalance: a.unbalance.map(|u| u.json),
+        plots: page.figures.iter().map(|f| f.file.clone()).collect(),
+        modal: a.modal_json,
+        campbell: a.campbell,
+        stability: a.stability,
+        time: a.time,
+        summary: lines,
+        version: env!("CARGO_PKG_VERSION").to_string(),
+        date: utc_date(),
+        elapsed_ms: started.elapsed().as_secs_f64() * 1e3,
+        page,
+    })
+}
+
+/// Runs the analyses: modes at three speeds, the Campbell diagram with its 1X critical
+/// speeds and the stability onset, the unbalance sweep, the time response.
+fn analyses(
+    model: &Loaded,
+    spec: SpeedSpec,
+    operating: Operating,
+    progress: &Progress,
+) -> Result<Analyses> {
+    progress.stage("modes");
+    let (modal, modal_json) = modes(model, &spec)?;
+    progress.stage("Campbell diagram");
+    let mut d = diagram(model, &spec)?;
+    progress.stage("critical speeds");
+    let crit = criticals(model, &d, &[1.0])?;
+    let campbell = campbell_json(model, &d, &crit);
+    progress.stage("stability");
+    let stab = stability(model, &mut d)?;
+    progress.stage("unbalance response");
+    let unb = match model.forcing() {
+        Some(_) => {
+            let centers: Vec<f64> = crit.iter().map(|c| c.speed_rpm).collect();
+            let speeds = crate::sweep::refine_around(&spec, &centers, 0.04, 121);
+            Some(unbalance::compute(
+                model,
+                &speeds,
+                &[],
+                operating,
+                stab.onset_rpm,
+            )?)
+        }
+        None => None,
+    };
+    progress.stage("time response");
+    let time_speed_rpm = unb
+        .as_ref()
+        .and_then(|u| largest_peak(&u.json))
+        .map(|p| p.rpm)
+        .or_else(|| crit.first().map(|c| c.speed_rpm))
+        .unwrap_or(0.5 * (spec.start_rpm + spec.stop_rpm));
+    let time = time_response(model, time_speed_rpm, &modal_json)?;
+    Ok(Analyses {
+        spec,
+        operating,
+        modal,
+        modal_json,
+        diagram: d,
+        criticals: crit,
+        campbell,
+        stability: stab,
+        unbalance: unb,
+        time_speed_rpm,
+        time,
+    })
+}
+
+/// The modes at the first, middle and last speed of `spec` (the first only for one speed).
+fn modes(model: &Loaded, spec: &SpeedSpec) -> Result<(Vec<ModalAnalysis>, Vec<ModalJson>)> {
+    let mut speeds = vec![spec.start_rpm];
+    if spec.stop_rpm > spec.start_rpm {
+        speeds.push(0.5 * (spec.start_rpm + spec.stop_rpm));
+        speeds.push(spec.stop_rpm);
+    }
+    let results: Vec<ModalAnalysis> = speeds
+        .iter()
+        .map(|&s| modal_analysis(model.as_dyn(), rpm_to_rad_s(s)))
+        .collect::<std::result::Result<_, _>>()
+        .map_err(|e| model.analysis_error(e))?;
+    let json = speeds
+        .iter()
+        .zip(&results)
+        .map(|(&s, m)| modal::to_json(model, s, m))
+        .collect();
+    Ok((results, json))
+}
+
+/// The time response at `speed_rpm`: 30 revolutions from rest under the unbalance, or
+/// without one a free vibration from 1e-3 on the first DOF over 10 periods of the lowest
+/// mode at the first speed.
+fn time_response(model: &Loaded, speed_rpm: f64, modal: &[ModalJson]) -> Result<TimeJson> {
+    let forced = model.forcing().is_some();
+    let (duration, q0) = if forced && speed_rpm > 0.0 {
+        (30.0 * 60.0 / speed_rpm, None)
+    } else {
+        let mut q = vec![0.0; model.dofs().len()];
+        if let Some(x) = q.first_mut() {
+            *x = 1e-3;
+        }
+        let lowest_hz = modal
+            .first()
+            .and_then(|m| m.modes.first())
+            .map(|m| m.frequency_hz);
+        (lowest_hz.map_or(1.0, |f| 10.0 / f.max(1e-6)), Some(q))
+    };
+    let spec = TimeSpec {
+        speed_rpm,
+        duration,
+        dt: duration / 1500.0,
+        initial: Initial::Rest,
+    };
+    Ok(time::compute(model, &spec, q0)?.1)
+}
+
+/// The largest peak of the translational DOFs (all DOFs if none is translational).
+pub(super) fn largest_peak(u: &UnbalanceJson) -> Option<&PeakJson> {
+    let cmp = |a: &&PeakJson, b: &&PeakJson| a.amplitude.total_cmp(&b.amplitude);
+    u.peaks
+        .iter()
+        .filter(|p| p.unit != "rad")
+        .max_by(cmp)
+        .or_else(|| u.peaks.iter().max_by(cmp))
+}
+
+/// The speed (rpm) of the report's matrices: 0, or the sweep's start for a model defined on
+/// a limited range of speeds (coefficient tables).
+fn matrices_speed(model: &Loaded, start_rpm: f64) -> f64 {
+    if model.as_dyn().speed_limits().is_some() {
+        start_rpm
+    } else {
+        0.0
+    }
+}
+
+/// The coordinate names for the page's header: all of them, or for a station rotor the
+/// pattern and the first and last.
+fn dofs_text(model: &Loaded, dofs: &[String]) -> String {
+    match (model.rotor(), dofs.first(), dofs.last()) {
+        (Some(r), Some(first), Some(last)) => format!(
+            "x, y, theta_x, theta_y at each of its {} nodes ({first} … {last})",
+            r.node_count()
+        ),
+        _ => dofs.join(", "),
+    }
+}
+
+/// The paragraph for a model without symbolic equations.
+fn no_equations_note(model: &Loaded) -> &'static str {
+    if model.is_station() {
+        "M q'' + (C_b + Ω G) q' + K q = F(t). A station rotor is assembled numerically from its Timoshenko shaft elements, disks and bearings: no symbolic equations."
+    } else {
+        "M q'' + (C_b + Ω G) q' + K q = F(t). A matrix model holds numbers only: no symbolic equations."
+    }
+}
+
+/// Today's date in UTC, `YYYY-MM-DD`.
+fn utc_date() -> String {
+    ::time::OffsetDateTime::now_utc().date().to_string()
+}
