@@ -64,3 +64,6 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
         summary::text(&report, out)
     })
 }
+
+#[cfg(test)]
+mod tests;

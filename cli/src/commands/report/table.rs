@@ -119,8 +119,9 @@ impl Table {
 
     /// The rows as printed: each number in its column's format.
     pub fn printed(&self) -> Vec<Vec<String>> {
-        let formats: Vec<NumberFormat> =
-            (0..self.headers.len()).map(|j| self.number_format(j)).collect();
+        let formats: Vec<NumberFormat> = (0..self.headers.len())
+            .map(|j| self.number_format(j))
+            .collect();
         self.rows
             .iter()
             .map(|r| {
@@ -158,14 +159,23 @@ mod tests {
         assert_eq!(f, NumberFormat::Fixed(2));
         assert_eq!(f.apply(61.98448), "61.98");
         assert_eq!(f.apply(309.3), "309.30");
-        assert_eq!(NumberFormat::for_values([0.0079, 0.02]), NumberFormat::Fixed(6));
+        assert_eq!(
+            NumberFormat::for_values([0.0079, 0.02]),
+            NumberFormat::Fixed(6)
+        );
         // Four decades or more: scientific, so that the smallest keeps its digits.
         assert_eq!(
             NumberFormat::for_values([0.5, 12000.0]),
             NumberFormat::Scientific
         );
-        assert_eq!(NumberFormat::for_values([1e-4, 0.5]), NumberFormat::Scientific);
-        assert_eq!(NumberFormat::for_values([0.0, f64::NAN]), NumberFormat::Fixed(0));
+        assert_eq!(
+            NumberFormat::for_values([1e-4, 0.5]),
+            NumberFormat::Scientific
+        );
+        assert_eq!(
+            NumberFormat::for_values([0.0, f64::NAN]),
+            NumberFormat::Fixed(0)
+        );
         assert_eq!(NumberFormat::Fixed(1).apply(f64::NAN), "-");
     }
 
@@ -173,10 +183,19 @@ mod tests {
     fn a_table_prints_each_column_in_one_format() {
         let mut t = Table::new(
             "matrix",
-            &[("", Format::Auto), ("k", Format::Auto), ("phase", Format::Fixed(1))],
+            &[
+                ("", Format::Auto),
+                ("k", Format::Auto),
+                ("phase", Format::Fixed(1)),
+            ],
         );
-        t.rows.push(vec![Cell::text("x"), Cell::num(920388.0), Cell::num(-79.66)]);
-        t.rows.push(vec![Cell::text("y"), Cell::num(1.2876e7), Cell::text("-")]);
+        t.rows.push(vec![
+            Cell::text("x"),
+            Cell::num(920388.0),
+            Cell::num(-79.66),
+        ]);
+        t.rows
+            .push(vec![Cell::text("y"), Cell::num(1.2876e7), Cell::text("-")]);
         t.rows.push(vec![
             Cell::text("z"),
             Cell::Number {

@@ -1,0 +1,116 @@
+//! The report's data and views: the page escapes every text a model brings, `results.json`
+//! reads back into the typed report, the tables print one number format per column.
+
+use super::progress::Progress;
+use super::{Options, Report, build, html, summary};
+use crate::model::resolve;
+
+/// The report of the shipped Jeffcott rotor over a short sweep.
+fn jeffcott() -> Report {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../examples/models/jeffcott.toml"
+    );
+    let model = resolve(path, None, None).expect("the shipped Jeffcott rotor loads");
+    let opts = Options {
+        speeds: Some("0:6000:31"),
+        ..Options::default()
+    };
+    build(&model, &opts, &Progress::new(false, 0)).expect("the report builds")
+}
+
+/// The page with its inline SVG documents removed (they are the report's own drawings).
+fn without_svgs(html: &str) -> String {
+    let mut out = String::new();
+    let mut rest = html;
+    while let Some(i) = rest.find("<svg") {
+        out.push_str(&rest[..i]);
+        let end = rest[i..].find("</svg>").map_or(rest.len(), |e| i + e + 6);
+        rest = &rest[end..];
+    }
+    out.push_str(rest);
+    out
+}
+
+#[test]
+fn the_page_escapes_every_text_of_the_model() {
+    let mut r = jeffcott();
+    let evil = "<b>bold</b> & <script>alert(1)</script>";
+    r.model = format!("label {evil}");
+    r.type_name = format!("Type {evil}");
+    r.description = format!("description {evil}");
+    r.parameters[0].key = format!("key {evil}");
+    r.parameters[0].unit = format!("unit {evil}");
+    r.parameters[0].description = format!("param {evil}");
+    r.summary.push(format!("summary {evil}"));
+    r.page.dofs_text = format!("dofs {evil}");
+    r.page.equations_text = Some(format!("equations {evil}"));
+    r.page.parameter_file = Some(format!("file {evil}"));
+    r.page.notes.push(format!("note {evil}"));
+    r.page.figures[0].caption = format!("caption {evil}");
+    let u = r.unbalance.as_mut().expect("Jeffcott has an unbalance");
+    u.forcing.loads[0].dof_a = format!("dof {evil}");
+    u.peaks[0].dof = format!("peak {evil}");
+    u.stability_note = Some(format!("unstable {evil}"));
+    let page = html::page(&r);
+    let text = without_svgs(&page);
+    assert!(!text.contains("<b>") && !text.contains("<script"), "{text}");
+    let escaped = "&lt;b&gt;bold&lt;/b&gt; &amp; &lt;script&gt;alert(1)&lt;/script&gt;";
+    for what in [
+        "label",
+        "Type",
+        "description",
+        "key",
+        "unit",
+        "param",
+        "summary",
+        "dofs",
+        "equations",
+        "file",
+        "note",
+        "caption",
+        "dof",
+        "peak",
+        "unstable",
+    ] {
+        assert!(
+            text.contains(&format!("{what} {escaped}")),
+            "`{what}` is not on the page, escaped"
+        );
+    }
+    assert!(text.contains("<title>rotorgen report: label &lt;b&gt;"));
+}
+
+#[test]
+fn results_json_reads_back_into_the_report() {
+    let r = jeffcott();
+    let text = crate::output::json(&r);
+    let back: Report = serde_json::from_str(&text).expect("results.json is a Report");
+    assert_eq!(crate::output::json(&back), text);
+    assert_eq!(back.summary, r.summary);
+    assert_eq!(back.plots, r.plots);
+    assert_eq!(back.page.figures.len(), r.page.figures.len());
+    assert_eq!(back.version, env!("CARGO_PKG_VERSION"));
+    // The date is today's in UTC: YYYY-MM-DD (not compared: tests must not depend on it).
+    let d: Vec<&str> = back.date.split('-').collect();
+    assert!(
+        d.len() == 3 && d.iter().zip([4, 2, 2]).all(|(p, n)| p.len() == n),
+        "{}",
+        back.date
+    );
+    assert!(d.iter().all(|p| p.chars().all(|c| c.is_ascii_digit())));
+    // Field by field, the views print the same from either.
+    let out = std::path::Path::new("out");
+    assert_eq!(summary::text(&back, out), summary::text(&r, out));
+    let page = without_svgs(&html::page(&r));
+    let figures_removed = without_svgs(&html::page(&back));
+    assert_eq!(page, figures_removed);
+}
+
+#[test]
+fn the_page_states_the_version_and_the_date() {
+    let r = jeffcott();
+    let page = html::page(&r);
+    let line = format!("rotorgen {}, {} (UTC)", r.version, r.date);
+    assert!(page.contains(&line), "{line}");
+}
