@@ -76,7 +76,11 @@ fn table(t: &Table) -> Markup {
 
 /// A plot: its SVG inline (the report's own drawing, not escaped) and its caption.
 fn figure(f: &Figure) -> Markup {
-    let svg = f.svg.find("<svg").map_or(f.svg.as_str(), |i| &f.svg[i..]);
+    let svg = f
+        .svg
+        .find("<svg")
+        .map_or(f.svg.as_str(), |i| &f.svg[i..])
+        .trim_end();
     html! {
         figure id=(f.file.trim_end_matches(".svg")) class="plot-figure" {
             (PreEscaped(svg))
