@@ -9,11 +9,13 @@ use rotorgen::file_model::FileErrors;
 pub enum CliError {
     /// A MODEL argument that is neither a built-in, a `.toml` nor a `.json` file.
     #[error(
-        "unknown model `{name}`; known models: {known} (or a model file `.toml`, or a matrix file `.json`)"
+        "unknown model `{name}`{hint}; known models: {known} (or a model file `.toml`, or a matrix file `.json`)"
     )]
     UnknownModel {
         /// What was given.
         name: String,
+        /// "; did you mean `eight-dof`?" for a near miss, else empty.
+        hint: String,
         /// The built-in names.
         known: String,
     },

@@ -114,6 +114,7 @@ pub fn run_cli(cli: Cli) -> Result<String> {
             speeds,
             operating_rpm,
         } => {
+            commands::prepare_out_dir(&out)?;
             let m = load(&model)?;
             let opts = commands::report::Options {
                 speeds: speeds.as_deref(),

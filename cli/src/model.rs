@@ -343,6 +343,13 @@ impl Loaded {
 /// file, a `.toml` station file (one with `[[shaft]]`) or a `.json` matrix file; then
 /// applies the parameter file, if any.
 pub fn resolve(model: &str, stations: Option<usize>, params: Option<&Path>) -> Result<Loaded> {
+    if let Some(n) = stations
+        && model.split(':').next() != Some("chain")
+    {
+        return Err(CliError::Argument(format!(
+            "--stations {n}: only the built-in `chain` has a number of stations, not `{model}`"
+        )));
+    }
     let backend = if let Some(b) = builtin::load_builtin(model, stations) {
         b?
     } else {
@@ -353,6 +360,9 @@ pub fn resolve(model: &str, stations: Option<usize>, params: Option<&Path>) -> R
             _ => {
                 return Err(CliError::UnknownModel {
                     name: model.to_string(),
+                    hint: builtin::closest_name(model)
+                        .map(|b| format!("; did you mean `{b}`?"))
+                        .unwrap_or_default(),
                     known: builtin::known_names(),
                 });
             }
@@ -390,11 +400,41 @@ fn load_toml(path: &Path) -> Result<Backend> {
 /// Applies a parameter file.
 pub fn apply_params(model: &mut Loaded, path: &Path) -> Result<()> {
     let text = std::fs::read_to_string(path).map_err(|e| CliError::io(path.display(), e))?;
+    if let Some(key) = model_file_key(&text) {
+        return Err(CliError::Argument(format!(
+            "--params {}: this is a model file (it declares `{key}`), not a parameter file; \
+             give it as MODEL, or start a parameter file from `rotorgen params {}`",
+            path.display(),
+            model.label
+        )));
+    }
     let keys: Vec<String> = model.params().into_iter().map(|p| p.key).collect();
     apply_param_file(&path.display().to_string(), &text, &keys, |k, v| {
         model.set_param(k, v)
     })?;
     Ok(())
+}
+
+/// The top-level key that marks `text` as a model or station file (`coordinates`,
+/// `kinetic`, `[[shaft]]`, ...), which a parameter file never has.
+fn model_file_key(text: &str) -> Option<&'static str> {
+    const KEYS: [&str; 5] = ["coordinates", "kinetic", "potential", "shaft", "equations"];
+    let mut top_level = true;
+    for line in text.lines().map(str::trim) {
+        if line.starts_with('[') {
+            let name = line.trim_matches(|c| c == '[' || c == ']').trim();
+            if let Some(k) = KEYS.iter().find(|k| **k == name) {
+                return Some(k);
+            }
+            top_level = false;
+        } else if top_level
+            && let Some((key, _)) = line.split_once('=')
+            && let Some(k) = KEYS.iter().find(|k| **k == key.trim())
+        {
+            return Some(k);
+        }
+    }
+    None
 }
 
 /// Reads a matrix file (`.json`, the [`MatrixModel`] schema plus an optional `unbalance`).

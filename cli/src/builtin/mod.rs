@@ -92,6 +92,13 @@ pub fn known_names() -> String {
         .join(", ")
 }
 
+/// The built-in closest to `name` (case, `_` for `-` and small typos forgiven), if any.
+pub fn closest_name(name: &str) -> Option<&'static str> {
+    let base = name.split(':').next().unwrap_or(name);
+    let norm = base.to_lowercase().replace(['_', ' '], "-");
+    rotorgen::file_model::closest(&norm, BUILTINS.iter().map(|b| b.name))
+}
+
 /// The embedded model file of a file-backed built-in: (file name, text).
 pub fn embedded_file(name: &str) -> Option<(&'static str, &'static str)> {
     FILES
@@ -132,6 +139,12 @@ pub fn load_builtin(name: &str, stations: Option<usize>) -> Option<Result<Backen
         "chain" => {
             let n = match n {
                 Some(text) => match text.parse::<usize>() {
+                    Ok(n) if stations.is_some_and(|s| s != n) => {
+                        return Some(Err(CliError::Argument(format!(
+                            "`{name}` and --stations {} disagree: give the number of stations once",
+                            stations.unwrap_or(n)
+                        ))));
+                    }
                     Ok(n) => Some(n),
                     Err(_) => {
                         return Some(Err(CliError::Argument(format!(

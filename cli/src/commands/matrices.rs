@@ -146,6 +146,12 @@ fn station_table_model(
 /// Writes the model as a matrix file: M, C_b, G, K at `speed_rpm`; for a station rotor with
 /// bearing tables, with a speed table at the tables' speeds.
 pub fn export(model: &Loaded, speed_rpm: f64, path: &std::path::Path) -> Result<()> {
+    if path.extension().and_then(|e| e.to_str()) != Some("json") {
+        return Err(CliError::Argument(format!(
+            "--export {}: a matrix file is JSON; name it `.json` (a `.toml` MODEL is a model file)",
+            path.display()
+        )));
+    }
     let mm = match model.rotor() {
         Some(r) if model.as_dyn().speed_dependent() => station_table_model(model, r, speed_rpm)?,
         _ => matrix_model(model, speed_rpm)?,

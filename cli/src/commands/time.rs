@@ -101,7 +101,12 @@ pub fn spec(
         Some(h) => positive("dt", h)?,
         None => duration / 2000.0,
     };
-    let steps = (duration / dt).round();
+    if dt > duration * (1.0 + 1e-9) {
+        return Err(CliError::Argument(format!(
+            "--dt {dt} is longer than --duration {duration}: no sample would fall inside the run"
+        )));
+    }
+    let steps = steps_within(duration, dt) as f64;
     if steps > MAX_STEPS as f64 {
         return Err(CliError::Argument(format!(
             "--duration {duration} with --dt {dt} is {steps} steps; at most {MAX_STEPS}"
@@ -117,6 +122,71 @@ pub fn spec(
         duration,
         dt,
         initial,
+    })
+}
+
+/// The number of whole steps `dt` in `duration`: the last sample never lies past the
+/// duration (a step count within 1e-9 of an integer is that integer).
+fn steps_within(duration: f64, dt: f64) -> usize {
+    (duration / dt + 1e-9).floor().max(0.0) as usize
+}
+
+/// The fewest samples per period of the fastest motion before the history (and `max |q|`)
+/// is too coarse to follow it.
+pub const SAMPLES_PER_PERIOD: f64 = 20.0;
+
+/// A warning when fewer than [`SAMPLES_PER_PERIOD`] samples fall in a period of the forcing
+/// (the running speed, with an unbalance) or, from rest or `--q0` with a step the user chose
+/// (`user_dt`), of a lightly damped mode (ζ < 1 %) at the speed: the samples miss the peaks
+/// of that motion. (The default step follows the forcing; a stiff model's highest modes,
+/// barely excited, would warn on every default run.)
+pub fn sampling_warning(
+    model: &Loaded,
+    s: &TimeSpec,
+    forced: bool,
+    user_dt: bool,
+) -> Option<String> {
+    let mut fastest: Option<(f64, String)> = None;
+    let mut consider = |hz: f64, what: String| {
+        if hz > 0.0 && fastest.as_ref().is_none_or(|(f, _)| hz > *f) {
+            fastest = Some((hz, what));
+        }
+    };
+    if forced {
+        consider(
+            s.speed_rpm.abs() / 60.0,
+            "the unbalance forcing (1X)".into(),
+        );
+    }
+    if user_dt
+        && s.initial == Initial::Rest
+        && let Ok(m) = rotorgen::analysis::modal_analysis(model.as_dyn(), rpm_to_rad_s(s.speed_rpm))
+    {
+        for (i, mode) in m.modes.iter().enumerate() {
+            if mode.damping_ratio < 0.01 {
+                consider(
+                    mode.damped_natural_frequency_hz,
+                    format!(
+                        "mode {} (lightly damped, ζ = {:.2} %)",
+                        i + 1,
+                        100.0 * mode.damping_ratio
+                    ),
+                );
+            }
+        }
+    }
+    let (hz, what) = fastest?;
+    let per_period = 1.0 / (hz * s.dt);
+    (per_period < SAMPLES_PER_PERIOD).then(|| {
+        format!(
+            "--dt {} gives {:.1} samples per period of {what} at {} Hz: the history and max |q| \
+             miss its peaks; use --dt {} or less ({} samples per period)",
+            output::num(s.dt),
+            per_period,
+            output::num(hz),
+            output::num(1.0 / (hz * SAMPLES_PER_PERIOD)),
+            SAMPLES_PER_PERIOD
+        )
     })
 }
 
@@ -142,7 +212,7 @@ pub fn compute(
             (Some(q), Some(v))
         }
     };
-    let steps = (s.duration / s.dt).round() as usize;
+    let steps = steps_within(s.duration, s.dt);
     let opts = TimeResponseOptions {
         speed_rad_s: spin,
         time_step: s.dt,
@@ -209,6 +279,9 @@ pub fn run(
             "--q0 and --initial steady exclude each other".into(),
         ));
     }
+    if let Some(w) = sampling_warning(model, &s, model.forcing().is_some(), dt.is_some()) {
+        crate::commands::warn(&w);
+    }
     let (r, j) = compute(model, &s, q0)?;
     if let Some(p) = csv_path {
         write_file(p, &csv(&r))?;
@@ -234,6 +307,13 @@ pub fn run(
         }
     );
     let last = j.times.len().saturating_sub(1);
+    let unit = |i: usize| {
+        if rotorgen::DynMatrices::is_angle(model.as_dyn(), i) {
+            "rad"
+        } else {
+            "m"
+        }
+    };
     let rows: Vec<Vec<String>> = j
         .dofs
         .iter()
@@ -241,12 +321,16 @@ pub fn run(
         .map(|(i, d)| {
             vec![
                 d.clone(),
+                unit(i).to_string(),
                 output::num(j.max_abs[i]),
                 output::num(j.displacements[i][last]),
             ]
         })
         .collect();
-    out.push_str(&output::table(&["dof", "max |q|", "q at the end"], &rows));
+    out.push_str(&output::table(
+        &["dof", "unit", "max |q|", "q at the end"],
+        &rows,
+    ));
     if let Some(p) = csv_path {
         out.push_str(&format!("\nwrote {}\n", p.display()));
     }

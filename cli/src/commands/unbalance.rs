@@ -12,7 +12,7 @@ use rotorgen::analysis::{
 };
 
 use crate::commands::campbell::write_file;
-use crate::error::Result;
+use crate::error::{CliError, Result};
 use crate::model::Loaded;
 use crate::output;
 use crate::sweep::{
@@ -127,10 +127,26 @@ impl Operating {
     /// `--operating-rpm`, or the default of `spec`.
     pub fn from_flag(flag: Option<&str>, spec: &SpeedSpec) -> Result<Self> {
         Ok(match flag {
-            Some(o) => Operating {
-                rpm: parse_operating(o)?,
-                is_default: false,
-            },
+            Some(o) => {
+                let (lo, hi) = parse_operating(o)?;
+                let (a, b) = (
+                    spec.start_rpm.min(spec.stop_rpm),
+                    spec.start_rpm.max(spec.stop_rpm),
+                );
+                if lo < a || hi > b {
+                    return Err(CliError::Argument(format!(
+                        "--operating-rpm {o}: the operating range must lie inside the sweep \
+                         ({} to {} rpm), where the critical speeds are known; widen --speeds \
+                         or narrow the range",
+                        crate::output::num(a),
+                        crate::output::num(b)
+                    )));
+                }
+                Operating {
+                    rpm: (lo, hi),
+                    is_default: false,
+                }
+            }
             None => Operating {
                 rpm: default_operating(spec),
                 is_default: true,

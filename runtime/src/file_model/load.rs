@@ -8,7 +8,7 @@ use rotorgen_lagrange::{
 };
 
 use super::derived::{DerivedModel, ParamMeta, StationPlace, UnbalanceKind, UnbalanceLoad};
-use super::error::{FileError, FileErrorKind, FileErrors};
+use super::error::{FileError, FileErrorKind, FileErrors, closest};
 use super::walk::{Source, Table, Value};
 
 /// The top-level keys of a model file.
@@ -129,6 +129,14 @@ fn is_ident(s: &str) -> bool {
         .next()
         .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
         && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
+/// Whether a parameter's table is one parameter `{ value, unit, description }` (a key of
+/// those, or a typo of `value` such as `valu`) rather than a group of nested parameters.
+fn is_leaf_param(t: &Table<'_, '_>) -> bool {
+    const LEAF: [&str; 3] = ["value", "unit", "description"];
+    t.keys()
+        .any(|k| LEAF.contains(&k) || closest(k, ["value"]).is_some())
 }
 
 fn loc(offset: usize) -> Loc {
@@ -401,6 +409,27 @@ impl<'s> Reader<'s> {
         Ok(Decl::new(text, loc(offset)))
     }
 
+    /// The `x` or `y` of a bearing: one coordinate. A combination (`x1 - xp`, a bearing
+    /// between a shaft station and a pedestal) is an error that shows how to write it.
+    fn bearing_coordinate(&mut self, v: Value<'_, 's>) -> Result<Decl, FileError> {
+        let (text, _) = v.as_str()?;
+        if is_ident(text) {
+            return self.name(v);
+        }
+        let d = text.split('-').map(str::trim).collect::<Vec<_>>();
+        let (a, b) = match d.as_slice() {
+            [a, b] if is_ident(a) && is_ident(b) => (*a, *b),
+            _ => ("x1", "xp"),
+        };
+        Err(v.error(FileErrorKind::Invalid(format!(
+            "`{text}`: a bearing acts on one coordinate; for a bearing between two coordinates \
+             (the relative displacement {a} − {b}) write its stiffness in `potential` \
+             (\"0.5 * kb * ({a} - {b}).powi(2)\") and its damping in `[forces]` \
+             ({a} = \"-cb * (dot({a}) - dot({b}))\", {b} = \"cb * (dot({a}) - dot({b}))\"), \
+             with kb, cb in `[parameters]`"
+        ))))
+    }
+
     fn names(&mut self, v: Value<'_, 's>) -> Result<Vec<Decl>, FileError> {
         let items = v.as_array()?;
         let mut out = Vec::with_capacity(items.len());
@@ -480,9 +509,14 @@ impl<'s> Reader<'s> {
                 self.add_param(ParamMeta::new(full, x, ""), v.span().start);
             } else if v.is_table() {
                 let sub = v.as_table()?;
-                let is_leaf = sub.with("value", |_| Ok(()))?.is_some();
-                if is_leaf {
+                if is_leaf_param(&sub) {
                     let mut offset = 0;
+                    // `valu = 5e7` is named as the unknown key, not as a missing `value`.
+                    const LEAF: [&str; 3] = ["value", "unit", "description"];
+                    for k in LEAF {
+                        sub.with(k, |_| Ok(()))?;
+                    }
+                    sub.finish(&LEAF)?;
                     let x = sub.required("value", |v| {
                         offset = v.span().start;
                         v.as_number()
@@ -504,7 +538,6 @@ impl<'s> Reader<'s> {
         Ok(())
     }
 
-    /// Each element of an array of tables at `key`.
     /// Calls `f` with each `key = value` of the table `section` of `root` (absent: nothing),
     /// the key's offset and the value with its dotted path.
     fn each_entry(
@@ -553,9 +586,12 @@ impl<'s> Reader<'s> {
 
     fn bearings(&mut self, root: &Table<'_, 's>) -> Result<(), FileError> {
         self.each_table(root, "bearings", |r, t| {
+            let mut known = vec!["name", "x", "y", "description"];
+            known.extend(BearingDecl::FIELDS);
+            t.expect(&known);
             let name = t.required("name", |v| r.name(v))?;
-            let x = t.required("x", |v| r.name(v))?;
-            let y = t.required("y", |v| r.name(v))?;
+            let x = t.required("x", |v| r.bearing_coordinate(v))?;
+            let y = t.required("y", |v| r.bearing_coordinate(v))?;
             let description = t.string("description")?.map(|s| s.0).unwrap_or_default();
             for (field, unit) in BearingDecl::FIELDS.iter().zip(BEARING_UNITS) {
                 let mut offset = t.span().start;
@@ -576,8 +612,6 @@ impl<'s> Reader<'s> {
                     offset,
                 );
             }
-            let mut known = vec!["name", "x", "y", "description"];
-            known.extend(BearingDecl::FIELDS);
             let span = t.span();
             r.region(span.start, span.len(), t.path());
             t.finish(&known)?;
@@ -638,6 +672,7 @@ impl<'s> Reader<'s> {
 
     fn gyroscopic(&mut self, root: &Table<'_, 's>) -> Result<(), FileError> {
         self.each_table(root, "gyroscopic", |r, t| {
+            t.expect(&["theta_x", "theta_y", "polar_inertia"]);
             let theta_x = t.required("theta_x", |v| r.name(v))?;
             let theta_y = t.required("theta_y", |v| r.name(v))?;
             let polar_inertia = t.required("polar_inertia", |v| r.expr(v))?;
@@ -683,6 +718,7 @@ impl<'s> Reader<'s> {
             } else {
                 (UnbalanceKind::Force, "x", "y")
             };
+            t.expect(&[a, b, "amount", "phase_deg"]);
             let first = t.required(a, |v| r.name(v))?;
             let second = t.required(b, |v| r.name(v))?;
             let amount = t.required("amount", |v| r.number_or_expr(v))?;
@@ -711,6 +747,7 @@ impl<'s> Reader<'s> {
 
     fn stations(&mut self, root: &Table<'_, 's>) -> Result<(), FileError> {
         self.each_table(root, "stations", |r, t| {
+            t.expect(&["x", "y", "z", "name"]);
             let x = t.required("x", |v| r.name(v))?;
             let y = t.required("y", |v| r.name(v))?;
             let z = t.with("z", |v| r.number_or_expr(v))?;

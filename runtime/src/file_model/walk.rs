@@ -7,7 +7,7 @@ use std::ops::Range;
 use toml::Spanned;
 use toml::de::{DeTable, DeValue};
 
-use super::error::{FileError, FileErrorKind, unknown_key_hint};
+use super::error::{FileError, FileErrorKind, closest, unknown_key_hint};
 
 /// A file's name and text.
 #[derive(Debug, Clone, Copy)]
@@ -223,6 +223,7 @@ pub struct Table<'a, 's> {
     path: String,
     span: Range<usize>,
     used: RefCell<Vec<String>>,
+    known: RefCell<Vec<String>>,
 }
 
 impl<'a, 's> Table<'a, 's> {
@@ -234,6 +235,7 @@ impl<'a, 's> Table<'a, 's> {
             path,
             span,
             used: RefCell::new(Vec::new()),
+            known: RefCell::new(Vec::new()),
         }
     }
 
@@ -290,6 +292,10 @@ impl<'a, 's> Table<'a, 's> {
         f: impl FnOnce(Value<'_, 's>) -> Result<T, FileError>,
     ) -> Result<T, FileError> {
         self.with(key, f)?.ok_or_else(|| {
+            // A key written in its place with a typo (`thetax` for `theta_x`): name it.
+            if let Some(e) = self.misspelt(key) {
+                return e;
+            }
             let key_path = self.key_path(key);
             let at = if self.path.is_empty() {
                 None
@@ -300,6 +306,44 @@ impl<'a, 's> Table<'a, 's> {
             self.src
                 .error(self.span.start, at, FileErrorKind::Missing(key_path))
         })
+    }
+
+    /// The keys as written, in no particular order (none marked as read).
+    pub fn keys(&self) -> impl Iterator<Item = &str> {
+        self.table.iter().map(|(k, _)| k.get_ref().as_ref())
+    }
+
+    /// Declares the keys this table accepts, so that a missing required key written with a
+    /// typo (`thetax` for `theta_x`) is reported as that unknown key with a suggestion.
+    pub fn expect(&self, known: &[&str]) {
+        *self.known.borrow_mut() = known.iter().map(|k| k.to_string()).collect();
+    }
+
+    /// The error for an unknown key of this table that looks like a typo of `key` (only
+    /// once [`Table::expect`] has declared the accepted keys).
+    fn misspelt(&self, key: &str) -> Option<FileError> {
+        let known = self.known.borrow();
+        if known.is_empty() {
+            return None;
+        }
+        let used = self.used.borrow();
+        let (k, _) = self
+            .table
+            .iter()
+            .filter(|(k, _)| {
+                let k: &str = k.get_ref().as_ref();
+                !used.iter().chain(known.iter()).any(|u| u == k)
+            })
+            .find(|(k, _)| closest(k.get_ref().as_ref(), [key]).is_some())?;
+        let name: &str = k.get_ref().as_ref();
+        Some(self.src.error(
+            k.span().start,
+            Some(&self.key_path(name)),
+            FileErrorKind::UnknownKey {
+                key: name.to_string(),
+                hint: format!("; did you mean `{key}`?"),
+            },
+        ))
     }
 
     /// An optional string, owned, with its content offset.
