@@ -65,10 +65,55 @@ fn shade_unstable(
     Ok(())
 }
 
+/// Options of [`bode_svg_with`].
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct BodeOptions {
+    /// A logarithmic amplitude axis (peaks of 3.5 µm stay visible next to 351 µm).
+    pub log_amplitude: bool,
+    /// Critical speeds (rpm) marked by vertical dotted lines.
+    pub critical_speeds_rpm: Vec<f64>,
+    /// The operating speed range (rpm), shaded.
+    pub operating_range_rpm: Option<(f64, f64)>,
+}
+
+/// The phase (degrees) of `phase_deg`, unwrapped along the sweep (no jump of more than 180°
+/// between neighbours), shifted by whole turns so that its first defined value lies in
+/// (−180°, 180°]; undefined (NaN) where the amplitude vanishes (at 0 rpm the unbalance force
+/// is zero and the phase has no meaning) or the speed is zero.
+pub fn unwrapped_phase(speeds_rpm: &[f64], amplitude: &[f64], phase_deg: &[f64]) -> Vec<f64> {
+    let peak = amplitude.iter().copied().fold(0.0, f64::max);
+    let mut out = Vec::with_capacity(phase_deg.len());
+    let mut prev: Option<f64> = None;
+    for ((&n, &a), &p) in speeds_rpm.iter().zip(amplitude).zip(phase_deg) {
+        if n == 0.0 || !(a > peak * 1e-12) || !p.is_finite() {
+            out.push(f64::NAN);
+            continue;
+        }
+        let v = match prev {
+            Some(q) => p + 360.0 * ((q - p) / 360.0).round(),
+            None => p,
+        };
+        prev = Some(v);
+        out.push(v);
+    }
+    out
+}
+
 /// Bode plot: amplitude (µm or µrad) and phase (degrees) versus speed (rpm) of the coordinates
-/// `dofs`, in two panels. Speeds above the response's stability onset, if set, are shaded
-/// and the title says that there is no steady response there.
+/// `dofs`, in two panels, linear amplitude; see [`bode_svg_with`].
 pub fn bode_svg(response: &UnbalanceResponse, dofs: &[&str]) -> Result<String, AnalysisError> {
+    bode_svg_with(response, dofs, &BodeOptions::default())
+}
+
+/// Bode plot with options: amplitude (linear or logarithmic) and the unwrapped phase
+/// ([`unwrapped_phase`]) versus speed, the critical speeds and the operating range marked.
+/// Speeds above the response's stability onset, if set, are shaded and the title says that
+/// there is no steady response there.
+pub fn bode_svg_with(
+    response: &UnbalanceResponse,
+    dofs: &[&str],
+    options: &BodeOptions,
+) -> Result<String, AnalysisError> {
     if dofs.is_empty() {
         return Err(AnalysisError::InvalidInput(
             "a Bode plot needs at least one coordinate".into(),
@@ -78,93 +123,253 @@ pub fn bode_svg(response: &UnbalanceResponse, dofs: &[&str]) -> Result<String, A
         .iter()
         .map(|d| find(response, d))
         .collect::<Result<_, _>>()?;
+    let rpm = &response.speeds_rpm;
+    let phases: Vec<Vec<f64>> = idx
+        .iter()
+        .map(|&i| {
+            let d = &response.dofs[i];
+            unwrapped_phase(rpm, &d.amplitude, &d.phase_deg)
+        })
+        .collect();
+    let legend = bode_legend(response, &idx, options);
+    let height = SIZE.1 + 200;
     let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (SIZE.0, SIZE.1 + 160)).into_drawing_area();
-        root.fill(&WHITE).map_err(plot_err)?;
-        let root = root
+    let layers = {
+        let full = SVGBackend::with_string(&mut svg, (SIZE.0, height)).into_drawing_area();
+        full.fill(&WHITE).map_err(plot_err)?;
+        let root = full
             .titled(&titled("Unbalance response (Bode)", response), (FONT, 24))
             .map_err(plot_err)?;
-        let (top, bottom) = root.split_vertically((SIZE.1 + 160 - 40) * 55 / 100);
-        let rpm = &response.speeds_rpm;
-        let (x0, x1) = padded(rpm.iter().copied(), 0.0, false);
-        let amp_max = idx
-            .iter()
-            .flat_map(|&i| response.dofs[i].amplitude.iter().map(|a| a * 1e6))
-            .fold(0.0, f64::max);
-        let (_, y1) = padded([0.0, amp_max].into_iter(), 0.05, true);
-        let mut chart = ChartBuilder::on(&top)
-            .margin(16)
-            .margin_right(40)
-            .x_label_area_size(44)
-            .y_label_area_size(80)
-            .build_cartesian_2d(x0..x1, 0.0..y1)
-            .map_err(plot_err)?;
-        let unit = unit_label(response, &idx);
-        draw_mesh(
-            &mut chart,
-            "Rotor speed (rpm)",
-            format!("Amplitude ({unit}, 0-peak)"),
-        )?;
-        shade_unstable(&mut chart, response, (x1, 0.0, y1))?;
-        for (k, &i) in idx.iter().enumerate() {
-            let color = palette(k);
-            let d = &response.dofs[i];
-            chart
-                .draw_series(LineSeries::new(
-                    rpm.iter().zip(&d.amplitude).map(|(&s, &a)| (s, a * 1e6)),
-                    color.stroke_width(2),
-                ))
-                .map_err(plot_err)?
-                .label(d.dof.clone())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-                });
-        }
-        draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 16)?;
-        let mut chart = ChartBuilder::on(&bottom)
-            .margin(16)
-            .margin_right(40)
-            .x_label_area_size(52)
-            .y_label_area_size(80)
-            .build_cartesian_2d(x0..x1, -180.0..180.0)
-            .map_err(plot_err)?;
-        chart
-            .configure_mesh()
-            .x_label_formatter(&tick)
-            .y_label_formatter(&tick)
-            .x_desc("Rotor speed (rpm)")
-            .y_desc("Phase (deg)")
-            .y_labels(9)
-            .label_style((FONT, 16))
-            .axis_desc_style((FONT, 18))
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()
-            .map_err(plot_err)?;
-        shade_unstable(&mut chart, response, (x1, -180.0, 180.0))?;
-        for (k, &i) in idx.iter().enumerate() {
-            let color = palette(k);
-            let d = &response.dofs[i];
-            // Break the line where the phase wraps around ±180°.
-            let mut run: Vec<(f64, f64)> = Vec::new();
-            for (j, (&s, &p)) in rpm.iter().zip(&d.phase_deg).enumerate() {
-                if j > 0 && (p - d.phase_deg[j - 1]).abs() > 180.0 {
-                    chart
-                        .draw_series(LineSeries::new(
-                            std::mem::take(&mut run),
-                            color.stroke_width(2),
-                        ))
-                        .map_err(plot_err)?;
-                }
-                run.push((s, p));
-            }
-            chart
-                .draw_series(LineSeries::new(run, color.stroke_width(2)))
-                .map_err(plot_err)?;
-        }
-        root.present().map_err(plot_err)?;
+        let (strip, body) = root.split_vertically(legend.height(SIZE.0 - 100));
+        legend.draw(&strip, 96)?;
+        let (_, body_h) = body.dim_in_pixel();
+        let (top, bottom) = body.split_vertically(body_h * 55 / 100);
+        let amp = amplitude_panel(&top, response, &idx, options)?;
+        let phase = phase_panel(&bottom, response, &phases, options)?;
+        full.present().map_err(plot_err)?;
+        [amp, phase]
+    };
+    let id = plot_id(
+        "bode",
+        idx.iter()
+            .flat_map(|&i| response.dofs[i].amplitude.iter().copied()),
+    );
+    for (k, layer) in layers.into_iter().enumerate() {
+        layer.append_to(&mut svg, &format!("{id}-{k}"));
     }
     Ok(svg)
+}
+
+/// The legend: one entry per coordinate, then the marks.
+fn bode_legend(response: &UnbalanceResponse, idx: &[usize], options: &BodeOptions) -> Legend {
+    let mut entries: Vec<(Mark, String)> = idx
+        .iter()
+        .enumerate()
+        .map(|(k, &i)| {
+            (
+                Mark::Line(Stroke::solid(palette(k), 2.0)),
+                response.dofs[i].dof.clone(),
+            )
+        })
+        .collect();
+    if !options.critical_speeds_rpm.is_empty() {
+        entries.push((
+            Mark::Line(Stroke::dashed(CRITICAL, 1.0)),
+            "critical speed".into(),
+        ));
+    }
+    if options.operating_range_rpm.is_some() {
+        entries.push((Mark::Band(OPERATING, 0.18), "operating range".into()));
+    }
+    Legend { entries }
+}
+
+const CRITICAL: RGBColor = RGBColor(60, 60, 60);
+const OPERATING: RGBColor = RGBColor(40, 150, 60);
+
+/// Shades the operating range and draws the critical speeds over axis range `y`.
+fn speed_marks(
+    chart: &mut SpeedChart<'_, '_>,
+    curves: &mut Curves,
+    options: &BodeOptions,
+    (y0, y1): (f64, f64),
+) -> Result<(), AnalysisError> {
+    if let Some((a, b)) = options.operating_range_rpm {
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [(a, y0), (b, y1)],
+                OPERATING.mix(0.18).filled(),
+            )))
+            .map_err(plot_err)?;
+    }
+    for &n in &options.critical_speeds_rpm {
+        curves.line(
+            [(n, y0), (n, y1)],
+            Stroke {
+                color: CRITICAL,
+                width: 1.0,
+                dash: Some((3.0, 3.0)),
+            },
+        );
+    }
+    Ok(())
+}
+
+/// The amplitude panel (µm or µrad), linear or logarithmic.
+fn amplitude_panel(
+    area: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
+    response: &UnbalanceResponse,
+    idx: &[usize],
+    options: &BodeOptions,
+) -> Result<Curves, AnalysisError> {
+    let rpm = &response.speeds_rpm;
+    let (x0, x1) = padded(rpm.iter().copied(), 0.0, false);
+    let amps = || {
+        idx.iter()
+            .flat_map(|&i| response.dofs[i].amplitude.iter().map(|a| a * 1e6))
+    };
+    let to_axis = |a: f64| if options.log_amplitude { a.log10() } else { a };
+    let (y0, y1) = if options.log_amplitude {
+        let hi = amps().fold(0.0, f64::max);
+        let lo = amps()
+            .filter(|a| *a > hi * 1e-6)
+            .fold(f64::INFINITY, f64::min);
+        if hi > 0.0 && lo.is_finite() {
+            ((lo.log10() - 0.1).floor(), (hi.log10() + 0.1).ceil())
+        } else {
+            (0.0, 1.0)
+        }
+    } else {
+        let (_, y1) = padded([0.0, amps().fold(0.0, f64::max)].into_iter(), 0.05, true);
+        (0.0, y1)
+    };
+    let mut chart = ChartBuilder::on(area)
+        .margin(16)
+        .margin_right(40)
+        .x_label_area_size(44)
+        .y_label_area_size(88)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(plot_err)?;
+    let unit = unit_label(response, idx);
+    let desc = format!(
+        "Amplitude ({unit}, 0-peak{})",
+        if options.log_amplitude { ", log" } else { "" }
+    );
+    let decade = |y: &f64| number(10f64.powf(*y));
+    let mut mesh = chart.configure_mesh();
+    mesh.x_label_formatter(&tick)
+        .x_desc("Rotor speed (rpm)")
+        .y_desc(desc)
+        .label_style((FONT, 16))
+        .axis_desc_style((FONT, 18))
+        .light_line_style(RGBColor(235, 235, 235));
+    if options.log_amplitude {
+        let decades = (y1 - y0).round().max(1.0) as usize;
+        mesh.y_labels(decades + 1)
+            .y_label_formatter(&decade)
+            .disable_y_mesh();
+    } else {
+        mesh.y_label_formatter(&tick);
+    }
+    mesh.draw().map_err(plot_err)?;
+    shade_unstable(&mut chart, response, (x1, y0, y1))?;
+    let mut curves = Curves::new(&chart);
+    if options.log_amplitude {
+        log_grid(&mut curves, (x0, x1), (y0, y1));
+    }
+    speed_marks(&mut chart, &mut curves, options, (y0, y1))?;
+    for (k, &i) in idx.iter().enumerate() {
+        let d = &response.dofs[i];
+        curves.line(
+            rpm.iter().zip(&d.amplitude).map(|(&s, &a)| {
+                let a = a * 1e6;
+                (
+                    s,
+                    if options.log_amplitude && a <= 0.0 {
+                        f64::NAN
+                    } else {
+                        to_axis(a)
+                    },
+                )
+            }),
+            Stroke::solid(palette(k), 2.0),
+        );
+    }
+    Ok(curves)
+}
+
+/// Decade and 2…9 grid lines of a log10 axis over `y`.
+fn log_grid(curves: &mut Curves, (x0, x1): (f64, f64), (y0, y1): (f64, f64)) {
+    let mut e = y0.floor();
+    while e <= y1 {
+        for m in 1..10 {
+            let y = e + f64::from(m).log10();
+            if y >= y0 && y <= y1 {
+                let shade = if m == 1 { 215 } else { 238 };
+                curves.line(
+                    [(x0, y), (x1, y)],
+                    Stroke::solid(RGBColor(shade, shade, shade), 1.0),
+                );
+            }
+        }
+        e += 1.0;
+    }
+}
+
+/// The phase panel (degrees, unwrapped; ticks every 90°).
+fn phase_panel(
+    area: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
+    response: &UnbalanceResponse,
+    phases: &[Vec<f64>],
+    options: &BodeOptions,
+) -> Result<Curves, AnalysisError> {
+    let rpm = &response.speeds_rpm;
+    let (x0, x1) = padded(rpm.iter().copied(), 0.0, false);
+    let (lo, hi) = phases
+        .iter()
+        .flatten()
+        .filter(|p| p.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &p| {
+            (a.min(p), b.max(p))
+        });
+    let (y0, y1) = if lo.is_finite() {
+        (
+            (lo / 90.0).floor() * 90.0 - 10.0,
+            (hi / 90.0).ceil() * 90.0 + 10.0,
+        )
+    } else {
+        (-180.0, 180.0)
+    };
+    let mut chart = ChartBuilder::on(area)
+        .margin(16)
+        .margin_right(40)
+        .x_label_area_size(52)
+        .y_label_area_size(88)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(plot_err)?;
+    let labels = (((y1 - y0) / 90.0).round() as usize + 1).max(3);
+    chart
+        .configure_mesh()
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
+        .x_desc("Rotor speed (rpm)")
+        .y_desc("Phase (deg, unwrapped)")
+        .y_labels(labels)
+        .label_style((FONT, 16))
+        .axis_desc_style((FONT, 18))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(plot_err)?;
+    shade_unstable(&mut chart, response, (x1, y0, y1))?;
+    let mut curves = Curves::new(&chart);
+    speed_marks(&mut chart, &mut curves, options, (y0, y1))?;
+    for (k, p) in phases.iter().enumerate() {
+        curves.line(
+            rpm.iter().zip(p).map(|(&s, &p)| (s, p)),
+            Stroke::solid(palette(k), 2.0),
+        );
+    }
+    Ok(curves)
 }
 
 /// Polar plot of the response of `dof`: Re Q against Im Q (µm or µrad), the speed (rpm)

@@ -10,23 +10,6 @@ use crate::analysis::error::AnalysisError;
 use crate::analysis::modal::Mode;
 use crate::analysis::whirl::WhirlDirection;
 
-/// A legend sample line, solid or dashed, 20 px long.
-macro_rules! legend_line {
-    ($at:expr, $style:expr, $dashed:expr) => {{
-        let (x, y) = $at;
-        let (dashed, style) = ($dashed, $style);
-        EmptyElement::at((x, y))
-            + PathElement::new(vec![(0, 0), (if dashed { 7 } else { 20 }, 0)], style)
-            + PathElement::new(
-                vec![
-                    (if dashed { 12 } else { 0 }, 0),
-                    (if dashed { 20 } else { 0 }, 0),
-                ],
-                style,
-            )
-    }};
-}
-
 /// Canvas size (px).
 pub(crate) const SIZE: (u32, u32) = (960, 640);
 /// Font family for all text.
@@ -142,59 +125,36 @@ pub(crate) fn draw_mesh<'a, 'b: 'a>(
         .map_err(plot_err)
 }
 
-/// Draws each track against speed (rpm), `y` of each point, in runs of equal whirl (solid
-/// forward, dashed backward, solid planar/mixed), and the three legend entries.
-pub(crate) fn draw_whirl_tracks<'a, 'b: 'a>(
-    chart: &mut SpeedChart<'a, 'b>,
-    tracks: &[ModeTrack],
-    y: impl Fn(&TrackPoint) -> f64,
-) -> Result<(), AnalysisError> {
-    for t in tracks {
-        let pts: Vec<(f64, f64, _)> = t
-            .points
-            .iter()
-            .map(|p| (p.speed_rpm, y(p), p.whirl))
-            .collect();
-        for (whirl, run) in whirl_runs(&pts) {
-            let (color, dashed) = whirl_style(whirl);
-            if dashed {
-                chart
-                    .draw_series(DashedLineSeries::new(run, 8, 5, color.stroke_width(2)))
-                    .map_err(plot_err)?;
-            } else {
-                chart
-                    .draw_series(LineSeries::new(run, color.stroke_width(2)))
-                    .map_err(plot_err)?;
-            }
-        }
-    }
-    for (label, color, dashed) in [
-        ("forward whirl", FORWARD, false),
-        ("backward whirl", BACKWARD, true),
-        ("planar / mixed whirl", OTHER, false),
-    ] {
-        let style = color.stroke_width(2);
-        chart
-            .draw_series(LineSeries::new(std::iter::empty::<(f64, f64)>(), style))
-            .map_err(plot_err)?
-            .label(label)
-            .legend(move |(x, y)| legend_line!((x, y), style, dashed));
-    }
-    Ok(())
+/// Tick labels: at most 4 significant digits, no trailing zeros, never `-0`.
+pub(crate) fn tick(v: &f64) -> String {
+    number(*v)
 }
 
-/// Tick labels without trailing decimals when the range allows.
-pub(crate) fn tick(v: &f64) -> String {
-    if v.abs() < 1e-12 {
-        "0".to_string()
-    } else if v.abs() >= 100.0 || (v.fract() == 0.0 && v.abs() < 1e15) {
-        format!("{v:.0}")
-    } else if v.abs() >= 1.0 {
-        format!("{v:.1}")
-    } else {
-        let s = format!("{v:.3}");
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
+/// A number for a label: at most 4 significant digits, trailing zeros trimmed, never `-0`
+/// (scientific below 1e-4 and from 1e7).
+pub fn number(v: f64) -> String {
+    let a = v.abs();
+    if !v.is_finite() {
+        return v.to_string();
     }
+    if a < 1e-12 {
+        return "0".to_string();
+    }
+    let trim = |s: String| -> String {
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        }
+    };
+    if !(1e-4..1e7).contains(&a) {
+        let s = format!("{v:.3e}");
+        let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
+        return format!("{}e{e}", trim(m.to_string()));
+    }
+    let digits = (3 - a.log10().floor() as i32).max(0) as usize;
+    let s = trim(format!("{v:.digits$}"));
+    if s == "-0" { "0".into() } else { s }
 }
 
 /// Draws the legend of `chart` in the common style (white box, black border) at `position`.
@@ -267,4 +227,295 @@ pub(crate) fn shape_chart<'a, 'b: 'a>(
         ))
         .map_err(plot_err)?;
     Ok(chart)
+}
+
+/// Curves drawn at sub-pixel precision. plotters' SVG backend rounds every coordinate to a
+/// whole pixel, which makes smooth curves look stair-stepped; a `Curves` layer maps data to
+/// pixels in `f64` (the same affine map as the chart's) and appends the polylines, clipped to
+/// the plotting area, to the finished SVG document.
+pub(crate) struct Curves {
+    /// Plotting area in pixels: left, top, right, bottom (inclusive edges).
+    rect: (f64, f64, f64, f64),
+    x: (f64, f64),
+    y: (f64, f64),
+    items: Vec<String>,
+}
+
+/// The style of one sub-pixel curve.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Stroke {
+    pub color: RGBColor,
+    pub width: f64,
+    /// Dash and gap lengths (px), or solid.
+    pub dash: Option<(f64, f64)>,
+}
+
+impl Stroke {
+    /// A solid line.
+    pub fn solid(color: RGBColor, width: f64) -> Self {
+        Stroke {
+            color,
+            width,
+            dash: None,
+        }
+    }
+
+    /// A dashed line (8 px dashes, 5 px gaps).
+    pub fn dashed(color: RGBColor, width: f64) -> Self {
+        Stroke {
+            color,
+            width,
+            dash: Some((8.0, 5.0)),
+        }
+    }
+}
+
+impl Curves {
+    /// A layer over the plotting area of `chart`.
+    pub fn new<DB: DrawingBackend>(
+        chart: &ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    ) -> Self {
+        let (px, py) = chart.plotting_area().get_pixel_range();
+        let (xr, yr) = (chart.x_range(), chart.y_range());
+        Curves {
+            rect: (
+                f64::from(px.start),
+                f64::from(py.start),
+                f64::from(px.end - 1),
+                f64::from(py.end - 1),
+            ),
+            x: (xr.start, xr.end),
+            y: (yr.start, yr.end),
+            items: Vec::new(),
+        }
+    }
+
+    /// The pixel position of data point `(x, y)` (sub-pixel).
+    pub fn pixel(&self, (x, y): (f64, f64)) -> (f64, f64) {
+        let (l, t, r, b) = self.rect;
+        (
+            l + (x - self.x.0) / (self.x.1 - self.x.0) * (r - l),
+            b - (y - self.y.0) / (self.y.1 - self.y.0) * (b - t),
+        )
+    }
+
+    /// The data `x` at pixel column `px`.
+    pub fn data_x(&self, px: f64) -> f64 {
+        let (l, _, r, _) = self.rect;
+        self.x.0 + (px - l) / (r - l) * (self.x.1 - self.x.0)
+    }
+
+    /// The plotting area in pixels: left, top, right, bottom.
+    pub fn rect(&self) -> (f64, f64, f64, f64) {
+        self.rect
+    }
+
+    /// Adds a polyline through `points` (data coordinates; non-finite points break it).
+    pub fn line(&mut self, points: impl IntoIterator<Item = (f64, f64)>, stroke: Stroke) {
+        let mut run: Vec<(f64, f64)> = Vec::new();
+        let mut runs = Vec::new();
+        for p in points {
+            if p.0.is_finite() && p.1.is_finite() {
+                run.push(self.pixel(p));
+            } else if !run.is_empty() {
+                runs.push(std::mem::take(&mut run));
+            }
+        }
+        runs.push(run);
+        for run in runs.into_iter().filter(|r| r.len() > 1) {
+            let pts: Vec<String> = run
+                .iter()
+                .map(|(x, y)| format!("{},{}", px(*x), px(*y)))
+                .collect();
+            let RGBColor(r, g, b) = stroke.color;
+            let dash = stroke
+                .dash
+                .map(|(d, g)| format!(" stroke-dasharray=\"{d} {g}\""))
+                .unwrap_or_default();
+            self.items.push(format!(
+                "<polyline fill=\"none\" stroke=\"#{r:02X}{g:02X}{b:02X}\" stroke-width=\"{}\" stroke-linejoin=\"round\" stroke-linecap=\"round\"{dash} points=\"{}\"/>",
+                stroke.width,
+                pts.join(" ")
+            ));
+        }
+    }
+
+    /// Appends the layer's curves to the SVG document `svg`, clipped to the plotting area;
+    /// `id` names the clip path (unique within the document, and within a page that inlines
+    /// several plots: derive it from the plot's kind and its data).
+    pub fn append_to(self, svg: &mut String, id: &str) {
+        if self.items.is_empty() {
+            return;
+        }
+        let (l, t, r, b) = self.rect;
+        let mut layer = format!(
+            "<defs><clipPath id=\"{id}\"><rect x=\"{l}\" y=\"{t}\" width=\"{}\" height=\"{}\"/></clipPath></defs>\n<g clip-path=\"url(#{id})\">\n",
+            r - l + 1.0,
+            b - t + 1.0
+        );
+        for item in self.items {
+            layer.push_str(&item);
+            layer.push('\n');
+        }
+        layer.push_str("</g>\n");
+        match svg.rfind("</svg>") {
+            Some(i) => svg.insert_str(i, &layer),
+            None => svg.push_str(&layer),
+        }
+    }
+}
+
+/// A pixel coordinate to 0.01 px, without trailing zeros.
+fn px(v: f64) -> String {
+    let s = format!("{v:.2}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" { "0".into() } else { s.to_string() }
+}
+
+/// A clip-path id unique to a plot: `kind` and a hash of the numbers it draws.
+pub(crate) fn plot_id(kind: &str, numbers: impl Iterator<Item = f64>) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for v in numbers {
+        for b in v.to_bits().to_le_bytes() {
+            h ^= u64::from(b);
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+    format!("{kind}-{h:016x}")
+}
+
+/// The mark of a legend entry.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Mark {
+    /// A line sample.
+    Line(Stroke),
+    /// An open circle.
+    Circle(RGBColor),
+    /// A shaded band.
+    Band(RGBColor, f64),
+}
+
+/// The legend drawn in rows above the plot (never over the data): each entry a mark and a
+/// label. Returns nothing drawn for no entries.
+pub(crate) struct Legend {
+    pub entries: Vec<(Mark, String)>,
+}
+
+/// Legend font size (px).
+pub(crate) const LEGEND_FONT: u32 = 15;
+const LEGEND_ROW: u32 = 22;
+
+impl Legend {
+    /// The entries laid out in rows across `width` px: (x, row) of each.
+    fn layout(&self, width: u32) -> Vec<(u32, u32)> {
+        let (mut x, mut row) = (0u32, 0u32);
+        let mut out = Vec::new();
+        for (_, label) in &self.entries {
+            let w = 34 + text_width(label, LEGEND_FONT) + 22;
+            if x > 0 && x + w > width {
+                x = 0;
+                row += 1;
+            }
+            out.push((x, row));
+            x += w;
+        }
+        out
+    }
+
+    /// The height the legend takes on a canvas `width` px wide.
+    pub fn height(&self, width: u32) -> u32 {
+        match self.layout(width).last() {
+            Some((_, row)) => (row + 1) * LEGEND_ROW + 8,
+            None => 0,
+        }
+    }
+
+    /// Draws the legend on `area` (a strip of [`Legend::height`]), from `left` px.
+    pub fn draw<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, plotters::coord::Shift>,
+        left: i32,
+    ) -> Result<(), AnalysisError> {
+        let (w, _) = area.dim_in_pixel();
+        let width = w.saturating_sub(left.max(0) as u32 + 20);
+        let font = (FONT, LEGEND_FONT).into_font().color(&BLACK);
+        for ((mark, label), (x, row)) in self.entries.iter().zip(self.layout(width)) {
+            let x = left + x as i32;
+            let y = 4 + (row * LEGEND_ROW) as i32 + LEGEND_ROW as i32 / 2;
+            match *mark {
+                Mark::Line(s) => {
+                    let style = s.color.stroke_width(s.width.round().max(1.0) as u32);
+                    if s.dash.is_some() {
+                        for (a, b) in [(0, 8), (12, 20), (24, 28)] {
+                            area.draw(&PathElement::new(vec![(x + a, y), (x + b, y)], style))
+                                .map_err(plot_err)?;
+                        }
+                    } else {
+                        area.draw(&PathElement::new(vec![(x, y), (x + 28, y)], style))
+                            .map_err(plot_err)?;
+                    }
+                }
+                Mark::Circle(c) => area
+                    .draw(&Circle::new((x + 14, y), 6, c.stroke_width(2)))
+                    .map_err(plot_err)?,
+                Mark::Band(c, a) => area
+                    .draw(&Rectangle::new(
+                        [(x, y - 7), (x + 28, y + 7)],
+                        c.mix(a).filled(),
+                    ))
+                    .map_err(plot_err)?,
+            }
+            area.draw(&Text::new(label.clone(), (x + 34, y - 8), font.clone()))
+                .map_err(plot_err)?;
+        }
+        Ok(())
+    }
+}
+
+/// An estimate of the width (px) of `text` in the sans-serif font at `size` px.
+pub(crate) fn text_width(text: &str, size: u32) -> u32 {
+    (text.chars().count() as f64 * f64::from(size) * 0.56).ceil() as u32
+}
+
+/// The legend entries of the whirl styles.
+pub(crate) fn whirl_legend() -> Vec<(Mark, String)> {
+    vec![
+        (
+            Mark::Line(Stroke::solid(FORWARD, 2.0)),
+            "forward whirl".into(),
+        ),
+        (
+            Mark::Line(Stroke::dashed(BACKWARD, 2.0)),
+            "backward whirl".into(),
+        ),
+        (
+            Mark::Line(Stroke::solid(OTHER, 2.0)),
+            "planar / mixed whirl".into(),
+        ),
+    ]
+}
+
+/// Adds each track to `curves` against speed (rpm), `y` of each point, in runs of equal
+/// whirl (solid forward, dashed backward, solid planar/mixed).
+pub(crate) fn whirl_curves(
+    curves: &mut Curves,
+    tracks: &[ModeTrack],
+    y: impl Fn(&TrackPoint) -> f64,
+) {
+    for t in tracks {
+        let pts: Vec<(f64, f64, _)> = t
+            .points
+            .iter()
+            .map(|p| (p.speed_rpm, y(p), p.whirl))
+            .collect();
+        for (whirl, run) in whirl_runs(&pts) {
+            let (color, dashed) = whirl_style(whirl);
+            let stroke = if dashed {
+                Stroke::dashed(color, 2.0)
+            } else {
+                Stroke::solid(color, 2.0)
+            };
+            curves.line(run, stroke);
+        }
+    }
 }

@@ -15,8 +15,8 @@ mod rotor;
 mod shaft_mode;
 mod stability;
 
-pub use bode::{bode_svg, polar_svg};
-pub use campbell::campbell_svg;
+pub use bode::{BodeOptions, bode_svg, bode_svg_with, polar_svg, unwrapped_phase};
+pub use campbell::{CampbellPlot, campbell_frequency_limit, campbell_svg, campbell_svg_with};
 pub use geometry::{DiskMark, GeometryNode, RotorGeometry, ShaftSection, SupportKind, SupportMark};
 pub use mode_shape::mode_shapes_svg;
 pub use orbit::orbit_svg;
@@ -24,7 +24,7 @@ pub use rotor::rotor_svg;
 pub use shaft_mode::{
     ElementInterpolation, ShaftModeCurves, shaft_mode_curves, shaft_mode_shapes_svg,
 };
-pub use stability::log_dec_svg;
+pub use stability::{LOG_DEC_ACCEPTANCE, LogDecScale, log_dec_svg};
 
 use super::error::AnalysisError;
 
