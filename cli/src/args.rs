@@ -113,6 +113,9 @@ pub enum Command {
         /// Also write the diagram as SVG.
         #[arg(long, value_name = "FILE")]
         svg: Option<PathBuf>,
+        /// Top of the SVG's frequency axis (Hz); default: 1X at the top speed + 25 %.
+        #[arg(long, value_name = "HZ", requires = "svg")]
+        max_frequency: Option<f64>,
     },
     /// Critical speeds: where a tracked mode meets the excitation line N × speed.
     Critical {
@@ -159,6 +162,9 @@ pub enum Command {
         /// Also write a Bode plot as SVG.
         #[arg(long, value_name = "FILE")]
         svg: Option<PathBuf>,
+        /// A logarithmic amplitude axis in the Bode plot (small peaks beside large ones).
+        #[arg(long, requires = "svg")]
+        log_amplitude: bool,
     },
     /// The time response at constant speed to the model's unbalance.
     Time {

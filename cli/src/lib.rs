@@ -54,9 +54,15 @@ pub fn run_cli(cli: Cli) -> Result<String> {
             let m = load(&model)?;
             commands::modal::run(&m, speed_rpm, json)
         }
-        Command::Campbell { model, speeds, svg } => {
+        Command::Campbell {
+            model,
+            speeds,
+            svg,
+            max_frequency,
+        } => {
             let m = load(&model)?;
-            commands::campbell::run_campbell(&m, speeds.as_deref(), svg.as_deref(), json)
+            let svg = svg.as_deref().map(|p| (p, max_frequency));
+            commands::campbell::run_campbell(&m, speeds.as_deref(), svg, json)
         }
         Command::Critical {
             model,
@@ -76,14 +82,16 @@ pub fn run_cli(cli: Cli) -> Result<String> {
             dofs,
             operating_rpm,
             svg,
+            log_amplitude,
         } => {
             let m = load(&model)?;
+            let svg = svg.as_deref().map(|p| (p, log_amplitude));
             commands::unbalance::run(
                 &m,
                 speeds.as_deref(),
                 dofs.as_deref(),
                 operating_rpm.as_deref(),
-                svg.as_deref(),
+                svg,
                 json,
             )
         }

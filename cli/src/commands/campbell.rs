@@ -327,17 +327,27 @@ pub fn write_file(path: &Path, text: &str) -> Result<()> {
 pub fn run_campbell(
     model: &Loaded,
     speeds: Option<&str>,
-    svg: Option<&Path>,
+    svg: Option<(&Path, Option<f64>)>,
     json: bool,
 ) -> Result<String> {
+    if let Some((_, Some(f))) = svg
+        && !(f.is_finite() && f > 0.0)
+    {
+        return Err(CliError::Argument(format!(
+            "--max-frequency {f}: must be a positive number of Hz"
+        )));
+    }
     let spec = speeds_or_default(model, speeds, DEFAULT_COUNT)?;
     let d = diagram(model, &spec)?;
     let c = criticals(model, &d, &[1.0])?;
     let j = campbell_json(model, &d, &c);
-    if let Some(path) = svg {
-        let s = plot::campbell_svg(&d, &c, &[1.0]).map_err(|e| model.analysis_error(e))?;
+    if let Some((path, max_frequency_hz)) = svg {
+        let options = plot::CampbellPlot { max_frequency_hz };
+        let s = plot::campbell_svg_with(&d, &c, &[1.0], &options)
+            .map_err(|e| model.analysis_error(e))?;
         write(path, &s)?;
     }
+    let svg = svg.map(|(p, _)| p);
     if json {
         return Ok(output::json(&j));
     }

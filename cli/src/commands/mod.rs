@@ -17,7 +17,7 @@ use crate::error::{CliError, Result};
 
 /// rpm → rad/s.
 pub fn rpm_to_rad_s(rpm: f64) -> f64 {
-    rpm * std::f64::consts::PI / 30.0
+    rotorgen::analysis::rpm_to_rad_s(rpm)
 }
 
 /// Checks a speed given on the command line.

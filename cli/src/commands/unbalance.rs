@@ -403,7 +403,7 @@ pub fn run(
     speeds: Option<&str>,
     dofs: Option<&str>,
     operating: Option<&str>,
-    svg: Option<&Path>,
+    svg: Option<(&Path, bool)>,
     json: bool,
 ) -> Result<String> {
     let dofs = match dofs {
@@ -419,16 +419,26 @@ pub fn run(
     };
     let onset = onset_rpm(model, &mut d)?;
     let u = compute(model, &speeds_rpm, &dofs, operating, onset)?;
-    if let Some(path) = svg {
+    if let Some((path, log_amplitude)) = svg {
         let plot_dofs = if dofs.is_empty() {
             default_plot_dofs(model, &u.response)
         } else {
             dofs.clone()
         };
         let refs: Vec<&str> = plot_dofs.iter().map(String::as_str).collect();
-        let s = plot::bode_svg(&u.response, &refs).map_err(|e| model.analysis_error(e))?;
+        let options = plot::BodeOptions {
+            log_amplitude,
+            critical_speeds_rpm: crate::commands::campbell::criticals(model, &d, &[1.0])?
+                .iter()
+                .map(|c| c.speed_rpm)
+                .collect(),
+            operating_range_rpm: Some(operating.rpm),
+        };
+        let s = plot::bode_svg_with(&u.response, &refs, &options)
+            .map_err(|e| model.analysis_error(e))?;
         write_file(path, &s)?;
     }
+    let svg = svg.map(|(p, _)| p);
     if json {
         return Ok(output::json(&u.json));
     }

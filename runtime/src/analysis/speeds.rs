@@ -10,10 +10,24 @@ pub fn rpm_to_rad_s(rpm: f64) -> f64 {
     rpm * std::f64::consts::TAU / 60.0
 }
 
-/// rad/s → rpm.
-#[inline]
+/// rad/s → rpm. A speed that came from [`rpm_to_rad_s`] of a short decimal (`500`,
+/// `1234.5`) returns that decimal exactly, not `499.99999999999994`: of the values within
+/// rounding of the quotient, the one with the fewest decimals (up to 6) that converts back
+/// to the same `rad_s` is returned.
 pub fn rad_s_to_rpm(rad_s: f64) -> f64 {
-    rad_s * 60.0 / std::f64::consts::TAU
+    let rpm = rad_s * 60.0 / std::f64::consts::TAU;
+    if !rpm.is_finite() {
+        return rpm;
+    }
+    let mut scale = 1.0;
+    for _ in 0..=6 {
+        let c = (rpm * scale).round() / scale;
+        if rpm_to_rad_s(c) == rad_s {
+            return c;
+        }
+        scale *= 10.0;
+    }
+    rpm
 }
 
 /// Evenly spaced speeds from `start` to `end` (rad/s), both included.
@@ -27,6 +41,10 @@ pub fn rad_s_to_rpm(rad_s: f64) -> f64 {
 /// assert_eq!(s.len(), 301);
 /// assert!((s[300] - 30_000.0 * std::f64::consts::TAU / 60.0).abs() < 1e-9);
 /// assert!(SpeedRange::new(10.0, 5.0, 3).speeds().is_err());
+/// // Round rpm stay round: 500 rpm, not 499.99999999999994.
+/// let rpm: Vec<f64> = s.iter().map(|w| rotorgen::analysis::rad_s_to_rpm(*w)).collect();
+/// assert_eq!(rpm[5], 500.0);
+/// assert!(rpm.iter().enumerate().all(|(i, n)| *n == 100.0 * i as f64));
 /// # Ok::<(), rotorgen::analysis::AnalysisError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -37,12 +55,21 @@ pub struct SpeedRange {
     pub end: f64,
     /// Number of speeds (≥ 1; 1 only when `start == end`).
     pub points: usize,
+    /// Given in rpm ([`SpeedRange::rpm`]): the speeds are evenly spaced in rpm and converted
+    /// one by one, so that round rpm values stay round ([`rad_s_to_rpm`]).
+    #[serde(skip)]
+    pub given_in_rpm: bool,
 }
 
 impl SpeedRange {
     /// A range in rad/s.
     pub fn new(start: f64, end: f64, points: usize) -> Self {
-        SpeedRange { start, end, points }
+        SpeedRange {
+            start,
+            end,
+            points,
+            given_in_rpm: false,
+        }
     }
 
     /// A range given in rpm (stored in rad/s).
@@ -51,6 +78,7 @@ impl SpeedRange {
             start: rpm_to_rad_s(start_rpm),
             end: rpm_to_rad_s(end_rpm),
             points,
+            given_in_rpm: true,
         }
     }
 
@@ -71,9 +99,18 @@ impl SpeedRange {
         if self.points == 1 {
             return Ok(vec![self.start]);
         }
-        let step = (self.end - self.start) / (self.points - 1) as f64;
+        let (a, b, to_rad_s): (f64, f64, fn(f64) -> f64) = if self.given_in_rpm {
+            (
+                rad_s_to_rpm(self.start),
+                rad_s_to_rpm(self.end),
+                rpm_to_rad_s,
+            )
+        } else {
+            (self.start, self.end, |w| w)
+        };
+        let step = (b - a) / (self.points - 1) as f64;
         let mut v: Vec<f64> = (0..self.points)
-            .map(|i| self.start + step * i as f64)
+            .map(|i| to_rad_s(a + step * i as f64))
             .collect();
         if let Some(last) = v.last_mut() {
             *last = self.end;
