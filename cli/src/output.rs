@@ -59,15 +59,46 @@ pub fn num(x: f64) -> String {
     }
 }
 
-/// A dense matrix as aligned rows.
+/// `x` with `decimals` decimals, never `-0.000` (a value that rounds to zero is `0.000`).
+pub fn fixed(x: f64, decimals: usize) -> String {
+    let s = format!("{x:.decimals$}");
+    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
+        s[1..].to_string()
+    } else {
+        s
+    }
+}
+
+/// The cells of one column in one number format: scientific (4 decimals) for every cell when
+/// any non-zero value needs it (|x| ≥ 1e6 or < 1e-3), else [`num`].
+pub fn column(values: &[f64]) -> Vec<String> {
+    let sci = values
+        .iter()
+        .any(|x| *x != 0.0 && !(1e-3..1e6).contains(&x.abs()));
+    values
+        .iter()
+        .map(|&x| {
+            if sci && x != 0.0 {
+                format!("{x:.4e}")
+            } else {
+                num(x)
+            }
+        })
+        .collect()
+}
+
+/// A dense matrix as aligned rows, each column in one number format ([`column`]).
 pub fn matrix(m: &nalgebra::DMatrix<f64>, labels: &[String]) -> String {
     let headers: Vec<&str> = std::iter::once("")
         .chain(labels.iter().map(String::as_str))
         .collect();
+    let columns: Vec<Vec<String>> = (0..m.ncols())
+        .map(|j| column(&m.column(j).iter().copied().collect::<Vec<_>>()))
+        .collect();
     let rows: Vec<Vec<String>> = (0..m.nrows())
         .map(|i| {
             std::iter::once(labels.get(i).cloned().unwrap_or_default())
-                .chain((0..m.ncols()).map(|j| num(m[(i, j)])))
+                .chain(columns.iter().map(|c| c[i].clone()))
                 .collect()
         })
         .collect();
@@ -171,6 +202,21 @@ mod tests {
         assert_eq!(num(12.3456), "12.35");
         assert_eq!(num(1.0e7), "1.0000e7");
         assert_eq!(num(0.3375), "0.3375");
+    }
+
+    #[test]
+    fn one_format_per_column() {
+        // The K column of issue 15: "920388" beside "1.2876e7".
+        assert_eq!(
+            column(&[920_388.0, 1.2876e7, 0.0]),
+            ["9.2039e5", "1.2876e7", "0"]
+        );
+        assert_eq!(column(&[920_388.0, 5.0]), ["920388", "5.000"]);
+        let m = nalgebra::DMatrix::from_row_slice(2, 2, &[920_388.0, 1.0, 1.2876e7, 2.0]);
+        let t = matrix(&m, &["a".into(), "b".into()]);
+        assert!(t.contains("9.2039e5") && !t.contains("920388"), "{t}");
+        assert_eq!(fixed(-0.0001, 3), "0.000");
+        assert_eq!(fixed(-0.5, 3), "-0.500");
     }
 
     #[test]

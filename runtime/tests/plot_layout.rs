@@ -109,11 +109,11 @@ fn campbell_axis_spans_the_excitation_not_every_mode() {
     let b = plot_boxes(&svg)[0];
     let ticks = y_tick_values(&svg, b);
     let max_tick = ticks.iter().copied().fold(0.0, f64::max);
-    assert!(max_tick <= 625.0 && max_tick >= 500.0, "{ticks:?}");
-    // Every critical speed lies in the upper 75 % of the axis or more: not squeezed.
-    for c in &crit {
-        assert!(c.frequency_hz <= limit);
-    }
+    assert!((500.0..=625.0).contains(&max_tick), "{ticks:?}");
+    // The 1X critical speeds all lie on the axis, in its lower part no longer squeezed:
+    // the highest sits above a third of the axis.
+    let highest = crit.iter().map(|c| c.frequency_hz).fold(0.0, f64::max);
+    assert!(highest <= limit && highest > limit / 3.0, "{highest} of {limit}");
     // --max-frequency.
     let svg = campbell_svg_with(
         &d,

@@ -142,7 +142,7 @@ pub fn rows(j: &ModalJson) -> Vec<Vec<String>> {
                 output::num(m.damping_ratio),
                 output::num(m.log_dec),
                 whirl_name(m.whirl).to_string(),
-                format!("{:.3}", m.whirl_ratio),
+                output::fixed(m.whirl_ratio, 3),
             ]
         })
         .collect()

@@ -85,7 +85,7 @@ pub fn unwrapped_phase(speeds_rpm: &[f64], amplitude: &[f64], phase_deg: &[f64])
     let mut out = Vec::with_capacity(phase_deg.len());
     let mut prev: Option<f64> = None;
     for ((&n, &a), &p) in speeds_rpm.iter().zip(amplitude).zip(phase_deg) {
-        if n == 0.0 || !(a > peak * 1e-12) || !p.is_finite() {
+        if n == 0.0 || a.is_nan() || a <= peak * 1e-12 || !p.is_finite() {
             out.push(f64::NAN);
             continue;
         }

@@ -38,6 +38,25 @@ pub fn orbit_svg(
         ))
     })?;
     let (x, y) = (q[st.x] * 1e6, q[st.y] * 1e6);
+    // Axis names and units from the coordinates themselves: an angle in µrad, never µm.
+    let unit = |i: usize| match response.dofs.get(i).map(|d| d.unit) {
+        Some("rad") => "µrad",
+        _ => "µm",
+    };
+    let name = |i: usize| {
+        response
+            .dofs
+            .get(i)
+            .map_or_else(|| format!("q{i}"), |d| d.dof.clone())
+    };
+    let (ux, uy) = (unit(st.x), unit(st.y));
+    let (nx, ny) = (name(st.x), name(st.y));
+    let place = if station.trim().is_empty() {
+        format!("{nx}, {ny}")
+    } else {
+        format!("station {station}")
+    };
+    let semi_unit = if ux == uy { ux } else { "µm, µrad" };
     let e = OrbitEllipse::from_amplitudes(x, y);
     let at = |t: f64| {
         let r = Complex64::from_polar(1.0, t);
@@ -65,10 +84,14 @@ pub fn orbit_svg(
                         .is_some_and(|o| response.speeds_rad_s[speed_index] >= o);
                     if unstable {
                         format!(
-                            "Orbit at {station}, {rpm:.0} rpm: above the stability onset, no steady orbit"
+                            "Orbit at {place}, {} rpm: above the stability onset, no steady orbit",
+                            number(rpm.round())
                         )
                     } else {
-                        format!("Orbit at station {station}, {rpm:.0} rpm ({sense} whirl)")
+                        format!(
+                            "Orbit at {place}, {} rpm ({sense} whirl)",
+                            number(rpm.round())
+                        )
                     }
                 },
                 (FONT, 22),
@@ -79,11 +102,7 @@ pub fn orbit_svg(
             .y_label_area_size(80)
             .build_cartesian_2d(-r..r, -r..r)
             .map_err(plot_err)?;
-        draw_mesh(
-            &mut chart,
-            format!("x{station} (µm)"),
-            format!("y{station} (µm)"),
-        )?;
+        draw_mesh(&mut chart, format!("{nx} ({ux})"), format!("{ny} ({uy})"))?;
         let color = whirl_style(e.direction).0;
         chart
             .draw_series(LineSeries::new(pts, color.stroke_width(2)))
@@ -115,8 +134,10 @@ pub fn orbit_svg(
             ))
             .map_err(plot_err)?
             .label(format!(
-                "semi-axes {:.3} / {:.3} µm, inclination {:.1}°",
-                e.semi_major, e.semi_minor, e.inclination_deg
+                "semi-axes {} / {} {semi_unit}, inclination {}°",
+                number(e.semi_major),
+                number(e.semi_minor),
+                number((e.inclination_deg * 10.0).round() / 10.0)
             ))
             .legend(move |(x, y)| {
                 PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
