@@ -353,7 +353,7 @@ fn phase_panel(
         .x_label_formatter(&tick)
         .y_label_formatter(&tick)
         .x_desc("Rotor speed (rpm)")
-        .y_desc("Phase (deg, unwrapped)")
+        .y_desc("Phase (deg)")
         .y_labels(labels)
         .label_style((FONT, 16))
         .axis_desc_style((FONT, 18))
