@@ -76,16 +76,12 @@ pub fn run_cli(cli: Cli) -> Result<String> {
             speeds,
             svg,
             window,
+            max_frequency,
         } => {
             let m = load(&model)?;
             let options = commands::modal::options(&window)?;
-            commands::campbell::run_campbell_with(
-                &m,
-                speeds.as_deref(),
-                svg.as_deref(),
-                &options,
-                json,
-            )
+            let svg = svg.as_deref().map(|p| (p, max_frequency));
+            commands::campbell::run_campbell_with(&m, speeds.as_deref(), svg, &options, json)
         }
         Command::Critical {
             model,
@@ -105,14 +101,16 @@ pub fn run_cli(cli: Cli) -> Result<String> {
             dofs,
             operating_rpm,
             svg,
+            log_amplitude,
         } => {
             let m = load(&model)?;
+            let svg = svg.as_deref().map(|p| (p, log_amplitude));
             commands::unbalance::run(
                 &m,
                 speeds.as_deref(),
                 dofs.as_deref(),
                 operating_rpm.as_deref(),
-                svg.as_deref(),
+                svg,
                 json,
             )
         }
@@ -144,6 +142,7 @@ pub fn run_cli(cli: Cli) -> Result<String> {
             speeds,
             operating_rpm,
         } => {
+            commands::prepare_out_dir(&out)?;
             let m = load(&model)?;
             let opts = commands::report::Options {
                 speeds: speeds.as_deref(),

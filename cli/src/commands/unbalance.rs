@@ -12,7 +12,7 @@ use rotorgen::analysis::{
 };
 
 use crate::commands::campbell::write_file;
-use crate::error::Result;
+use crate::error::{CliError, Result};
 use crate::model::Loaded;
 use crate::output;
 use crate::sweep::{
@@ -129,10 +129,26 @@ impl Operating {
     /// `--operating-rpm`, or the default of `spec`.
     pub fn from_flag(flag: Option<&str>, spec: &SpeedSpec) -> Result<Self> {
         Ok(match flag {
-            Some(o) => Operating {
-                rpm: parse_operating(o)?,
-                is_default: false,
-            },
+            Some(o) => {
+                let (lo, hi) = parse_operating(o)?;
+                let (a, b) = (
+                    spec.start_rpm.min(spec.stop_rpm),
+                    spec.start_rpm.max(spec.stop_rpm),
+                );
+                if lo < a || hi > b {
+                    return Err(CliError::Argument(format!(
+                        "--operating-rpm {o}: the operating range must lie inside the sweep \
+                         ({} to {} rpm), where the critical speeds are known; widen --speeds \
+                         or narrow the range",
+                        crate::output::num(a),
+                        crate::output::num(b)
+                    )));
+                }
+                Operating {
+                    rpm: (lo, hi),
+                    is_default: false,
+                }
+            }
             None => Operating {
                 rpm: default_operating(spec),
                 is_default: true,
@@ -389,7 +405,7 @@ pub fn run(
     speeds: Option<&str>,
     dofs: Option<&str>,
     operating: Option<&str>,
-    svg: Option<&Path>,
+    svg: Option<(&Path, bool)>,
     json: bool,
 ) -> Result<String> {
     let dofs = match dofs {
@@ -405,16 +421,26 @@ pub fn run(
     };
     let onset = onset_rpm(model, &mut d)?;
     let u = compute(model, &speeds_rpm, &dofs, operating, onset)?;
-    if let Some(path) = svg {
+    if let Some((path, log_amplitude)) = svg {
         let plot_dofs = if dofs.is_empty() {
             default_plot_dofs(model, &u.response)
         } else {
             dofs.clone()
         };
         let refs: Vec<&str> = plot_dofs.iter().map(String::as_str).collect();
-        let s = plot::bode_svg(&u.response, &refs).map_err(|e| model.analysis_error(e))?;
+        let options = plot::BodeOptions {
+            log_amplitude,
+            critical_speeds_rpm: crate::commands::campbell::criticals(model, &d, &[1.0])?
+                .iter()
+                .map(|c| c.speed_rpm)
+                .collect(),
+            operating_range_rpm: Some(operating.rpm),
+        };
+        let s = plot::bode_svg_with(&u.response, &refs, &options)
+            .map_err(|e| model.analysis_error(e))?;
         write_file(path, &s)?;
     }
+    let svg = svg.map(|(p, _)| p);
     if json {
         return Ok(output::json(&u.json));
     }
