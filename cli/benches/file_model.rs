@@ -18,8 +18,7 @@ fn bench(c: &mut Criterion) {
             let d = derive_model(&seed::eight_dof_spec()).ok()?;
             let opts = rotorgen_lagrange::codegen::Options::new("EightDof", &d.names);
             let items = rotorgen_lagrange::codegen::generate(&d, &opts).ok()?;
-            let file = syn::parse_file(&items).ok()?;
-            Some(prettyplease::unparse(&file))
+            rotorgen_lagrange::codegen::pretty(&items).ok()
         })
     });
     g.bench_function("model file: TOML + parse + derive + metadata", |b| {

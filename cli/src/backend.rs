@@ -12,12 +12,12 @@ use rotorgen::{DynMatrices, ModelError, ModelInfo, SystemMatrices};
 #[derive(Debug)]
 pub enum Backend {
     /// Derived at run time by the engine (model files, `chain`).
-    Derived(DerivedModel),
+    Derived(Box<DerivedModel>),
     /// Compiled with `#[derive(Model)]` (the fixed built-ins).
     Compiled(Compiled),
     /// A matrix file (`.json`, the [`MatrixModel`] schema): numbers only, no symbolic
     /// equations and no parameters.
-    Matrix(MatrixModel),
+    Matrix(Box<MatrixModel>),
     /// A station file (`.toml` with `[[shaft]]`): a shaft line of elements, disks, bearings
     /// and seals at nodes, assembled numerically; no symbolic equations and no parameters.
     Station(Box<Rotor>),

@@ -60,7 +60,7 @@ impl Loaded {
     /// a matrix file).
     pub(crate) fn meta(&self) -> Option<&DerivedModel> {
         match &self.backend {
-            Backend::Derived(m) => Some(m),
+            Backend::Derived(m) => Some(m.as_ref()),
             Backend::Compiled(c) => Some(c.meta()),
             Backend::Matrix(_) | Backend::Station(_) => None,
         }
@@ -167,9 +167,9 @@ impl Loaded {
     /// file's `[[stations]]` or the matrix file's `station_positions`).
     pub fn as_dyn(&self) -> &dyn DynMatrices {
         match &self.backend {
-            Backend::Derived(m) => m,
+            Backend::Derived(m) => m.as_ref(),
             Backend::Compiled(c) => c,
-            Backend::Matrix(m) => m,
+            Backend::Matrix(m) => m.as_ref(),
             Backend::Station(r) => r.as_ref(),
         }
     }
@@ -281,7 +281,7 @@ pub fn resolve(model: &str, stations: Option<usize>, params: Option<&Path>) -> R
         let path = Path::new(model);
         match path.extension().and_then(|e| e.to_str()) {
             Some("toml") => load_toml(path)?,
-            Some("json") => Backend::Matrix(load_matrix_file(path)?),
+            Some("json") => Backend::Matrix(Box::new(load_matrix_file(path)?)),
             _ => {
                 return Err(CliError::UnknownModel {
                     name: model.to_string(),
@@ -315,12 +315,12 @@ pub fn resolve(model: &str, stations: Option<usize>, params: Option<&Path>) -> R
 fn load_toml(path: &Path) -> Result<Backend> {
     // An unreadable file: the model loader's message (`cannot read the file`).
     let Ok(text) = std::fs::read_to_string(path) else {
-        return Ok(Backend::Derived(load_model_path(path)?));
+        return Ok(Backend::Derived(Box::new(load_model_path(path)?)));
     };
     Ok(match file_kind(&text) {
         FileKind::Station => Backend::Station(Box::new(load_station_path(path)?)),
         FileKind::Ross => Backend::Station(Box::new(load_ross_path(path)?)),
-        FileKind::Model => Backend::Derived(load_model_path(path)?),
+        FileKind::Model => Backend::Derived(Box::new(load_model_path(path)?)),
     })
 }
 

@@ -200,6 +200,18 @@ pub fn json_rows(v: &serde_json::Value) -> String {
     s
 }
 
+/// The name of a whirl direction, in tables and JSON (one home for `modal`, `campbell` and
+/// `report`).
+pub fn whirl_name(w: WhirlDirection) -> &'static str {
+    match w {
+        WhirlDirection::Forward => "forward",
+        WhirlDirection::Backward => "backward",
+        WhirlDirection::Planar => "planar",
+        WhirlDirection::Mixed => "mixed",
+        WhirlDirection::None => "none",
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -237,17 +249,5 @@ mod tests {
             ],
         );
         assert_eq!(t, "a     value\n----  -----\nx       1.5\nlong     10\n");
-    }
-}
-
-/// The name of a whirl direction, in tables and JSON (one home for `modal`, `campbell` and
-/// `report`).
-pub fn whirl_name(w: WhirlDirection) -> &'static str {
-    match w {
-        WhirlDirection::Forward => "forward",
-        WhirlDirection::Backward => "backward",
-        WhirlDirection::Planar => "planar",
-        WhirlDirection::Mixed => "mixed",
-        WhirlDirection::None => "none",
     }
 }

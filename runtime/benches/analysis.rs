@@ -64,7 +64,6 @@ fn unbalance_336(c: &mut Criterion) {
     group.finish();
 }
 
-
 /// The lowest 12 modes of the 336-DOF beam at one speed: partial against dense.
 fn partial_modal(c: &mut Criterion) {
     let model = common::beam_model(84);

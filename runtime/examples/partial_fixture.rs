@@ -17,16 +17,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let speeds = [500.0, 1100.0];
     for (k, &spin) in speeds.iter().enumerate() {
         let m = modal_analysis_with(&rotor, spin, &ModalOptions::all_modes())?;
-        write!(out, "{{\"speed_rad_s\": {spin:?}, \"modes\": [\n")?;
+        writeln!(out, "{{\"speed_rad_s\": {spin:?}, \"modes\": [")?;
         for (i, mode) in m.modes.iter().take(14).enumerate() {
             let shape: Vec<String> = mode
                 .shape
                 .iter()
                 .map(|c| format!("[{:?}, {:?}]", c.re, c.im))
                 .collect();
-            write!(
+            writeln!(
                 out,
-                "{{\"eigenvalue\": [{:?}, {:?}], \"error_bound\": {:?}, \"shape\": [{}]}}{}\n",
+                "{{\"eigenvalue\": [{:?}, {:?}], \"error_bound\": {:?}, \"shape\": [{}]}}{}",
                 mode.eigenvalue.re,
                 mode.eigenvalue.im,
                 mode.error_bound.unwrap_or(0.0),
@@ -38,7 +38,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 }
             )?;
         }
-        write!(out, "]}}{}\n", if k + 1 < speeds.len() { "," } else { "" })?;
+        writeln!(out, "]}}{}", if k + 1 < speeds.len() { "," } else { "" })?;
     }
     out.push_str("]}\n");
     std::fs::write(

@@ -113,7 +113,10 @@ fn campbell_axis_spans_the_excitation_not_every_mode() {
     // The 1X critical speeds all lie on the axis, in its lower part no longer squeezed:
     // the highest sits above a third of the axis.
     let highest = crit.iter().map(|c| c.frequency_hz).fold(0.0, f64::max);
-    assert!(highest <= limit && highest > limit / 3.0, "{highest} of {limit}");
+    assert!(
+        highest <= limit && highest > limit / 3.0,
+        "{highest} of {limit}"
+    );
     // --max-frequency.
     let svg = campbell_svg_with(
         &d,

@@ -49,12 +49,12 @@ fn backward_error<M: DynMatrices + ?Sized>(
         let (mut res, mut norm_d) = (0.0f64, 0.0f64);
         for i in 0..n {
             let (mut acc, mut row) = (-f[i], 0.0);
-            for j in 0..n {
+            for (j, qj) in q.iter().enumerate() {
                 let d = num_complex::Complex64::new(
                     m.stiffness[(i, j)] - w * w * m.mass[(i, j)],
                     w * m.damping[(i, j)] + w * w * m.gyroscopic[(i, j)],
                 );
-                acc += d * q[j];
+                acc += d * qj;
                 row += d.norm();
             }
             res = res.max(acc.norm());

@@ -150,7 +150,7 @@ pub fn load_builtin(name: &str, stations: Option<usize>) -> Option<Result<Backen
                 },
                 None => stations,
             };
-            chain::load(n.unwrap_or(CHAIN_DEFAULT_STATIONS)).map(Backend::Derived)
+            chain::load(n.unwrap_or(CHAIN_DEFAULT_STATIONS)).map(|m| Backend::Derived(Box::new(m)))
         }
         _ => return None,
     })

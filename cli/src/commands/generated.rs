@@ -25,7 +25,7 @@ pub fn source(model: &Loaded) -> Result<String> {
             let d = m.derivation();
             let mut opts = codegen::Options::new(m.name(), &d.names);
             opts.metadata = codegen::Metadata {
-                description: DynMatrices::description(m),
+                description: DynMatrices::description(m.as_ref()),
                 speed_range_rpm: m.speed_range_rpm(),
                 operating_range_rpm: m.operating_range_rpm(),
             };
@@ -60,16 +60,14 @@ fn doc(text: &str) -> TokenStream {
     quote!(#[doc = #text])
 }
 
+/// A top-level parameter field: its name, its default value, its doc text.
+type TopField = (String, Option<f64>, String);
+
 /// The parameters of a run-time model grouped as its struct(s) will hold them: the top-level
 /// fields in order (a group has no value of its own), and each group's fields.
-fn grouped(
-    model: &Loaded,
-) -> (
-    Vec<(String, Option<f64>, String)>,
-    Vec<(String, Vec<Field>)>,
-) {
+fn grouped(model: &Loaded) -> (Vec<TopField>, Vec<(String, Vec<Field>)>) {
     let mut groups: Vec<(String, Vec<Field>)> = Vec::new();
-    let mut top: Vec<(String, Option<f64>, String)> = Vec::new();
+    let mut top: Vec<TopField> = Vec::new();
     for p in &model.params() {
         let doc = if p.unit.is_empty() {
             p.description.clone()

@@ -150,14 +150,16 @@ impl BandedLu {
         for c in 0..n {
             b.swap(c, self.pivots[c]);
             let bc = b[c];
-            for r in c + 1..=(c + kl).min(n.saturating_sub(1)) {
-                b[r] -= self.a[self.at(r, c)] * bc;
+            let last = (c + kl).min(n.saturating_sub(1));
+            for (r, x) in b.iter_mut().enumerate().take(last + 1).skip(c + 1) {
+                *x -= self.a[self.at(r, c)] * bc;
             }
         }
         for i in (0..n).rev() {
             let mut acc = b[i];
-            for j in i + 1..=(i + kl + ku).min(n - 1) {
-                acc -= self.a[self.at(i, j)] * b[j];
+            let last = (i + kl + ku).min(n - 1);
+            for (j, x) in b.iter().enumerate().take(last + 1).skip(i + 1) {
+                acc -= self.a[self.at(i, j)] * *x;
             }
             b[i] = acc / self.a[self.at(i, i)];
         }

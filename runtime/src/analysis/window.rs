@@ -8,7 +8,7 @@
 //! modes. The partial solver proves that it missed no eigenvalue inside (argument principle
 //! on det P(λ) around |λ| = R) and reports the proof in [`WindowInfo`].
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// State dimension (2 × DOFs) from which [`EigenMethod::Auto`] uses the partial solver.
 pub const KRYLOV_MIN_STATE: usize = 200;
@@ -134,7 +134,7 @@ impl ModalOptions {
 /// `eigenvalues_counted` (inside |λ| < R by the argument principle, conjugates and real ones
 /// included), `rigid_body_eigenvalues` (of those, at zero, not reported as modes), `shift`
 /// (the Krylov iteration's shift σ, 1/s).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct WindowInfo {
     /// R (rad/s).
     pub radius_rad_s: f64,

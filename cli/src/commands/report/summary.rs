@@ -7,9 +7,9 @@ use super::build::Analyses;
 use super::data::Report;
 use crate::commands::campbell::{CriticalJson, stability_line};
 use crate::commands::modal::ModalJson;
-use crate::output::whirl_name;
 use crate::commands::unbalance::{self, PeakJson, amplitude_text, peak_table};
 use crate::output;
+use crate::output::whirl_name;
 
 /// The summary lines: the sweep, the modes at each speed, the 1X critical speeds, the
 /// stability, the operating range, the largest peak `peak` and the unbalance notes.

@@ -6,9 +6,9 @@ use rotorgen::analysis::Forcing;
 use super::table::{Cell, Format, Table};
 use crate::commands::campbell::CriticalJson;
 use crate::commands::modal::{HEADERS, ModalJson};
-use crate::output::whirl_name;
 use crate::commands::unbalance::{PEAK_HEADERS, PeakJson, peak_rows};
 use crate::model::ParamEntry;
+use crate::output::whirl_name;
 
 /// The parameters: key, value, unit, description.
 pub fn parameters(params: &[ParamEntry]) -> Table {

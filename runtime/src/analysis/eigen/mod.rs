@@ -32,7 +32,7 @@ use faer::linalg::evd::{self, ComputeEigenvectors};
 use faer::{Mat, Par};
 use nalgebra::DMatrix;
 use num_complex::Complex64;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::cell::RefCell;
 
 use super::error::AnalysisError;
@@ -57,7 +57,7 @@ use pencil::{PencilWork, capped_bound, pencil_vector_loaded};
 
 /// Which back end computed a modal analysis (JSON: `"small"`, `"faer"`,
 /// `"faer_after_small_failed"`, `"krylov"`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum EigenSolverPath {
     /// The small solver (state dimension ≤ 64): balanced Hessenberg QR, inverse iteration.
