@@ -603,10 +603,17 @@ fn angle_units_come_from_the_declaration_not_the_names() {
         }
     }
     let bad = dir.join("bad.toml");
-    std::fs::write(&bad, renamed_tilts("angles = [\"tx3\", \"tz3\"]\n", true)).unwrap();
+    let text = renamed_tilts("angles = [\"tx3\", \"tz3\"]\n", true);
+    std::fs::write(&bad, &text).unwrap();
+    // The error points at the `angles` line, wherever the file puts it.
+    let line = 1 + text
+        .lines()
+        .position(|l| l.starts_with("angles = "))
+        .unwrap();
     let e = fails(&["unbalance", bad.to_str().unwrap()]);
     assert!(
-        e.contains("bad.toml:9:") && e.contains("`tz3` is not a declared coordinate"),
+        e.contains(&format!("bad.toml:{line}:"))
+            && e.contains("`tz3` is not a declared coordinate"),
         "{e}"
     );
 }

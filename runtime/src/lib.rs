@@ -66,7 +66,7 @@ mod model;
 pub mod rotor;
 pub mod shaft;
 mod state_space;
-mod station;
+pub mod station;
 
 pub use bearing::Bearing;
 pub use error::ModelError;

@@ -27,12 +27,14 @@ pub struct Station {
 /// coordinates. Angle pairs such as `theta_x`/`theta_y` are not stations.
 ///
 /// ```
+/// # #[cfg(feature = "analysis")] {
 /// use rotorgen::analysis::detect_stations;
 /// let names: Vec<String> = ["x1", "y1", "x2", "y2", "theta_x", "theta_y", "x3", "y3"]
 ///     .iter().map(|s| s.to_string()).collect();
 /// let st = detect_stations(&names);
 /// assert_eq!(st.len(), 3);
 /// assert_eq!((&*st[1].name, st[1].x, st[1].y), ("2", 2, 3));
+/// # }
 /// ```
 pub fn detect_stations(dof_names: &[String]) -> Vec<Station> {
     stations_of_names(dof_names)

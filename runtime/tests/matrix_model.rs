@@ -511,7 +511,8 @@ fn conservative_beam(nodes: usize) {
         .map(|w2| w2.sqrt())
         .collect();
     omega.sort_by(f64::total_cmp);
-    let modal = modal_analysis(&model, 0.0).unwrap();
+    // Every mode: the dense solver (a model this size would get a window by default).
+    let modal = modal_analysis_with(&model, 0.0, &ModalOptions::all_modes()).unwrap();
     assert!(
         modal.real_eigenvalues.is_empty(),
         "{:?}",

@@ -151,7 +151,8 @@ fn check(n: usize, seed: u64, kind: u8, spin: f64) -> Result<(), TestCaseError> 
     let a = state_matrix(&case, spin);
     let scale = a.norm();
     let reference: Vec<Complex64> = a.complex_eigenvalues().iter().copied().collect();
-    // Ours, as the full spectrum: each mode and its conjugate, and the real roots.
+    // Ours, as the full spectrum: each mode and its conjugate, the real roots, and the
+    // rigid-body roots reported apart (zero to within rounding).
     let mut ours: Vec<Complex64> = modal
         .modes
         .iter()
@@ -162,6 +163,7 @@ fn check(n: usize, seed: u64, kind: u8, spin: f64) -> Result<(), TestCaseError> 
                 .iter()
                 .map(|&r| Complex64::new(r, 0.0)),
         )
+        .chain(modal.rigid_body_eigenvalues.iter().copied())
         .collect();
     prop_assert_eq!(ours.len(), 2 * n, "spectrum size");
     // Greedy nearest matching against the reference.

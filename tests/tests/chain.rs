@@ -61,7 +61,8 @@ fn generated_chain_runs_a_modal_analysis_on_a_default_stack() {
     for (i, k) in keys.iter().enumerate() {
         model.set_param(k, 1.0 + 0.37 * i as f64).unwrap();
     }
-    let modal = rotorgen::analysis::modal_analysis(&model, 500.0).unwrap();
+    let every = rotorgen::analysis::ModalOptions::all_modes();
+    let modal = rotorgen::analysis::modal_analysis_with(&model, 500.0, &every).unwrap();
     assert_eq!(modal.modes.len() + modal.real_eigenvalues.len() / 2, 160);
     let mats = rotorgen::DynMatrices::matrices_at(&model, 500.0).unwrap();
     let a = mats.state_matrix(500.0).unwrap();

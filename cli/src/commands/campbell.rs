@@ -55,7 +55,7 @@ pub struct CampbellJson {
     /// 1X critical speeds (as `critical --json` gives them).
     pub critical_speeds: Vec<CriticalJson>,
     /// The frequency window of a partial analysis at each speed (empty: every mode, dense).
-    #[serde(skip_serializing_if = "Vec::is_empty")]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub window: Vec<WindowInfo>,
 }
 

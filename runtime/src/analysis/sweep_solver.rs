@@ -1,10 +1,10 @@
 //! The linear solver of the forced-response sweeps: `(K − Ω²M + iΩ(C_b + ΩG)) Q = F` per
-//! speed, dense (LU of the full matrix, [`super::linsolve`]) or banded ([`super::banded`]:
+//! speed, dense (LU of the full matrix, `linsolve`) or banded (`banded`:
 //! the bandwidth of the four matrices measured once per sweep for a model whose matrices do
 //! not depend on the speed, once per speed otherwise).
 //!
 //! Both paths equilibrate each row by its reference size (the terms before they cancel) and
-//! call the matrix singular on the same pivot rule (see [`super::linsolve`]).
+//! call the matrix singular on the same pivot rule (see `linsolve`).
 
 use nalgebra::DMatrix;
 use num_complex::Complex64;
