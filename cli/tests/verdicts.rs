@@ -61,15 +61,23 @@ fn a_hump_without_half_power_points_needs_no_margin() {
 }
 
 #[test]
-fn the_operating_range_is_stated_and_flagged_when_it_is_the_default() {
+fn the_operating_range_is_stated_with_where_it_came_from() {
+    // The 8-DOF rotor declares `operating_range_rpm = (22500, 30000)`.
     let j = json(&ok(&["unbalance", "eight-dof", "--json"]));
-    assert_eq!(j["operating_range_is_default"], true);
+    assert_eq!(j["operating_range_is_default"], false);
+    assert_eq!(j["operating_range_source"], "model");
     assert_eq!(f(&j["operating_range_rpm"][0]), 22_500.0);
     let text = ok(&["unbalance", "eight-dof", "--dofs", "x2"]);
     assert!(
-        text.contains("22500 to 30000 rpm (an assumption: the default"),
+        text.contains("22500 to 30000 rpm (declared by the model)"),
         "{text}"
     );
+    // The Jeffcott rotor declares none: the default, flagged as an assumption.
+    let j = json(&ok(&["unbalance", "jeffcott", "--json"]));
+    assert_eq!(j["operating_range_is_default"], true);
+    assert_eq!(j["operating_range_source"], "default");
+    let text = ok(&["unbalance", "jeffcott"]);
+    assert!(text.contains("rpm (an assumption: the default"), "{text}");
     let j = json(&ok(&[
         "unbalance",
         "eight-dof",
@@ -78,6 +86,7 @@ fn the_operating_range_is_stated_and_flagged_when_it_is_the_default() {
         "--json",
     ]));
     assert_eq!(j["operating_range_is_default"], false);
+    assert_eq!(j["operating_range_source"], "flag");
     let text = ok(&[
         "unbalance",
         "eight-dof",

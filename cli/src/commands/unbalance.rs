@@ -87,9 +87,17 @@ pub struct UnbalanceJson {
     pub forcing: Forcing,
     /// The operating range of the separation margins (rpm).
     pub operating_range_rpm: (f64, f64),
-    /// True when the operating range is the default (the top quarter of the sweep), not
-    /// `--operating-rpm`.
+    /// True when the operating range is the default (the top quarter of the sweep): neither
+    /// `--operating-rpm` nor declared by the model.
     pub operating_range_is_default: bool,
+    /// Where the operating range came from: `flag` (`--operating-rpm`), `model` (the
+    /// model's declared `operating_range_rpm`) or `default`.
+    #[serde(default)]
+    pub operating_range_source: OperatingSource,
+    /// The model's declared operating range (rpm), or null; not used when `--operating-rpm`
+    /// is given or it lies outside the sweep.
+    #[serde(default)]
+    pub declared_operating_range_rpm: Option<(f64, f64)>,
     /// Sweep speeds (rpm) at which the dynamic stiffness is singular (undamped resonances
     /// met exactly): left out of `speeds_rpm` and `dofs`.
     pub resonance_speeds_rpm: Vec<f64>,
@@ -116,58 +124,114 @@ pub struct Unbalance {
     pub json: UnbalanceJson,
 }
 
-/// The operating range of the separation margins (rpm) and whether it is the default.
+/// Where the operating range of the separation margins came from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum OperatingSource {
+    /// `--operating-rpm`.
+    Flag,
+    /// The model's declared `operating_range_rpm`.
+    Model,
+    /// Neither: the top quarter of the sweep (an assumption).
+    #[default]
+    Default,
+}
+
+/// The operating range of the separation margins (rpm) and where it came from.
 #[derive(Debug, Clone, Copy)]
 pub struct Operating {
     /// `(N_min, N_mcs)` (rpm).
     pub rpm: (f64, f64),
-    /// Not given by `--operating-rpm`: the top quarter of the sweep.
+    /// Neither given by `--operating-rpm` nor declared by the model: the top quarter of the
+    /// sweep.
     pub is_default: bool,
+    /// Where `rpm` came from.
+    pub source: OperatingSource,
+    /// The model's declared operating range (rpm), used or not (not when `--operating-rpm`
+    /// is given or the declared range lies outside the sweep).
+    pub declared: Option<(f64, f64)>,
 }
 
 impl Operating {
-    /// `--operating-rpm`, or the default of `spec`.
+    /// `--operating-rpm`, or the default of `spec` (the model's declaration ignored).
     pub fn from_flag(flag: Option<&str>, spec: &SpeedSpec) -> Result<Self> {
-        Ok(match flag {
-            Some(o) => {
-                let (lo, hi) = parse_operating(o)?;
-                let (a, b) = (
-                    spec.start_rpm.min(spec.stop_rpm),
-                    spec.start_rpm.max(spec.stop_rpm),
-                );
-                if lo < a || hi > b {
+        Self::resolve(flag, None, spec)
+    }
+
+    /// `--operating-rpm`; without it the model's declared operating range when it lies
+    /// inside the sweep; else the default of `spec`, the top quarter of the sweep.
+    pub fn resolve(
+        flag: Option<&str>,
+        declared: Option<(f64, f64)>,
+        spec: &SpeedSpec,
+    ) -> Result<Self> {
+        let (a, b) = (
+            spec.start_rpm.min(spec.stop_rpm),
+            spec.start_rpm.max(spec.stop_rpm),
+        );
+        let inside = |(lo, hi): (f64, f64)| lo >= a && hi <= b;
+        let (rpm, source) = match (flag, declared) {
+            (Some(o), _) => {
+                let range = parse_operating(o)?;
+                if !inside(range) {
                     return Err(CliError::Argument(format!(
                         "--operating-rpm {o}: the operating range must lie inside the sweep \
                          ({} to {} rpm), where the critical speeds are known; widen --speeds \
                          or narrow the range",
-                        crate::output::num(a),
-                        crate::output::num(b)
+                        output::num(a),
+                        output::num(b)
                     )));
                 }
-                Operating {
-                    rpm: (lo, hi),
-                    is_default: false,
-                }
+                (range, OperatingSource::Flag)
             }
-            None => Operating {
-                rpm: default_operating(spec),
-                is_default: true,
-            },
+            (None, Some(d)) if inside(d) => (d, OperatingSource::Model),
+            (None, _) => (default_operating(spec), OperatingSource::Default),
+        };
+        Ok(Operating {
+            rpm,
+            is_default: source == OperatingSource::Default,
+            source,
+            declared,
         })
     }
 
-    /// "the operating range A to B rpm (default: ...)" for a person.
+    /// The operating range of `j`, as [`compute`] found it.
+    pub fn of(j: &UnbalanceJson) -> Self {
+        Operating {
+            rpm: j.operating_range_rpm,
+            is_default: j.operating_range_is_default,
+            source: j.operating_range_source,
+            declared: j.declared_operating_range_rpm,
+        }
+    }
+
+    /// "the operating range A to B rpm (where it came from)" for a person.
     pub fn text(&self) -> String {
         format!(
-            "the operating range {} to {} rpm{}",
+            "the operating range {} to {} rpm ({})",
             output::num(self.rpm.0),
             output::num(self.rpm.1),
-            if self.is_default {
-                " (an assumption: the default, the top quarter of the sweep; give --operating-rpm MIN:MAX)"
-            } else {
-                " (--operating-rpm)"
-            }
+            self.source_text()
         )
+    }
+
+    /// Where the range came from, for a person: "--operating-rpm", "declared by the
+    /// model", or the default and why.
+    pub fn source_text(&self) -> String {
+        match (self.source, self.declared) {
+            (OperatingSource::Flag, _) => "--operating-rpm".into(),
+            (OperatingSource::Model, _) => "declared by the model".into(),
+            (OperatingSource::Default, Some((lo, hi))) => format!(
+                "an assumption: the default, the top quarter of the sweep, since the model's \
+                 declared {} to {} rpm lies outside the sweep; widen --speeds or give \
+                 --operating-rpm MIN:MAX",
+                output::num(lo),
+                output::num(hi)
+            ),
+            (OperatingSource::Default, None) => {
+                "an assumption: the default, the top quarter of the sweep; give --operating-rpm MIN:MAX".into()
+            }
+        }
     }
 }
 
@@ -208,6 +272,8 @@ pub fn compute(
         forcing: forcing.clone(),
         operating_range_rpm: operating.rpm,
         operating_range_is_default: operating.is_default,
+        operating_range_source: operating.source,
+        declared_operating_range_rpm: operating.declared,
         resonance_speeds_rpm: response.resonance_speeds_rpm.clone(),
         stability_onset_rpm: onset_rpm,
         stability_note: onset_rpm.map(stability_note),
@@ -372,11 +438,7 @@ pub fn peak_rows(peaks: &[PeakJson], fails: &str) -> Vec<Vec<String>> {
 pub fn peak_notes(j: &UnbalanceJson) -> Vec<String> {
     let mut notes = vec![format!(
         "separation margins against {}; AF < 2.5 or no half-power points: critically damped, no margin required; otherwise min(16, 17(1 − 1/(AF − 1.5))) % below and min(26, 10 + 17(1 − 1/(AF − 1.5))) % above the range (API 617)",
-        Operating {
-            rpm: j.operating_range_rpm,
-            is_default: j.operating_range_is_default
-        }
-        .text()
+        Operating::of(j).text()
     )];
     if !j.resonance_speeds_rpm.is_empty() {
         notes.push(format!(
@@ -413,7 +475,7 @@ pub fn run(
         None => Vec::new(),
     };
     let spec = speeds_or_default(model, speeds, DEFAULT_COUNT)?;
-    let operating = Operating::from_flag(operating, &spec)?;
+    let operating = Operating::resolve(operating, model.as_dyn().operating_range_rpm(), &spec)?;
     let mut d = crate::commands::campbell::diagram(model, &spec)?;
     let speeds_rpm = match speeds {
         Some(_) => spec.rpm(),

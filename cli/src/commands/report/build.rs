@@ -67,7 +67,8 @@ pub fn build(model: &Loaded, opts: &Options<'_>, progress: &Progress) -> Result<
     let spec = speeds_or_default(model, opts.speeds, SPEEDS)?;
     let matrix_rpm = matrices_speed(model, spec.start_rpm);
     let m0 = model.matrices_at(rpm_to_rad_s(matrix_rpm))?;
-    let operating = Operating::from_flag(opts.operating_rpm, &spec)?;
+    let declared = model.as_dyn().operating_range_rpm();
+    let operating = Operating::resolve(opts.operating_rpm, declared, &spec)?;
     let a = analyses(model, spec, operating, progress)?;
     progress.stage("plots");
     let drawn = plots::draw(model, &a)?;
@@ -105,6 +106,8 @@ pub fn build(model: &Loaded, opts: &Options<'_>, progress: &Progress) -> Result<
         speeds: a.spec,
         operating_range_rpm: a.operating.rpm,
         operating_range_is_default: a.operating.is_default,
+        operating_range_source: a.operating.source,
+        declared_operating_range_rpm: a.operating.declared,
         critical_speeds: critical_json(&a.criticals),
         unbalance: a.unbalance.map(|u| u.json),
         plots: page.figures.iter().map(|f| f.file.clone()).collect(),

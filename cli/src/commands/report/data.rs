@@ -10,7 +10,7 @@ use crate::commands::campbell::{CampbellJson, CriticalJson, StabilityJson};
 use crate::commands::matrices::MatricesJson;
 use crate::commands::modal::ModalJson;
 use crate::commands::time::TimeJson;
-use crate::commands::unbalance::UnbalanceJson;
+use crate::commands::unbalance::{OperatingSource, UnbalanceJson};
 use crate::model::ParamEntry;
 use crate::sweep::SpeedSpec;
 
@@ -35,8 +35,15 @@ pub struct Report {
     pub speeds: SpeedSpec,
     /// The operating range of the separation margins (rpm).
     pub operating_range_rpm: (f64, f64),
-    /// The operating range is the default (the top quarter of the sweep).
+    /// The operating range is the default (the top quarter of the sweep): neither
+    /// `--operating-rpm` nor declared by the model.
     pub operating_range_is_default: bool,
+    /// Where the operating range came from: `flag`, `model` or `default`.
+    #[serde(default)]
+    pub operating_range_source: OperatingSource,
+    /// The model's declared operating range (rpm), or null.
+    #[serde(default)]
+    pub declared_operating_range_rpm: Option<(f64, f64)>,
     /// `modal --json` at the first, middle and last speed.
     pub modal: Vec<ModalJson>,
     /// The Campbell diagram (`campbell --json`).

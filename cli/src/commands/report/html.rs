@@ -8,7 +8,7 @@ use super::data::{Figure, Report};
 use super::table::Table;
 use super::tables;
 use crate::commands::campbell::stability_line;
-use crate::commands::unbalance::{Operating, UnbalanceJson, peak_notes};
+use crate::commands::unbalance::{Operating, peak_notes};
 use crate::output;
 
 const STYLE: &str = "body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222;line-height:1.4}\
@@ -174,7 +174,7 @@ fn unbalance(r: &Report) -> Markup {
             @if let Some(n) = &u.stability_note { p.warning { strong { (n) } } }
             p {
                 "Peaks with the API 684 amplification factor and the separation margin from "
-                (operating(u).text()) " (API 617 requirement):"
+                (Operating::of(u).text()) " (API 617 requirement):"
             }
             (table(&tables::peaks(&u.peaks)))
             @for n in peak_notes(u).iter().skip(1) { p.note { (n) } }
@@ -182,14 +182,6 @@ fn unbalance(r: &Report) -> Markup {
         } @else {
             p { "The model declares no unbalance." }
         }
-    }
-}
-
-/// The operating range of the separation margins of `u`.
-fn operating(u: &UnbalanceJson) -> Operating {
-    Operating {
-        rpm: u.operating_range_rpm,
-        is_default: u.operating_range_is_default,
     }
 }
 

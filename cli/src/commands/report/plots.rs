@@ -193,10 +193,11 @@ fn unbalance_plots(
     let mut figures = vec![figure(
         "bode.svg",
         format!(
-            "Unbalance response (Bode) of {}{unstable}",
-            plot_dofs.join(", ")
+            "Unbalance response (Bode) of {}, logarithmic amplitude; dotted: the 1X critical speeds; band: {}{unstable}",
+            plot_dofs.join(", "),
+            a.operating.text()
         ),
-        plot::bode_svg(&u.response, &refs)?,
+        plot::bode_svg_with(&u.response, &refs, &bode_options(a))?,
     )];
     if let Some(first) = refs.first() {
         figures.push(figure(
@@ -207,6 +208,16 @@ fn unbalance_plots(
     }
     figures.extend(orbit_plot(model, a, u, plot_dofs)?);
     Ok(figures)
+}
+
+/// The report's Bode plot: logarithmic amplitude, the 1X critical speeds and the operating
+/// range of the separation margins marked.
+fn bode_options(a: &Analyses) -> plot::BodeOptions {
+    plot::BodeOptions {
+        log_amplitude: true,
+        critical_speeds_rpm: a.criticals.iter().map(|c| c.speed_rpm).collect(),
+        operating_range_rpm: Some(a.operating.rpm),
+    }
 }
 
 /// The orbit of the station of `plot_dofs` (when they are one station's x and y) at the

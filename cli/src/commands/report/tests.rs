@@ -114,3 +114,58 @@ fn the_page_states_the_version_and_the_date() {
     let line = format!("rotorgen {}, {} (UTC)", r.version, r.date);
     assert!(page.contains(&line), "{line}");
 }
+
+/// The report of the built-in 8-DOF rotor (it declares `operating_range_rpm = (22500,
+/// 30000)`) over `speeds`, with `--operating-rpm` `flag`.
+fn eight_dof(speeds: &str, flag: Option<&str>) -> Report {
+    let model = resolve("eight-dof", None, None).expect("the built-in 8-DOF rotor loads");
+    let opts = Options {
+        speeds: Some(speeds),
+        operating_rpm: flag,
+        ..Options::default()
+    };
+    build(&model, &opts, &Progress::new(false, 0)).expect("the report builds")
+}
+
+#[test]
+fn the_report_uses_the_declared_operating_range_and_says_so() {
+    use crate::commands::unbalance::OperatingSource;
+    let r = eight_dof("0:30000:31", None);
+    assert_eq!(r.operating_range_source, OperatingSource::Model);
+    assert_eq!(r.operating_range_rpm, (22_500.0, 30_000.0));
+    assert!(!r.operating_range_is_default);
+    let said = "the operating range 22500 to 30000 rpm (declared by the model)";
+    assert!(r.summary.iter().any(|l| l.contains(said)), "{:?}", r.summary);
+    assert!(html::page(&r).contains(said));
+    let bode = r.figure("bode.svg").expect("a Bode plot");
+    assert!(bode.caption.contains(said), "{}", bode.caption);
+    // A sweep that stops below the declared range: the default, and why.
+    let r = eight_dof("0:20000:21", None);
+    assert_eq!(r.operating_range_source, OperatingSource::Default);
+    assert_eq!(r.operating_range_rpm, (15_000.0, 20_000.0));
+    assert_eq!(r.declared_operating_range_rpm, Some((22_500.0, 30_000.0)));
+    let why = "declared 22500 to 30000 rpm lies outside the sweep";
+    assert!(r.summary.iter().any(|l| l.contains(why)), "{:?}", r.summary);
+    // The flag wins.
+    let r = eight_dof("0:30000:31", Some("9000:12000"));
+    assert_eq!(r.operating_range_source, OperatingSource::Flag);
+    assert_eq!(r.operating_range_rpm, (9_000.0, 12_000.0));
+    assert!(r.summary.iter().any(|l| l.contains("12000 rpm (--operating-rpm)")));
+}
+
+#[test]
+fn the_report_bode_plot_is_logarithmic_with_the_criticals_and_the_operating_range() {
+    let r = eight_dof("0:30000:31", None);
+    let svg = &r.figure("bode.svg").expect("a Bode plot").svg;
+    assert!(svg.contains("0-peak, log)"), "not a log amplitude axis");
+    assert!(svg.contains("critical speed") && svg.contains("operating range"));
+    // One dotted line per 1X critical speed in each panel (amplitude, phase).
+    let dotted = svg.matches("stroke-dasharray=\"3 3\"").count();
+    assert!(
+        !r.critical_speeds.is_empty() && dotted == 2 * r.critical_speeds.len(),
+        "{dotted} dashed lines for {} critical speeds",
+        r.critical_speeds.len()
+    );
+    // The shaded operating band: the green of the marks in both panels and the legend.
+    assert!(svg.matches("#28963C").count() >= 3, "no operating band");
+}
