@@ -1,87 +1,21 @@
 //! What an engineer reads off each plot, checked inside the plot's own box: axis ranges,
 //! the unwrapped phase, the log amplitude axis, the δ = 0.1 line, legends that cover no
-//! curve, curves at sub-pixel precision. With `ROTORGEN_WRITE_PLOTS=<dir>` the SVGs are
+//! curve, curves at sub-pixel precision, titles and ticks without empty fields, `-0` or
+//! silly precision. With `ROTORGEN_WRITE_PLOTS=<dir>` the SVGs are
 //! written there (relative to the workspace root).
 
+use rotorgen::DynMatrices;
 use rotorgen::analysis::plot::*;
 use rotorgen::analysis::*;
+
+mod svg_checks;
+use svg_checks::*;
 
 fn write(name: &str, svg: &str) {
     if let Ok(dir) = std::env::var("ROTORGEN_WRITE_PLOTS") {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
         write_svg(root.join(dir).join(name), svg).unwrap();
     }
-}
-
-/// The value of attribute `name` in the tag `tag`.
-fn attr<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
-    let key = format!(" {name}=\"");
-    let i = tag.find(&key)? + key.len();
-    Some(&tag[i..i + tag[i..].find('"')?])
-}
-
-/// Every tag `<name ...>` of the document.
-fn tags<'a>(svg: &'a str, name: &str) -> Vec<&'a str> {
-    let open = format!("<{name} ");
-    svg.match_indices(&open)
-        .map(|(i, _)| &svg[i..i + svg[i..].find('>').unwrap()])
-        .collect()
-}
-
-/// The clip rectangles of the sub-pixel layers: (left, top, right, bottom).
-fn plot_boxes(svg: &str) -> Vec<(f64, f64, f64, f64)> {
-    let defs: Vec<&str> = svg.split("<clipPath ").skip(1).collect();
-    defs.iter()
-        .map(|d| {
-            let r = &d[d.find("<rect ").unwrap()..];
-            let f = |k| attr(r, k).unwrap().parse::<f64>().unwrap();
-            let (x, y) = (f("x"), f("y"));
-            (x, y, x + f("width"), y + f("height"))
-        })
-        .collect()
-}
-
-/// The points of the sub-pixel polylines of colour `stroke` (any colour: `None`).
-fn curve_points(svg: &str, stroke: Option<&str>) -> Vec<(f64, f64)> {
-    tags(svg, "polyline")
-        .into_iter()
-        .filter(|t| t.contains("stroke-linejoin=\"round\""))
-        .filter(|t| stroke.is_none_or(|s| attr(t, "stroke") == Some(s)))
-        .flat_map(|t| {
-            attr(t, "points")
-                .unwrap()
-                .split_whitespace()
-                .map(|p| {
-                    let (x, y) = p.split_once(',').unwrap();
-                    (x.parse().unwrap(), y.parse().unwrap())
-                })
-                .collect::<Vec<_>>()
-        })
-        .collect()
-}
-
-/// The (x, y) of the `<text>` whose content is `content`.
-fn text_at(svg: &str, content: &str) -> Option<(f64, f64)> {
-    let i = svg.find(&format!(">\n{content}\n</text>"))?;
-    let tag = &svg[svg[..i].rfind("<text ")?..i];
-    Some((attr(tag, "x")?.parse().ok()?, attr(tag, "y")?.parse().ok()?))
-}
-
-/// Numbers of the tick labels left of the plot box `b` (the y axis).
-fn y_tick_values(svg: &str, b: (f64, f64, f64, f64)) -> Vec<f64> {
-    svg.split("<text ")
-        .skip(1)
-        .filter_map(|t| {
-            let t = &format!(" {t}");
-            let x: f64 = attr(t, "x")?.parse().ok()?;
-            let y: f64 = attr(t, "y")?.parse().ok()?;
-            let body = t[t.find('>')? + 1..].trim();
-            let body = body.split('<').next()?.trim();
-            (x < b.0 && y >= b.1 - 10.0 && y <= b.3 + 10.0)
-                .then(|| body.parse::<f64>().ok())
-                .flatten()
-        })
-        .collect()
 }
 
 fn eight_dof_diagram() -> (CampbellDiagram, Vec<CriticalSpeed>) {
@@ -312,4 +246,97 @@ fn bode_log_axis_unwrapped_phase_and_marks() {
     // The default is linear, with the unwrapped phase too.
     let lin = bode_svg(&r, &["x2"]).unwrap();
     assert!(lin.contains("(µm, 0-peak)"));
+}
+
+/// The 8-DOF rotor's unbalance response over `lo..hi` rpm.
+fn eight_dof_response(lo: f64, hi: f64, count: usize) -> UnbalanceResponse {
+    let model = eight_dof_example();
+    let forcing = Forcing::model_doc(1.0e-4, 5.0e-5, 0.05, 90.0);
+    let sweep = SpeedRange::rpm(lo, hi, count).speeds().unwrap();
+    unbalance_response(&model, &forcing, &sweep).unwrap()
+}
+
+#[test]
+fn orbit_is_sub_pixel_with_a_clean_title_and_its_legend_outside() {
+    let model = eight_dof_example();
+    let r = eight_dof_response(100.0, 30_000.0, 297);
+    let k = 100;
+    let svg = orbit_svg(&r, &model.stations(), "2", k).unwrap();
+    write("orbit_layout.svg", &svg);
+    assert_sub_pixel("orbit", &svg, 300);
+    assert_clean_text("orbit", &svg);
+    let b = plot_boxes(&svg)[0];
+    assert_above("orbit", &svg, "position at t = 0", b);
+    assert_above("orbit", &svg, "semi-axes", b);
+    // The key phaser and the arrow heads are in the sub-pixel layer too.
+    assert_eq!(tags(&svg, "polygon").len(), 4);
+    assert!(!tags(&svg, "circle").is_empty());
+    // An unnamed station: the title names its coordinates, no empty field.
+    let mut unnamed = model.stations();
+    unnamed[1].name = "".into();
+    let svg = orbit_svg(&r, &unnamed, "", k).unwrap();
+    assert_clean_text("orbit of an unnamed station", &svg);
+    let title = texts(&svg)
+        .into_iter()
+        .find(|t| t.starts_with("Orbit"))
+        .unwrap();
+    assert!(title.starts_with("Orbit at x2, y2, "), "{title}");
+}
+
+#[test]
+fn polar_plot_is_sub_pixel_with_clean_labels() {
+    let r = eight_dof_response(2000.0, 6000.0, 801);
+    let svg = polar_svg(&r, "x2").unwrap();
+    write("polar_layout.svg", &svg);
+    assert_sub_pixel("polar", &svg, 700);
+    assert_clean_text("polar", &svg);
+    let speeds = texts(&svg)
+        .into_iter()
+        .filter(|t| t.ends_with(" rpm"))
+        .count();
+    assert!(speeds >= 3, "{speeds} speed labels");
+}
+
+#[test]
+fn mode_shapes_are_sub_pixel_with_the_legend_above_the_plot() {
+    let model = eight_dof_example();
+    let modal = modal_analysis(&model, rpm_to_rad_s(10_000.0)).unwrap();
+    let placed = model
+        .stations()
+        .iter()
+        .filter(|s| s.position.is_some())
+        .count();
+    assert!(placed >= 2);
+    for shown in [[0, 1, 2, 3], [4, 5, 6, 7]] {
+        let svg = mode_shapes_svg(&modal, &model.stations(), &shown).unwrap();
+        write(&format!("mode_shapes_layout_{}.svg", shown[0]), &svg);
+        assert_sub_pixel("mode shapes", &svg, 4 * 2 * placed);
+        assert_clean_text("mode shapes", &svg);
+        assert!(texts(&svg).contains(&"Mode shapes at 10000 rpm".to_string()));
+        let b = plot_boxes(&svg)[0];
+        for m in shown {
+            assert_above("mode shapes", &svg, &format!("mode {}:", m + 1), b);
+        }
+        assert_above("mode shapes", &svg, "x (solid)", b);
+        assert_above("mode shapes", &svg, "y (dashed)", b);
+        // The station dots (radius 3) lie on the curves, at sub-pixel positions.
+        let dots = tags(&svg, "circle")
+            .into_iter()
+            .filter(|c| attr(c, "r") == Some("3"))
+            .count();
+        assert_eq!(dots, 4 * 2 * placed);
+    }
+}
+
+#[test]
+fn the_clean_text_check_catches_what_the_issue_saw() {
+    let bad = |t: &str| {
+        let svg = format!("<svg><text x=\"1\" y=\"1\">\n{t}\n</text></svg>");
+        std::panic::catch_unwind(|| assert_clean_text("t", &svg)).is_err()
+    };
+    assert!(bad("Orbit at station , 3021 rpm"));
+    assert!(bad("-0.000"));
+    assert!(bad("z = 0.4000 m") && bad("semi-axes 391.104 / 39.371 µm"));
+    assert!(!bad("semi-axes 391.1 / 39.37 µm, inclination -12.5°"));
+    assert!(!bad("mode 2: 1093 Hz, forward, δ = 0.0005") && !bad("x2 (µm)"));
 }

@@ -5,6 +5,8 @@ use nalgebra::DMatrix;
 use rotorgen::analysis::plot::*;
 use rotorgen::analysis::*;
 
+mod svg_checks;
+
 /// A `<rect>` of an SVG document: x, y, width, height (px) and fill.
 #[derive(Debug)]
 struct Rect {
@@ -288,9 +290,19 @@ fn mode_shape_between_nodes_follows_the_shape_functions() {
         "Mode shapes along the shaft at 0 rpm",
         "mode 1:",
         "mode 3:",
-        "solid: x, dashed: y",
+        "x (solid)",
+        "y (dashed)",
+        "bearing",
     ] {
         assert!(svg.contains(t), "lacks `{t}`");
+    }
+    // Sub-pixel curves (two modes, x and y, 37 samples each), clean texts, the legend
+    // above the plot.
+    svg_checks::assert_sub_pixel("shaft mode shapes", &svg, 2 * 2 * 37);
+    svg_checks::assert_clean_text("shaft mode shapes", &svg);
+    let b = svg_checks::plot_boxes(&svg)[0];
+    for label in ["mode 1:", "mode 3:", "x (solid)", "bearing"] {
+        svg_checks::assert_above("shaft mode shapes", &svg, label, b);
     }
 }
 

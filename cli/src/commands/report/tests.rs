@@ -135,7 +135,11 @@ fn the_report_uses_the_declared_operating_range_and_says_so() {
     assert_eq!(r.operating_range_rpm, (22_500.0, 30_000.0));
     assert!(!r.operating_range_is_default);
     let said = "the operating range 22500 to 30000 rpm (declared by the model)";
-    assert!(r.summary.iter().any(|l| l.contains(said)), "{:?}", r.summary);
+    assert!(
+        r.summary.iter().any(|l| l.contains(said)),
+        "{:?}",
+        r.summary
+    );
     assert!(html::page(&r).contains(said));
     let bode = r.figure("bode.svg").expect("a Bode plot");
     assert!(bode.caption.contains(said), "{}", bode.caption);
@@ -150,7 +154,11 @@ fn the_report_uses_the_declared_operating_range_and_says_so() {
     let r = eight_dof("0:30000:31", Some("9000:12000"));
     assert_eq!(r.operating_range_source, OperatingSource::Flag);
     assert_eq!(r.operating_range_rpm, (9_000.0, 12_000.0));
-    assert!(r.summary.iter().any(|l| l.contains("12000 rpm (--operating-rpm)")));
+    assert!(
+        r.summary
+            .iter()
+            .any(|l| l.contains("12000 rpm (--operating-rpm)"))
+    );
 }
 
 #[test]

@@ -385,70 +385,66 @@ pub fn polar_svg(response: &UnbalanceResponse, dof: &str) -> Result<String, Anal
     let r = pts
         .iter()
         .map(|(x, y)| x.abs().max(y.abs()))
+        .filter(|v| v.is_finite())
         .fold(0.0, f64::max);
     let r = if r > 0.0 { r * 1.1 } else { 1.0 };
     let mut svg = String::new();
-    {
-        let side = SIZE.1 + 60;
-        let root = SVGBackend::with_string(&mut svg, (side + 60, side)).into_drawing_area();
+    let curves = {
+        let root = SVGBackend::with_string(&mut svg, SQUARE).into_drawing_area();
         root.fill(&WHITE).map_err(plot_err)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(
-                titled(&format!("Polar plot of {dof}"), response),
-                (FONT, 22),
-            )
-            .margin(16)
-            .margin_right(40)
-            .x_label_area_size(52)
-            .y_label_area_size(80)
-            .build_cartesian_2d(-r..r, -r..r)
-            .map_err(plot_err)?;
-        draw_mesh(
-            &mut chart,
-            format!("Re Q ({unit})"),
-            format!("Im Q ({unit})"),
-        )?;
-        chart
-            .draw_series(LineSeries::new(pts.clone(), palette(0).stroke_width(2)))
-            .map_err(plot_err)?;
-        // Label the first and last speeds, the peak, and where the amplitude passes half the
-        // peak on either side: points that lie apart on the curve.
-        let amps: Vec<f64> = pts.iter().map(|(x, y)| x.hypot(*y)).collect();
-        let n = pts.len();
-        let mut marks = vec![0, n.saturating_sub(1)];
-        if let Some((kp, &peak)) = amps.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)) {
-            marks.push(kp);
-            if let Some(k) = (0..kp).rev().find(|&k| amps[k] < 0.5 * peak) {
-                marks.push(k);
-            }
-            if let Some(k) = (kp..n).find(|&k| amps[k] < 0.5 * peak) {
-                marks.push(k);
-            }
-        }
-        marks.sort_unstable();
-        marks.dedup();
-        let mut placed: Vec<(f64, f64)> = Vec::new();
-        for &k in &marks {
-            if let Some(&(x, y)) = pts.get(k) {
-                // Skip a label that would overlap one already placed.
-                if placed.iter().any(|&(u, v)| (u - x).hypot(v - y) < 0.12 * r) {
-                    continue;
-                }
-                placed.push((x, y));
-                // The label is offset in pixels: SVG collapses a leading space, which left
-                // the dot over the label's first digit.
-                chart
-                    .draw_series([EmptyElement::at((x, y))
-                        + Circle::new((0, 0), 4, BLACK.filled())
-                        + Text::new(
-                            format!("{:.0} rpm", response.speeds_rpm[k]),
-                            (7, 2),
-                            (FONT, 15).into_font().color(&BLACK),
-                        )])
-                    .map_err(plot_err)?;
-            }
+        let title = titled(&format!("Polar plot of {dof}"), response);
+        let root = root.titled(&title, (FONT, 22)).map_err(plot_err)?;
+        let mut chart = square_chart(&root, r, format!("Re Q ({unit})"), format!("Im Q ({unit})"))?;
+        let mut curves = Curves::new(&chart);
+        curves.line(pts.iter().copied(), Stroke::solid(palette(0), 2.0));
+        for k in polar_marks(&pts, r) {
+            curves.dot(pts[k], 4.0, BLACK);
+            // The label is offset in pixels: SVG collapses a leading space, which left the
+            // dot over the label's first digit.
+            chart
+                .draw_series([EmptyElement::at(pts[k])
+                    + Text::new(
+                        format!("{} rpm", number(response.speeds_rpm[k])),
+                        (7, 2),
+                        (FONT, 15).into_font().color(&BLACK),
+                    )])
+                .map_err(plot_err)?;
         }
         root.present().map_err(plot_err)?;
-    }
+        curves
+    };
+    let id = plot_id("polar", pts.iter().flat_map(|p| [p.0, p.1]));
+    curves.append_to(&mut svg, &id);
     Ok(svg)
+}
+
+/// The points of `pts` to label with their speed: the first and last, the peak, and where
+/// the amplitude passes half the peak on either side; a label closer than 12 % of `r` to one
+/// already placed is left out.
+fn polar_marks(pts: &[(f64, f64)], r: f64) -> Vec<usize> {
+    let amps: Vec<f64> = pts.iter().map(|(x, y)| x.hypot(*y)).collect();
+    let n = pts.len();
+    let mut marks = vec![0, n.saturating_sub(1)];
+    if let Some((kp, &peak)) = amps.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)) {
+        marks.push(kp);
+        if let Some(k) = (0..kp).rev().find(|&k| amps[k] < 0.5 * peak) {
+            marks.push(k);
+        }
+        if let Some(k) = (kp..n).find(|&k| amps[k] < 0.5 * peak) {
+            marks.push(k);
+        }
+    }
+    marks.sort_unstable();
+    marks.dedup();
+    let mut placed: Vec<usize> = Vec::new();
+    for k in marks.into_iter().filter(|&k| k < n) {
+        let (x, y) = pts[k];
+        let near = placed
+            .iter()
+            .any(|&j| (pts[j].0 - x).hypot(pts[j].1 - y) < 0.12 * r);
+        if !near && x.is_finite() && y.is_finite() {
+            placed.push(k);
+        }
+    }
+    placed
 }

@@ -1,6 +1,5 @@
 //! Shared plot styling.
 
-use plotters::coord::CoordTranslate;
 use plotters::prelude::*;
 
 use plotters::coord::types::RangedCoordf64;
@@ -157,26 +156,6 @@ pub fn number(v: f64) -> String {
     if s == "-0" { "0".into() } else { s }
 }
 
-/// Draws the legend of `chart` in the common style (white box, black border) at `position`.
-pub(crate) fn draw_legend<'a, DB, CT>(
-    chart: &mut ChartContext<'a, DB, CT>,
-    position: SeriesLabelPosition,
-    font_size: u32,
-) -> Result<(), AnalysisError>
-where
-    DB: DrawingBackend + 'a,
-    CT: CoordTranslate,
-{
-    chart
-        .configure_series_labels()
-        .position(position)
-        .label_font((FONT, font_size))
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .draw()
-        .map_err(plot_err)
-}
-
 /// The word for a whirl direction in legends.
 pub(crate) fn whirl_word(d: WhirlDirection) -> &'static str {
     match d {
@@ -191,43 +170,34 @@ pub(crate) fn whirl_word(d: WhirlDirection) -> &'static str {
 /// The legend entry of mode `index` (0-based): number, frequency, whirl, log dec.
 pub(crate) fn mode_label(index: usize, mode: &Mode) -> String {
     format!(
-        "mode {}: {:.1} Hz, {}, δ = {:.3}",
+        "mode {}: {} Hz, {}, δ = {}",
         index + 1,
-        mode.damped_natural_frequency_hz,
+        number(mode.damped_natural_frequency_hz),
         whirl_word(mode.whirl.direction),
-        mode.log_dec
+        number(mode.log_dec)
     )
 }
 
-/// The chart of a mode-shape plot: axial position `z` (m) against normalized displacement
-/// `y`, the common mesh, and the zero line.
-pub(crate) fn shape_chart<'a, 'b: 'a>(
-    root: &'a DrawingArea<SVGBackend<'b>, plotters::coord::Shift>,
-    caption: String,
-    z: (f64, f64),
-    y: (f64, f64),
+/// The chart of a square plot (orbit, polar): both axes over `-r..r`, the common mesh.
+pub(crate) fn square_chart<'a, 'b: 'a>(
+    area: &'a DrawingArea<SVGBackend<'b>, plotters::coord::Shift>,
+    r: f64,
+    x_desc: String,
+    y_desc: String,
 ) -> Result<SpeedChart<'a, 'b>, AnalysisError> {
-    let mut chart = ChartBuilder::on(root)
-        .caption(caption, (FONT, 26))
+    let mut chart = ChartBuilder::on(area)
         .margin(16)
         .margin_right(40)
         .x_label_area_size(52)
-        .y_label_area_size(72)
-        .build_cartesian_2d(z.0..z.1, y.0..y.1)
+        .y_label_area_size(80)
+        .build_cartesian_2d(-r..r, -r..r)
         .map_err(plot_err)?;
-    draw_mesh(
-        &mut chart,
-        "Axial position z (m)",
-        "Normalized displacement (–)",
-    )?;
-    chart
-        .draw_series(LineSeries::new(
-            [(z.0, 0.0), (z.1, 0.0)],
-            BLACK.stroke_width(1),
-        ))
-        .map_err(plot_err)?;
+    draw_mesh(&mut chart, x_desc, y_desc)?;
     Ok(chart)
 }
+
+/// The canvas of a square plot (px).
+pub(crate) const SQUARE: (u32, u32) = (SIZE.1 + 120, SIZE.1 + 60);
 
 /// Curves drawn at sub-pixel precision. plotters' SVG backend rounds every coordinate to a
 /// whole pixel, which makes smooth curves look stair-stepped; a `Curves` layer maps data to
@@ -340,6 +310,37 @@ impl Curves {
         }
     }
 
+    /// Adds a filled dot of radius `r` px at data point `p` (skipped when not finite).
+    pub fn dot(&mut self, p: (f64, f64), r: f64, color: RGBColor) {
+        if !(p.0.is_finite() && p.1.is_finite()) {
+            return;
+        }
+        let (x, y) = self.pixel(p);
+        let RGBColor(cr, cg, cb) = color;
+        self.items.push(format!(
+            "<circle cx=\"{}\" cy=\"{}\" r=\"{r}\" fill=\"#{cr:02X}{cg:02X}{cb:02X}\"/>",
+            px(x),
+            px(y)
+        ));
+    }
+
+    /// Adds a filled polygon through `points` (pixel offsets from data point `at`).
+    pub fn polygon(&mut self, at: (f64, f64), points: &[(f64, f64)], color: RGBColor) {
+        let (x, y) = self.pixel(at);
+        if !(x.is_finite() && y.is_finite()) {
+            return;
+        }
+        let pts: Vec<String> = points
+            .iter()
+            .map(|(dx, dy)| format!("{},{}", px(x + dx), px(y + dy)))
+            .collect();
+        let RGBColor(r, g, b) = color;
+        self.items.push(format!(
+            "<polygon fill=\"#{r:02X}{g:02X}{b:02X}\" points=\"{}\"/>",
+            pts.join(" ")
+        ));
+    }
+
     /// Appends the layer's curves to the SVG document `svg`, clipped to the plotting area;
     /// `id` names the clip path (unique within the document, and within a page that inlines
     /// several plots: derive it from the plot's kind and its data).
@@ -393,6 +394,10 @@ pub(crate) enum Mark {
     Circle(RGBColor),
     /// A shaded band.
     Band(RGBColor, f64),
+    /// A filled dot.
+    Dot(RGBColor),
+    /// A filled triangle pointing up.
+    Triangle(RGBColor),
 }
 
 /// The legend drawn in rows above the plot (never over the data): each entry a mark and a
@@ -457,6 +462,12 @@ impl Legend {
                 }
                 Mark::Circle(c) => area
                     .draw(&Circle::new((x + 14, y), 6, c.stroke_width(2)))
+                    .map_err(plot_err)?,
+                Mark::Dot(c) => area
+                    .draw(&Circle::new((x + 14, y), 5, c.filled()))
+                    .map_err(plot_err)?,
+                Mark::Triangle(c) => area
+                    .draw(&TriangleMarker::new((x + 14, y), 8, c.filled()))
                     .map_err(plot_err)?,
                 Mark::Band(c, a) => area
                     .draw(&Rectangle::new(

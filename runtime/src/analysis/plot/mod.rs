@@ -15,6 +15,7 @@ mod mode_shape;
 mod orbit;
 mod rotor;
 mod shaft_mode;
+mod shapes;
 mod stability;
 
 pub use bode::{BodeOptions, bode_svg, bode_svg_with, polar_svg, unwrapped_phase};

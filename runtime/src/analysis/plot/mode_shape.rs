@@ -1,9 +1,9 @@
-//! Mode shapes along the shaft.
+//! Mode shapes at the stations.
 
-use num_complex::Complex64;
-use plotters::prelude::*;
+use plotters::style::BLACK;
 
 use super::common::*;
+use super::shapes::{ShapePlot, ShapeSeries, check_modes, normalizer, shape_title, shapes_svg};
 use crate::analysis::error::AnalysisError;
 use crate::analysis::modal::ModalAnalysis;
 use crate::analysis::stations::Station;
@@ -26,82 +26,36 @@ pub fn mode_shapes_svg(
         ));
     }
     placed.sort_by(|a, b| a.1.total_cmp(&b.1));
-    if let Some(&bad) = modes.iter().find(|&&m| m >= modal.modes.len()) {
-        return Err(AnalysisError::InvalidInput(format!(
-            "mode {bad} does not exist ({} modes)",
-            modal.modes.len()
-        )));
-    }
-    let (z0, z1) = (placed[0].1, placed[placed.len() - 1].1);
-    let pad = (z1 - z0) * 0.04;
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
-        root.fill(&WHITE).map_err(plot_err)?;
-        let mut chart = shape_chart(
-            &root,
-            format!("Mode shapes at {:.0} rpm", modal.speed_rpm),
-            (z0 - pad, z1 + pad),
-            (-1.15, 1.6),
-        )?;
-        for (k, &m) in modes.iter().enumerate() {
+    check_modes(modal, modes)?;
+    let series: Vec<ShapeSeries> = modes
+        .iter()
+        .map(|&m| {
             let mode = &modal.modes[m];
-            // Rotate the phase so that the largest station displacement is real and positive.
-            let big = placed
-                .iter()
-                .flat_map(|(s, _)| [mode.shape[s.x], mode.shape[s.y]])
-                .fold(Complex64::default(), |a, v| {
-                    if v.norm() > a.norm() { v } else { a }
-                });
-            let scale = if big.norm() > 0.0 {
-                big.inv()
-            } else {
-                Complex64::new(1.0, 0.0)
+            let scale = normalizer(
+                placed
+                    .iter()
+                    .flat_map(|(s, _)| [mode.shape[s.x], mode.shape[s.y]]),
+            );
+            let along = |i: fn(&Station) -> usize| -> Vec<(f64, f64)> {
+                placed
+                    .iter()
+                    .map(|(s, z)| (*z, (mode.shape[i(s)] * scale).re))
+                    .collect()
             };
-            let color = palette(k);
-            let xs: Vec<(f64, f64)> = placed
-                .iter()
-                .map(|(s, z)| (*z, (mode.shape[s.x] * scale).re))
-                .collect();
-            let ys: Vec<(f64, f64)> = placed
-                .iter()
-                .map(|(s, z)| (*z, (mode.shape[s.y] * scale).re))
-                .collect();
-            chart
-                .draw_series(LineSeries::new(xs.clone(), color.stroke_width(2)))
-                .map_err(plot_err)?
-                .label(mode_label(m, mode))
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-                });
-            chart
-                .draw_series(DashedLineSeries::new(
-                    ys.clone(),
-                    6,
-                    4,
-                    color.stroke_width(2),
-                ))
-                .map_err(plot_err)?;
-            chart
-                .draw_series(
-                    xs.iter()
-                        .chain(&ys)
-                        .map(|&p| Circle::new(p, 3, color.filled())),
-                )
-                .map_err(plot_err)?;
-        }
-        chart
-            .draw_series(DashedLineSeries::new(
-                std::iter::empty::<(f64, f64)>(),
-                6,
-                4,
-                BLACK.stroke_width(1),
-            ))
-            .map_err(plot_err)?
-            .label("solid: x, dashed: y")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 8, y)], BLACK.stroke_width(1)));
-        draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 15)?;
-        root.present().map_err(plot_err)?;
-    }
-    Ok(svg)
+            let (x, y) = (along(|s| s.x), along(|s| s.y));
+            ShapeSeries {
+                label: mode_label(m, mode),
+                dots: x.iter().chain(&y).copied().collect(),
+                x,
+                y,
+            }
+        })
+        .collect();
+    shapes_svg(&ShapePlot {
+        title: shape_title("Mode shapes", modal.speed_rpm),
+        z: (placed[0].1, placed[placed.len() - 1].1),
+        series: &series,
+        marks: Vec::new(),
+        extra_legend: vec![(Mark::Dot(BLACK), "stations".into())],
+    })
 }

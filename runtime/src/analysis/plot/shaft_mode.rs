@@ -1,12 +1,12 @@
 //! Mode shapes along a station rotor's shaft, between the nodes interpolated by the element
 //! shape functions.
 
-use num_complex::Complex64;
-use plotters::prelude::*;
+use plotters::style::RGBColor;
 
 use super::common::*;
 use super::geometry::{RotorGeometry, SupportKind};
 use super::rotor::{BEARING, SEAL};
+use super::shapes::{ShapePlot, ShapeSeries, check_modes, normalizer, shape_title, shapes_svg};
 use crate::analysis::error::AnalysisError;
 use crate::analysis::modal::{ModalAnalysis, Mode};
 
@@ -38,19 +38,12 @@ pub struct ShaftModeCurves {
 /// The mode's nodal DOF vector rotated so that its largest nodal translation is real and
 /// positive and scaled to 1, real part (the shape at the instant of the largest excursion).
 fn normalized(mode: &Mode, g: &RotorGeometry) -> Vec<f64> {
-    let big = g
-        .nodes
-        .iter()
-        .filter_map(|n| n.dofs)
-        .flat_map(|d| [mode.shape[d[0]], mode.shape[d[1]]])
-        .fold(Complex64::default(), |a, v| {
-            if v.norm() > a.norm() { v } else { a }
-        });
-    let scale = if big.norm() > 0.0 {
-        big.inv()
-    } else {
-        Complex64::new(1.0, 0.0)
-    };
+    let scale = normalizer(
+        g.nodes
+            .iter()
+            .filter_map(|n| n.dofs)
+            .flat_map(|d| [mode.shape[d[0]], mode.shape[d[1]]]),
+    );
     mode.shape.iter().map(|v| (v * scale).re).collect()
 }
 
@@ -117,89 +110,51 @@ pub fn shaft_mode_shapes_svg(
     interpolate: &ElementInterpolation<'_>,
 ) -> Result<String, AnalysisError> {
     geometry.validate()?;
-    if let Some(&bad) = modes.iter().find(|&&m| m >= modal.modes.len()) {
-        return Err(AnalysisError::InvalidInput(format!(
-            "mode {bad} does not exist ({} modes)",
-            modal.modes.len()
-        )));
-    }
-    let curves: Vec<ShaftModeCurves> = modes
+    check_modes(modal, modes)?;
+    let nodes_z: Vec<f64> = geometry.nodes.iter().map(|n| n.z).collect();
+    let pairs = |z: &[f64], v: &[f64]| -> Vec<(f64, f64)> {
+        z.iter().copied().zip(v.iter().copied()).collect()
+    };
+    let series: Vec<ShapeSeries> = modes
         .iter()
-        .map(|&m| shaft_mode_curves(&modal.modes[m], geometry, interpolate))
-        .collect::<Result<_, _>>()?;
-    let (z0, z1) = (geometry.z(0), geometry.z(geometry.nodes.len() - 1));
-    let pad = (z1 - z0).max(1e-9) * 0.03;
-    let (lo, hi) = padded(
-        curves.iter().flat_map(|c| c.x.iter().chain(&c.y).copied()),
-        0.05,
-        true,
-    );
-    let (lo, hi) = (
-        lo.min(-1.15),
-        hi.max(1.0) + 0.55 * (hi.max(1.0) - lo.min(-1.15)),
-    );
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
-        root.fill(&WHITE).map_err(plot_err)?;
-        let mut chart = shape_chart(
-            &root,
-            format!("Mode shapes along the shaft at {:.0} rpm", modal.speed_rpm),
-            (z0 - pad, z1 + pad),
-            (lo, hi),
-        )?;
-        for sup in &geometry.supports {
-            let color = match sup.kind {
-                SupportKind::Bearing => BEARING,
-                SupportKind::Seal => SEAL,
+        .map(|&m| {
+            let c = shaft_mode_curves(&modal.modes[m], geometry, interpolate)?;
+            Ok(ShapeSeries {
+                label: mode_label(m, &modal.modes[m]),
+                x: pairs(&c.z, &c.x),
+                y: pairs(&c.z, &c.y),
+                dots: pairs(&nodes_z, &c.node_x)
+                    .into_iter()
+                    .chain(pairs(&nodes_z, &c.node_y))
+                    .collect(),
+            })
+        })
+        .collect::<Result<_, AnalysisError>>()?;
+    let color = |k: SupportKind| match k {
+        SupportKind::Bearing => BEARING,
+        SupportKind::Seal => SEAL,
+    };
+    let marks: Vec<(f64, RGBColor)> = geometry
+        .supports
+        .iter()
+        .map(|s| (geometry.z(s.n), color(s.kind)))
+        .collect();
+    let mut extra_legend = vec![(Mark::Dot(RGBColor(0, 0, 0)), "nodes".into())];
+    for kind in [SupportKind::Bearing, SupportKind::Seal] {
+        if geometry.supports.iter().any(|s| s.kind == kind) {
+            let word = if kind == SupportKind::Bearing {
+                "bearing"
+            } else {
+                "seal"
             };
-            let z = geometry.z(sup.n);
-            chart
-                .draw_series(std::iter::once(TriangleMarker::new(
-                    (z, lo),
-                    9,
-                    color.filled(),
-                )))
-                .map_err(plot_err)?;
+            extra_legend.push((Mark::Triangle(color(kind)), word.into()));
         }
-        let nodes_z: Vec<f64> = geometry.nodes.iter().map(|n| n.z).collect();
-        for (k, (&m, c)) in modes.iter().zip(&curves).enumerate() {
-            let mode = &modal.modes[m];
-            let color = palette(k);
-            let pairs = |v: &[f64], z: &[f64]| -> Vec<(f64, f64)> {
-                z.iter().copied().zip(v.iter().copied()).collect()
-            };
-            chart
-                .draw_series(LineSeries::new(pairs(&c.x, &c.z), color.stroke_width(2)))
-                .map_err(plot_err)?
-                .label(mode_label(m, mode))
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-                });
-            chart
-                .draw_series(DashedLineSeries::new(
-                    pairs(&c.y, &c.z),
-                    6,
-                    4,
-                    color.stroke_width(2),
-                ))
-                .map_err(plot_err)?;
-            chart
-                .draw_series(
-                    pairs(&c.node_x, &nodes_z)
-                        .into_iter()
-                        .chain(pairs(&c.node_y, &nodes_z))
-                        .map(|p| Circle::new(p, 2, color.filled())),
-                )
-                .map_err(plot_err)?;
-        }
-        chart
-            .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
-            .map_err(plot_err)?
-            .label("solid: x, dashed: y; dots: nodes; ▲ bearings (red), seals (green)")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 8, y)], BLACK.stroke_width(1)));
-        draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 15)?;
-        root.present().map_err(plot_err)?;
     }
-    Ok(svg)
+    shapes_svg(&ShapePlot {
+        title: shape_title("Mode shapes along the shaft", modal.speed_rpm),
+        z: (geometry.z(0), geometry.z(geometry.nodes.len() - 1)),
+        series: &series,
+        marks,
+        extra_legend,
+    })
 }
