@@ -1,4 +1,4 @@
-//! End to end: `rotorgen report eight-dof` renders a page that headless Chromium loads from
+//! End to end: `rotorgen report eight-dof` (and a small station rotor) renders a page that headless Chromium loads from
 //! disk with its inline SVG plots (the rotor sketch, Campbell diagram, log dec, mode shapes,
 //! Bode, polar, orbit and time response all in the DOM), and whose whole-page screenshot
 //! shows, inside each plot's own box (from the DOM), the colours it draws: the sketch's
@@ -36,27 +36,45 @@ fn chromium(profile: &Path, extra: &[&str], url: &str) -> std::process::Output {
         .expect("run chromium")
 }
 
-fn temp_dir() -> PathBuf {
-    let d = std::env::temp_dir().join(format!("rotorgen-browser-{}", std::process::id()));
+fn temp_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("rotorgen-browser-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d
 }
 
-#[test]
-fn report_renders_in_headless_chromium() {
-    if !Path::new(CHROMIUM).exists() {
-        assert!(
-            std::env::var("CI").map_or(true, |v| v != "true"),
-            "chromium is missing in CI: .ci/run installs it"
-        );
-        eprintln!("skipping the browser check: {CHROMIUM} not found (apt-get install chromium)");
-        return;
+/// The plots of every report, in page order.
+const FIGURES: [&str; 8] = [
+    "rotor",
+    "mode_shapes",
+    "campbell",
+    "log_dec",
+    "bode",
+    "polar",
+    "orbit",
+    "time",
+];
+
+/// False (with a message) when Chromium is missing outside CI.
+fn have_chromium() -> bool {
+    if Path::new(CHROMIUM).exists() {
+        return true;
     }
-    let dir = temp_dir();
+    assert!(
+        std::env::var("CI").map_or(true, |v| v != "true"),
+        "chromium is missing in CI: .ci/run installs it"
+    );
+    eprintln!("skipping the browser check: {CHROMIUM} not found (apt-get install chromium)");
+    false
+}
+
+/// Writes the report of `model` into `dir/report` and returns the page's DOM as Chromium
+/// loaded it, after checking its heading and that each figure `(id, text)` is in the DOM
+/// with an inline SVG that draws something and contains `text`.
+fn report_dom(dir: &Path, model: &str, heading: &str, figures: &[(&str, &str)]) -> String {
     let out = dir.join("report");
     let run = Command::new(env!("CARGO_BIN_EXE_rotorgen"))
-        .args(["report", "eight-dof", "--out"])
+        .args(["report", model, "--out"])
         .arg(&out)
         .output()
         .unwrap();
@@ -65,28 +83,14 @@ fn report_renders_in_headless_chromium() {
         "{}",
         String::from_utf8_lossy(&run.stderr)
     );
-    let index = out.join("index.html");
-    let url = format!("file://{}", index.display());
-
+    let url = format!("file://{}", out.join("index.html").display());
     let dom = chromium(&dir.join("profile-dom"), &["--dump-dom"], &url);
-    let dom = String::from_utf8_lossy(&dom.stdout);
+    let dom = String::from_utf8_lossy(&dom.stdout).to_string();
     assert!(
-        dom.contains("<h1>EightDof</h1>"),
+        dom.contains(&format!("<h1>{heading}</h1>")),
         "page did not load: {dom:.300}"
     );
-    assert!(
-        dom.contains("id=\"rotor-sketch\""),
-        "no inline SVG in the DOM"
-    );
-    for (id, text) in [
-        ("campbell", "Campbell diagram"),
-        ("log_dec", "logarithmic decrement"),
-        ("mode_shapes", "Mode shapes at"),
-        ("bode", "Rotor speed (rpm)"),
-        ("polar", "Polar plot of x2"),
-        ("orbit", "Orbit at station 2"),
-        ("time", "Time response at"),
-    ] {
+    for (id, text) in figures {
         let start = dom
             .find(&format!("<figure id=\"{id}\""))
             .unwrap_or_else(|| panic!("plot `{id}` is not in the DOM"));
@@ -99,51 +103,101 @@ fn report_renders_in_headless_chromium() {
             "`{id}` draws nothing"
         );
     }
-    assert!(dom.contains("1X critical speeds: 3719 rpm (planar)"));
-    assert!(dom.contains("stable over 0 to 30000 rpm"));
-    assert!(dom.contains("Equations of motion") && dom.contains("3*ei/l^3"));
     assert!(!dom.contains("http://") || dom.contains("http://www.w3.org/2000/svg"));
+    dom
+}
 
-    // Colours inside each plot's own box: the page is shot whole (a window as tall as the
-    // page) and every figure's inline SVG is cropped by its bounding box, read from the DOM.
-    let figures = [
-        "rotor",
-        "mode_shapes",
-        "campbell",
-        "log_dec",
-        "bode",
-        "polar",
-        "orbit",
-        "time",
-    ];
-    let (boxes, shot) = render(&dir, &index, "report");
-    let (counts, missing) = plot_colours(&boxes, &shot, &figures);
+/// The colour checks of every plot inside its own box on the whole-page screenshot of the
+/// report in `dir/report`, then the same on the page with its plots emptied, where every
+/// plot must fail them. The screenshots stay in `dir` with `ROTORGEN_KEEP_SCREENSHOTS`.
+fn check_plot_boxes(dir: &Path) {
+    let index = dir.join("report").join("index.html");
+    let (boxes, shot) = render(dir, &index, "report");
+    let (counts, missing) = plot_colours(&boxes, &shot, &FIGURES);
     assert!(missing.is_empty(), "{missing:#?}");
     eprintln!("colour pixels per plot [forward, backward, sketch blue, coloured]: {counts:?}");
-
     // The same check must fail on the page with every plot emptied (each SVG kept at its
     // size, its drawing removed): headings, captions and text alone do not pass it.
     let html = std::fs::read_to_string(&index).unwrap();
-    let emptied = out.join("emptied.html");
+    let emptied = index.with_file_name("emptied.html");
     std::fs::write(&emptied, empty_svgs(&html)).unwrap();
-    let (boxes, shot) = render(&dir, &emptied, "emptied");
+    let (boxes, shot) = render(dir, &emptied, "emptied");
     assert_eq!(
         boxes.len(),
         boxes_len(&html),
         "the emptied page lost plot boxes"
     );
-    let (counts, missing) = plot_colours(&boxes, &shot, &figures);
+    let (counts, missing) = plot_colours(&boxes, &shot, &FIGURES);
     assert_eq!(
         missing.len(),
-        figures.len(),
+        FIGURES.len(),
         "the colour check passes for some emptied plots: {counts:?}"
     );
-    eprintln!("without plots the colour check fails for every plot, as it must: {missing:#?}");
     if std::env::var_os("ROTORGEN_KEEP_SCREENSHOTS").is_some() {
         eprintln!("screenshots kept in {}", dir.display());
     } else {
-        let _ = std::fs::remove_dir_all(&dir);
+        let _ = std::fs::remove_dir_all(dir);
     }
+}
+
+#[test]
+fn report_renders_in_headless_chromium() {
+    if !have_chromium() {
+        return;
+    }
+    let dir = temp_dir("eight-dof");
+    let dom = report_dom(
+        &dir,
+        "eight-dof",
+        "EightDof",
+        &[
+            ("campbell", "Campbell diagram"),
+            ("log_dec", "logarithmic decrement"),
+            ("mode_shapes", "Mode shapes at"),
+            ("bode", "Rotor speed (rpm)"),
+            ("polar", "Polar plot of x2"),
+            ("orbit", "Orbit at station 2"),
+            ("time", "Time response at"),
+        ],
+    );
+    assert!(
+        dom.contains("id=\"rotor-sketch\""),
+        "no inline SVG in the DOM"
+    );
+    assert!(dom.contains("1X critical speeds: 3719 rpm (planar)"));
+    assert!(dom.contains("stable over 0 to 30000 rpm"));
+    assert!(dom.contains("Equations of motion") && dom.contains("3*ei/l^3"));
+    assert!(dom.contains("22500 to 30000 rpm (declared by the model)"));
+    check_plot_boxes(&dir);
+}
+
+/// A station rotor (`tests/data/small_station.toml`: 5 nodes, two bearings, an overhung
+/// disk, a declared operating range): the rotor drawn to scale, the mode shapes along the
+/// shaft, every plot checked inside its own box.
+#[test]
+fn station_rotor_report_renders_in_headless_chromium() {
+    if !have_chromium() {
+        return;
+    }
+    let dir = temp_dir("station");
+    let model = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/small_station.toml");
+    let dom = report_dom(
+        &dir,
+        model,
+        "SmallFan",
+        &[
+            ("rotor", "SmallFan: 5 nodes"),
+            ("campbell", "Campbell diagram"),
+            ("log_dec", "logarithmic decrement"),
+            ("mode_shapes", "Mode shapes along the shaft at"),
+            ("bode", "0-peak, log)"),
+            ("polar", "Polar plot of x4"),
+            ("orbit", "Orbit at station 4"),
+            ("time", "Time response at"),
+        ],
+    );
+    assert!(dom.contains("6000 to 9000 rpm (declared by the model)"));
+    check_plot_boxes(&dir);
 }
 
 /// A script appended to a copy of the page: it writes each figure's SVG box (page pixels,

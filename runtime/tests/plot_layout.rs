@@ -229,7 +229,9 @@ fn bode_log_axis_unwrapped_phase_and_marks() {
     assert_eq!(boxes.len(), 2);
     // Decade ticks: powers of ten only.
     let ticks = y_tick_values(&svg, boxes[0]);
-    assert!(ticks.len() >= 3, "{ticks:?}");
+    // At most three decades below the peak (plus the rounding to whole decades): the
+    // near-rest response does not squeeze the peaks.
+    assert!(ticks.len() >= 3 && ticks.len() <= 5, "{ticks:?}");
     for t in &ticks {
         let e = t.log10();
         assert!((e - e.round()).abs() < 1e-9, "{ticks:?}");

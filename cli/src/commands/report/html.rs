@@ -12,8 +12,8 @@ use crate::commands::unbalance::{Operating, peak_notes};
 use crate::output;
 
 const STYLE: &str = "body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222;line-height:1.4}\
-table{border-collapse:collapse;margin:1em 0;font-size:13px}td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}\
-th{background:#eef}.params td{text-align:left}.params td:nth-child(2){text-align:right}\
+table{border-collapse:collapse;margin:1em 0;font-size:13px}td,th{border:1px solid #ccc;padding:2px 6px;text-align:right;white-space:nowrap}\
+.wide{overflow-x:auto;max-width:100%}th{background:#eef}.params td{text-align:left;white-space:normal}.params td:nth-child(2){text-align:right}\
 pre{background:#f6f6f6;padding:1em;overflow-x:auto;font-size:12px}h1{color:#2a6fb0}h2{border-bottom:1px solid #ddd;padding-bottom:.2em;margin-top:2em}\
 figure{margin:1em 0}figure svg{max-width:100%;height:auto;border:1px solid #eee}figcaption{font-size:13px;color:#555}\
 .summary{background:#f3f7fc;border-left:4px solid #2a6fb0;padding:.5em 1em}.summary li{margin:.2em 0}.note{color:#777;font-size:13px}.warning{color:#b00000}";
@@ -64,12 +64,15 @@ pub fn page(r: &Report) -> String {
     .into_string()
 }
 
-/// A table: headers, then the rows with each column's numbers in one format.
+/// A table: headers, then the rows with each column's numbers in one format; a wide table
+/// (a 20-DOF matrix) scrolls inside the page instead of breaking its numbers over lines.
 fn table(t: &Table) -> Markup {
     html! {
-        table class=(t.class) {
-            thead { tr { @for h in &t.headers { th { (h) } } } }
-            tbody { @for row in t.printed() { tr { @for c in row { td { (c) } } } } }
+        div.wide {
+            table class=(t.class) {
+                thead { tr { @for h in &t.headers { th { (h) } } } }
+                tbody { @for row in t.printed() { tr { @for c in row { td { (c) } } } } }
+            }
         }
     }
 }

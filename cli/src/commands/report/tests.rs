@@ -177,3 +177,12 @@ fn the_report_bode_plot_is_logarithmic_with_the_criticals_and_the_operating_rang
     // The shaded operating band: the green of the marks in both panels and the legend.
     assert!(svg.matches("#28963C").count() >= 3, "no operating band");
 }
+
+#[test]
+fn wide_tables_scroll_instead_of_breaking_their_numbers() {
+    let page = html::page(&jeffcott());
+    let tables = page.matches("<table").count();
+    assert!(tables > 0);
+    assert_eq!(page.matches("<div class=\"wide\"><table").count(), tables);
+    assert!(page.contains("white-space:nowrap") && page.contains(".wide{overflow-x:auto"));
+}

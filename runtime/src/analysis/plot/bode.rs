@@ -231,9 +231,12 @@ fn amplitude_panel(
     let to_axis = |a: f64| if options.log_amplitude { a.log10() } else { a };
     let (y0, y1) = if options.log_amplitude {
         let hi = amps().fold(0.0, f64::max);
+        // At most three decades below the peak: the response near rest (∝ Ω²) would
+        // otherwise stretch the axis over six decades and squeeze the peaks together.
         let lo = amps()
-            .filter(|a| *a > hi * 1e-6)
-            .fold(f64::INFINITY, f64::min);
+            .filter(|a| *a > 0.0)
+            .fold(f64::INFINITY, f64::min)
+            .max(hi * 1e-3);
         if hi > 0.0 && lo.is_finite() {
             ((lo.log10() - 0.1).floor(), (hi.log10() + 0.1).ceil())
         } else {

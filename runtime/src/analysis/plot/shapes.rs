@@ -75,7 +75,8 @@ pub(crate) fn shapes_svg(plot: &ShapePlot<'_>) -> Result<String, AnalysisError> 
         .series
         .iter()
         .flat_map(|s| s.x.iter().chain(&s.y).chain(&s.dots).map(|p| p.1));
-    let (lo, hi) = padded(all.chain([-1.0, 1.0]), 0.06, true);
+    // The data and zero (the largest value is 1 by the normalization): no empty half.
+    let (lo, hi) = padded(all.chain([1.0]), 0.06, true);
     let legend = shape_legend(plot);
     let mut svg = String::new();
     let curves = {
