@@ -4,7 +4,6 @@
 use std::fmt::Write;
 
 use crate::model::Loaded;
-use crate::output;
 use crate::svg::esc;
 
 /// An SVG sketch of the rotor: the shaft along z, each station a disk, bearings as
@@ -70,7 +69,7 @@ pub fn rotor_svg(model: &Loaded) -> Option<String> {
             r##"<rect x="{}" y="70" width="12" height="60" rx="3" fill="#2a6fb0"/><text x="{cx}" y="55" text-anchor="middle">station {}</text><text x="{cx}" y="190" text-anchor="middle">z = {} m</text>"##,
             cx - 6.0,
             esc(&st.name),
-            output::num(z)
+            rotorgen::analysis::plot::number(z)
         );
         if bearing_dofs.contains(&st.x) {
             let _ = write!(

@@ -186,3 +186,14 @@ fn wide_tables_scroll_instead_of_breaking_their_numbers() {
     assert_eq!(page.matches("<div class=\"wide\"><table").count(), tables);
     assert!(page.contains("white-space:nowrap") && page.contains(".wide{overflow-x:auto"));
 }
+
+#[test]
+fn the_rotor_sketch_labels_positions_without_trailing_zeros() {
+    let r = eight_dof("0:30000:31", None);
+    let svg = &r.figure("rotor.svg").expect("a rotor sketch").svg;
+    assert!(
+        svg.contains("z = 0.4 m") && svg.contains("z = 0.8 m"),
+        "{svg}"
+    );
+    assert!(!svg.contains("0.4000"), "{svg}");
+}

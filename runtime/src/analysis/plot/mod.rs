@@ -20,6 +20,7 @@ mod stability;
 
 pub use bode::{BodeOptions, bode_svg, bode_svg_with, polar_svg, unwrapped_phase};
 pub use campbell::{CampbellPlot, campbell_frequency_limit, campbell_svg, campbell_svg_with};
+pub use common::number;
 pub use geometry::{DiskMark, GeometryNode, RotorGeometry, ShaftSection, SupportKind, SupportMark};
 pub use mode_shape::mode_shapes_svg;
 pub use orbit::orbit_svg;
