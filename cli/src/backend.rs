@@ -90,6 +90,10 @@ impl DynMatrices for Compiled {
     fn angular_dofs(&self) -> Vec<usize> {
         self.meta.angular_dofs()
     }
+    /// The compiled model's declared bearings (`bearing(x, y, field)`).
+    fn declared_bearings(&self) -> Vec<rotorgen::DeclaredBearing> {
+        rotorgen::bearings_of_model(&*self.model)
+    }
     /// The compiled model's declared description, else the model file's.
     fn description(&self) -> Option<String> {
         ModelInfo::description(&*self.model)

@@ -180,13 +180,14 @@ pub fn generate(d: &Derivation, opts: &Options) -> Result<TokenStream, CodegenEr
     }
     let spin = d.has_spin.then_some(names.spin.as_str());
     let validate = validate_fn(d, opts);
+    let bearings = bearings_fn(&d.bearings, opts);
     let info = model_info(
         names,
         spin,
         Some(&d.constraints),
         &d.angles,
         true,
-        validate,
+        quote!(#validate #bearings),
         opts,
     );
     let inherent = inherent(names, &PrintedEquations::new(d), opts);
@@ -813,6 +814,29 @@ fn system_matrices_fn(n: usize, filled: bool, opts: &Options) -> TokenStream {
     }
 }
 
+/// `fn bearings`, when the model declares any: each bearing's name, coordinate pair and
+/// coefficient keys.
+fn bearings_fn(bearings: &[crate::DerivedBearing], opts: &Options) -> TokenStream {
+    if bearings.is_empty() {
+        return TokenStream::new();
+    }
+    let krate = &opts.crate_path;
+    let items = bearings.iter().map(|b| {
+        let name = str_lit(&b.name);
+        let (x, y) = (
+            Literal::usize_unsuffixed(b.x),
+            Literal::usize_unsuffixed(b.y),
+        );
+        let keys = b.coefficients.iter().map(|k| str_lit(k));
+        quote!(#krate::BearingInfo { name: #name, x: #x, y: #y, coefficients: [#(#keys),*] },)
+    });
+    quote! {
+        fn bearings(&self) -> &'static [#krate::BearingInfo] {
+            &[#(#items)*]
+        }
+    }
+}
+
 /// The `ModelInfo` impl; `filled` when the fill methods of [`generate`] exist (not in stubs);
 /// `extra_items` (an overriding `validate`, or nothing) go at its end.
 fn model_info(
@@ -974,6 +998,7 @@ mod tests {
                 ParamConstraint::default(),
             ],
             angles: vec![1],
+            bearings: Vec::new(),
         }
     }
 

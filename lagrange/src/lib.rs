@@ -37,6 +37,6 @@ pub use ast::{Ast, AstKind, BinOp, Loc};
 pub use error::{Error, ErrorKind};
 pub use expr::{Atom, Expr, Monomial};
 
-pub use lagrange::{Derivation, ParamConstraint, SparseMatrix, derive_model};
+pub use lagrange::{Derivation, DerivedBearing, ParamConstraint, SparseMatrix, derive_model};
 pub use rational::Rational;
 pub use spec::{BearingDecl, Decl, Definition, ForceDecl, GyroscopicDecl, ModelSpec, NewtonDecl};

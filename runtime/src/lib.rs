@@ -57,6 +57,7 @@ extern crate self as rotorgen;
 #[cfg(feature = "analysis")]
 pub mod analysis;
 mod bearing;
+mod declared_bearing;
 mod error;
 #[cfg(feature = "files")]
 pub mod file_model;
@@ -69,6 +70,10 @@ mod state_space;
 pub mod station;
 
 pub use bearing::Bearing;
+pub use declared_bearing::{
+    BearingInfo, CoefficientsAt, DeclaredBearing, bearings_of_model, from_parameters,
+    replace_bearings,
+};
 pub use error::ModelError;
 /// Available with the `files` feature.
 #[cfg(feature = "files")]

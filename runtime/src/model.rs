@@ -89,6 +89,11 @@ pub trait ModelInfo {
         check_params(self.params(), |key| self.param(key))
     }
 
+    /// The declared bearings (`bearing(x, y, field)`), in order. Default: none.
+    fn bearings(&self) -> &'static [crate::BearingInfo] {
+        &[]
+    }
+
     /// One line saying what the model is, if declared (`description = "..."`).
     fn description(&self) -> Option<&'static str> {
         None

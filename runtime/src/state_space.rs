@@ -142,6 +142,15 @@ pub trait DynMatrices: Send + Sync {
         self.angular_dofs().contains(&dof)
     }
 
+    /// The bearings the model declares, in declaration order: name, x–y DOF pair and
+    /// coefficients (see [`DeclaredBearing`](crate::DeclaredBearing) and
+    /// [`replace_bearings`](crate::replace_bearings)). From the declaration, never from
+    /// names: macro models generate it from `bearing(x, y, field)`, model files from
+    /// `[[bearings]]`, station rotors from their bearings. Default: none.
+    fn declared_bearings(&self) -> Vec<crate::DeclaredBearing> {
+        Vec::new()
+    }
+
     /// One line saying what the model is, if its declaration says. Default: none.
     fn description(&self) -> Option<String> {
         None
@@ -179,6 +188,9 @@ impl<T: crate::ModelInfo + Send + Sync> DynMatrices for T {
     }
     fn angular_dofs(&self) -> Vec<usize> {
         crate::ModelInfo::angular_dofs(self).to_vec()
+    }
+    fn declared_bearings(&self) -> Vec<crate::DeclaredBearing> {
+        crate::declared_bearing::bearings_of_model(self)
     }
     fn description(&self) -> Option<String> {
         crate::ModelInfo::description(self).map(str::to_string)

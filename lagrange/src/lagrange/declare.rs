@@ -1,6 +1,7 @@
 //! The symbol table and the generalized forces of a declaration.
 
-use super::{Context, Force, has_acceleration, lower_bound};
+use super::{Context, DerivedBearing, Force, has_acceleration, lower_bound};
+use crate::BearingDecl;
 use crate::error::{Error, ErrorKind};
 use crate::expr::{Atom, Expr};
 use crate::lower::Symbols;
@@ -148,4 +149,35 @@ impl Context<'_> {
             .collect();
         set.into_iter().collect()
     }
+
+    /// The declared bearings whose coordinates resolved (unknown names were reported by
+    /// [`declare`](Self::declare)).
+    pub(super) fn bearings(&self, symbols: &Symbols) -> Vec<DerivedBearing> {
+        self.spec
+            .bearings
+            .iter()
+            .filter_map(|b| {
+                let x = symbols.coordinate(&b.x.name)? as usize;
+                let y = symbols.coordinate(&b.y.name)? as usize;
+                Some(DerivedBearing {
+                    name: bearing_name(&b.coefficients),
+                    x,
+                    y,
+                    coefficients: b.coefficients.clone(),
+                })
+            })
+            .collect()
+    }
+}
+
+/// `p` when every key is `p.<field>` in the order of [`BearingDecl::FIELDS`]; else the
+/// first key.
+fn bearing_name(keys: &[String; 8]) -> String {
+    let first = &keys[0];
+    let prefix = first.strip_suffix(".kxx").unwrap_or(first);
+    let shared = keys
+        .iter()
+        .zip(BearingDecl::FIELDS)
+        .all(|(k, f)| k.strip_prefix(prefix).and_then(|r| r.strip_prefix('.')) == Some(f));
+    if shared { prefix } else { first }.to_string()
 }

@@ -112,6 +112,7 @@ impl Context<'_> {
             forcing,
             constraints,
             angles: self.angles(symbols),
+            bearings: self.bearings(symbols),
         }
     }
 

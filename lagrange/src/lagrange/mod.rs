@@ -97,6 +97,23 @@ pub struct Derivation {
     /// The indices of the angular coordinates (rad), ascending: those declared in
     /// [`ModelSpec::angles`] and those of every gyroscopic pair. The others are lengths (m).
     pub angles: Vec<usize>,
+    /// The declared bearings, in declaration order, with their coordinate indices.
+    pub bearings: Vec<DerivedBearing>,
+}
+
+/// A declared bearing as the derivation resolved it: its name, its x–y coordinate pair and
+/// the parameter keys of its eight coefficients.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct DerivedBearing {
+    /// The common prefix of its coefficient keys (`bearing1` for `bearing1.kxx`, …); the
+    /// key of `kxx` when the keys share none.
+    pub name: String,
+    /// The index of its x coordinate.
+    pub x: usize,
+    /// The index of its y coordinate.
+    pub y: usize,
+    /// The parameter keys of kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy, in that order.
+    pub coefficients: [String; 8],
 }
 
 /// Derives the linear equations of motion of a model declaration.

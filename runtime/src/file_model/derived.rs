@@ -473,6 +473,17 @@ impl DynMatrices for DerivedModel {
     fn angular_dofs(&self) -> Vec<usize> {
         self.derivation().angles.clone()
     }
+    /// The file's `[[bearings]]`, with coefficients from the parameters `name.kxx`, ….
+    fn declared_bearings(&self) -> Vec<crate::DeclaredBearing> {
+        self.derivation()
+            .bearings
+            .iter()
+            .filter_map(|b| {
+                let keys = b.coefficients.clone();
+                crate::from_parameters(&b.name, b.x, b.y, keys, |k| self.param(k)).ok()
+            })
+            .collect()
+    }
     /// The file's `description`, when not empty.
     fn description(&self) -> Option<String> {
         (!self.description.is_empty()).then(|| self.description.clone())

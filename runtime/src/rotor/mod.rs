@@ -282,4 +282,22 @@ impl DynMatrices for Rotor {
     fn angular_dofs(&self) -> Vec<usize> {
         Rotor::angular_dofs(self)
     }
+
+    /// Each bearing on (x, y) of its node, named by its `name` (`bearings[i]` without one),
+    /// with its (possibly tabulated) coefficients.
+    fn declared_bearings(&self) -> Vec<crate::DeclaredBearing> {
+        self.bearings
+            .iter()
+            .map(|b| {
+                let rb = b.clone();
+                crate::DeclaredBearing {
+                    name: b.name.clone(),
+                    x: DOFS_PER_NODE * b.n,
+                    y: DOFS_PER_NODE * b.n + 1,
+                    parameters: None,
+                    coefficients: std::sync::Arc::new(move |spin| rb.at(spin)),
+                }
+            })
+            .collect()
+    }
 }

@@ -86,13 +86,27 @@ fn rotor_plot(model: &Loaded) -> std::result::Result<Option<Figure>, AnalysisErr
             station::drawing(r, &format!("{}: {} nodes", r.name(), r.node_count()))?,
         )));
     }
-    Ok(rotor_svg(model).map(|svg| {
+    Ok(rotor_svg(model).map(|sketch| {
         figure(
             "rotor.svg",
-            "The rotor: stations (blue) at their axial positions, bearings (red)".into(),
-            svg,
+            sketch_caption(model, &sketch.undrawn),
+            sketch.svg,
         )
     }))
+}
+
+/// The sketch's caption: what it shows, and the declared bearings it could not draw.
+fn sketch_caption(model: &Loaded, undrawn: &[String]) -> String {
+    let mut c = "The rotor: stations (blue) at their axial positions".to_string();
+    if model.as_dyn().declared_bearings().is_empty() {
+        c.push_str("; the model declares no bearings");
+    } else {
+        c.push_str(", the bearings it declares (red)");
+    }
+    if !undrawn.is_empty() {
+        c.push_str(&format!("; not drawn: {}", undrawn.join(", ")));
+    }
+    c
 }
 
 /// The Campbell diagram and the log-dec plot.

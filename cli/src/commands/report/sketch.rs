@@ -3,13 +3,24 @@
 
 use std::fmt::Write;
 
+use rotorgen::analysis::Station;
+
 use crate::model::Loaded;
 use crate::output;
 use crate::svg::esc;
 
-/// An SVG sketch of the rotor: the shaft along z, each station a disk, bearings as
-/// triangles under the stations they act on. `None` without station positions.
-pub fn rotor_svg(model: &Loaded) -> Option<String> {
+/// The sketch and what it could not draw.
+pub struct Sketch {
+    /// The SVG.
+    pub svg: String,
+    /// One phrase per declared bearing that is not drawn (it acts on no station's x–y pair).
+    pub undrawn: Vec<String>,
+}
+
+/// An SVG sketch of the rotor: the shaft along z, each station a disk, the model's declared
+/// bearings ([`declared_bearings`](rotorgen::DynMatrices::declared_bearings)) as triangles
+/// under the stations whose x–y pair they act on. `None` without station positions.
+pub fn rotor_svg(model: &Loaded) -> Option<Sketch> {
     let stations = model.stations();
     let zs: Vec<f64> = stations.iter().filter_map(|s| s.position).collect();
     if zs.is_empty() || zs.len() != stations.len() {
@@ -29,27 +40,7 @@ pub fn rotor_svg(model: &Loaded) -> Option<String> {
             w / 2.0
         }
     };
-    let bearing_dofs: Vec<usize> = match model.derivation() {
-        Some(d) => d
-            .damping
-            .entries
-            .iter()
-            .chain(&d.stiffness.entries)
-            .filter(|(i, j, e)| i == j && d.names.text(e).contains("bearing"))
-            .map(|(i, _, _)| *i)
-            .collect(),
-        // A matrix model: stations with damping to ground.
-        None => model
-            .matrices_at(crate::commands::rpm_to_rad_s(
-                crate::sweep::default_speed_rpm(model),
-            ))
-            .map(|m| {
-                (0..m.ndof())
-                    .filter(|&i| m.damping[(i, i)] != 0.0)
-                    .collect()
-            })
-            .unwrap_or_default(),
-    };
+    let (drawn, undrawn) = placed_bearings(model, &stations);
     let mut s = String::new();
     let _ = write!(
         s,
@@ -72,7 +63,7 @@ pub fn rotor_svg(model: &Loaded) -> Option<String> {
             esc(&st.name),
             output::num(z)
         );
-        if bearing_dofs.contains(&st.x) {
+        if drawn.contains(&st.x) {
             let _ = write!(
                 s,
                 r##"<polygon points="{},160 {},135 {},160" fill="#c0392b"/>"##,
@@ -83,5 +74,100 @@ pub fn rotor_svg(model: &Loaded) -> Option<String> {
         }
     }
     s.push_str("</svg>");
-    Some(s)
+    Some(Sketch { svg: s, undrawn })
+}
+
+/// The x DOFs of the stations that carry a declared bearing, and a phrase for each bearing
+/// that acts on no station's (x, y) pair.
+fn placed_bearings(model: &Loaded, stations: &[Station]) -> (Vec<usize>, Vec<String>) {
+    let dofs = model.dofs();
+    let name = |i: usize| dofs.get(i).map_or("?", String::as_str).to_string();
+    let mut drawn = Vec::new();
+    let mut undrawn = Vec::new();
+    for b in model.as_dyn().declared_bearings() {
+        if stations.iter().any(|s| s.x == b.x && s.y == b.y) {
+            drawn.push(b.x);
+        } else {
+            undrawn.push(format!(
+                "bearing {} on ({}, {}), which is no station",
+                b.name,
+                name(b.x),
+                name(b.y)
+            ));
+        }
+    }
+    (drawn, undrawn)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::rotor_svg;
+    use crate::model::resolve;
+
+    fn triangles(svg: &str) -> usize {
+        svg.matches("<polygon").count()
+    }
+
+    /// The 8-DOF macro model declares `bearing1` on (x1, y1) and `bearing2` on (x3, y3):
+    /// two triangles, under stations 1 and 3, nothing left undrawn.
+    #[test]
+    fn the_sketch_draws_the_bearings_the_macro_model_declares() {
+        let model = resolve("eight-dof", None, None).expect("the built-in loads");
+        let names: Vec<String> = model
+            .as_dyn()
+            .declared_bearings()
+            .iter()
+            .map(|b| format!("{} {} {}", b.name, b.x, b.y))
+            .collect();
+        let dofs = model.dofs();
+        let at = |n: &str| dofs.iter().position(|d| d == n).expect("coordinate");
+        assert_eq!(
+            names,
+            [
+                format!("bearing1 {} {}", at("x1"), at("y1")),
+                format!("bearing2 {} {}", at("x3"), at("y3")),
+            ]
+        );
+        let sketch = rotor_svg(&model).expect("the 8-DOF model has station positions");
+        assert_eq!(triangles(&sketch.svg), 2);
+        assert!(sketch.undrawn.is_empty(), "{:?}", sketch.undrawn);
+    }
+
+    /// A model file whose second bearing acts on a pair that is no station: one triangle,
+    /// and the other bearing named as not drawn; a bearing-like name elsewhere draws nothing.
+    #[test]
+    fn the_sketch_says_which_declared_bearing_it_could_not_draw() {
+        let text = r#"
+coordinates = ["x1", "y1", "u", "v"]
+kinetic = "0.5 * m * (dot(x1).powi(2) + dot(y1).powi(2) + dot(u).powi(2) + dot(v).powi(2))"
+potential = "0.5 * bearingish * (x1.powi(2) + y1.powi(2))"
+[parameters]
+m = 1.0
+bearingish = 1.0
+[[bearings]]
+name = "inboard"
+x = "u"
+y = "v"
+kxx = 1.0e6
+kyy = 1.0e6
+[[stations]]
+x = "x1"
+y = "y1"
+z = 0.0
+[[stations]]
+x = "u"
+y = "x1"
+z = 1.0
+"#;
+        let path = std::env::temp_dir().join(format!("sketch-{}.toml", std::process::id()));
+        std::fs::write(&path, text).expect("write the model");
+        let model = resolve(path.to_str().expect("utf-8"), None, None).expect("loads");
+        let _ = std::fs::remove_file(&path);
+        let sketch = rotor_svg(&model).expect("stations have positions");
+        assert_eq!(triangles(&sketch.svg), 0);
+        assert_eq!(
+            sketch.undrawn,
+            ["bearing inboard on (u, v), which is no station"]
+        );
+    }
 }

@@ -1,0 +1,179 @@
+//! The bearings a model declares, as data: their names, coordinate pairs and coefficients,
+//! and how to replace those coefficients in the system matrices.
+//!
+//! Every kind of model reports its bearings through
+//! [`DynMatrices::declared_bearings`](crate::DynMatrices::declared_bearings): macro models
+//! from `#[rotorgen(bearing(x, y, field))]` (generated as [`ModelInfo::bearings`]), model
+//! files from `[[bearings]]`, station rotors from their bearings. A bearing enters the
+//! equations only as its 2×2 stiffness and damping on its x–y pair, so replacing its
+//! coefficients is exact on the matrices: subtract what it contributes, add the new ones
+//! ([`replace_bearings`]).
+//!
+//! [`ModelInfo::bearings`]: crate::ModelInfo::bearings
+
+use std::fmt;
+use std::sync::Arc;
+
+use crate::Bearing;
+use crate::error::ModelError;
+use crate::state_space::SystemMatrices;
+
+/// A bearing as `#[derive(Model)]` generates it: name, coordinate pair, coefficient keys.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct BearingInfo {
+    /// Its name: the parameter prefix (`bearing1` for `bearing1.kxx`, …).
+    pub name: &'static str,
+    /// The index of its x coordinate.
+    pub x: usize,
+    /// The index of its y coordinate.
+    pub y: usize,
+    /// The parameter keys of its coefficients, in the order of [`Bearing::FIELDS`].
+    pub coefficients: [&'static str; 8],
+}
+
+/// The coefficients of one bearing as a function of the spin speed (rad/s).
+pub type CoefficientsAt = Arc<dyn Fn(f64) -> Result<Bearing, ModelError> + Send + Sync>;
+
+/// One bearing a model declares.
+///
+/// ```
+/// use rotorgen::{Bearing, DeclaredBearing};
+/// let b = DeclaredBearing::constant("b1", 0, 1, Bearing::isotropic(1.0e6, 10.0));
+/// assert_eq!(b.coefficients_at(100.0).unwrap().kyy, 1.0e6);
+/// assert!(b.parameters.is_none());
+/// ```
+#[derive(Clone)]
+pub struct DeclaredBearing {
+    /// Its name: the parameter prefix of a macro or file model (`bearing1`), the `name` of a
+    /// station rotor's bearing (or `bearings[i]` when it has none).
+    pub name: String,
+    /// The index of its x coordinate (into the model's DOF names).
+    pub x: usize,
+    /// The index of its y coordinate.
+    pub y: usize,
+    /// The parameter keys of its eight coefficients (order of [`Bearing::FIELDS`]) when they
+    /// are parameters of the model (macro and file models): setting them replaces the
+    /// coefficients in the model itself. `None` for station rotors (their bearings are
+    /// changed through the rotor's spec and builder).
+    pub parameters: Option<[String; 8]>,
+    /// Its coefficients at a speed.
+    pub coefficients: CoefficientsAt,
+}
+
+impl DeclaredBearing {
+    /// A bearing whose coefficients do not depend on the speed.
+    pub fn constant(name: &str, x: usize, y: usize, coefficients: Bearing) -> Self {
+        DeclaredBearing {
+            name: name.to_string(),
+            x,
+            y,
+            parameters: None,
+            coefficients: Arc::new(move |_| Ok(coefficients)),
+        }
+    }
+
+    /// Its coefficients at spin speed `spin` (rad/s).
+    pub fn coefficients_at(&self, spin: f64) -> Result<Bearing, ModelError> {
+        (self.coefficients)(spin)
+    }
+}
+
+impl fmt::Debug for DeclaredBearing {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("DeclaredBearing")
+            .field("name", &self.name)
+            .field("x", &self.x)
+            .field("y", &self.y)
+            .field("parameters", &self.parameters)
+            .finish_non_exhaustive()
+    }
+}
+
+/// Adds `sign` times the bearing `b` on the pair `(x, y)` to K and C_b.
+fn add_pair(mats: &mut SystemMatrices, x: usize, y: usize, b: &Bearing, sign: f64) {
+    let k = &mut mats.stiffness;
+    k[(x, x)] += sign * b.kxx;
+    k[(x, y)] += sign * b.kxy;
+    k[(y, x)] += sign * b.kyx;
+    k[(y, y)] += sign * b.kyy;
+    let c = &mut mats.damping;
+    c[(x, x)] += sign * b.cxx;
+    c[(x, y)] += sign * b.cxy;
+    c[(y, x)] += sign * b.cyx;
+    c[(y, y)] += sign * b.cyy;
+}
+
+/// Replaces, in `mats` (the model's matrices at `spin`, rad/s), the coefficients of each of
+/// `bearings` by `with(i, bearing)`: K and C_b lose what the bearing contributes at `spin`
+/// and gain the new coefficients. A bearing whose DOFs are outside the matrices is a
+/// [`ModelError::Shape`].
+///
+/// ```
+/// use nalgebra::DMatrix;
+/// use rotorgen::{Bearing, DeclaredBearing, SystemMatrices, replace_bearings};
+/// let old = Bearing::isotropic(5.0, 1.0);
+/// let mut mats = SystemMatrices {
+///     mass: DMatrix::identity(2, 2),
+///     damping: DMatrix::from_diagonal_element(2, 2, 1.0),
+///     gyroscopic: DMatrix::zeros(2, 2),
+///     stiffness: DMatrix::from_diagonal_element(2, 2, 7.0), // 2 of shaft + 5 of bearing
+/// };
+/// let b = [DeclaredBearing::constant("b", 0, 1, old)];
+/// replace_bearings(&mut mats, 0.0, &b, |_, _| Bearing::isotropic(100.0, 0.0))?;
+/// assert_eq!((mats.stiffness[(0, 0)], mats.damping[(1, 1)]), (102.0, 0.0));
+/// # Ok::<(), rotorgen::ModelError>(())
+/// ```
+pub fn replace_bearings(
+    mats: &mut SystemMatrices,
+    spin: f64,
+    bearings: &[DeclaredBearing],
+    mut with: impl FnMut(usize, &DeclaredBearing) -> Bearing,
+) -> Result<(), ModelError> {
+    let n = mats.ndof();
+    for (i, b) in bearings.iter().enumerate() {
+        if b.x >= n || b.y >= n {
+            return Err(ModelError::Shape {
+                name: format!("bearing {}", b.name),
+                rows: b.x.max(b.y) + 1,
+                cols: b.x.max(b.y) + 1,
+                expected: n,
+            });
+        }
+        let old = b.coefficients_at(spin)?;
+        add_pair(mats, b.x, b.y, &old, -1.0);
+        let new = with(i, b);
+        add_pair(mats, b.x, b.y, &new, 1.0);
+    }
+    Ok(())
+}
+
+/// The declared bearings of a macro model ([`ModelInfo::bearings`](crate::ModelInfo::bearings)),
+/// with coefficients read from its parameters now. (Every generated key is a parameter of the
+/// model, so none is left out in practice.)
+pub fn bearings_of_model<T: crate::ModelInfo + ?Sized>(model: &T) -> Vec<DeclaredBearing> {
+    model
+        .bearings()
+        .iter()
+        .filter_map(|b| {
+            let keys = b.coefficients.map(str::to_string);
+            from_parameters(b.name, b.x, b.y, keys, |k| model.param(k)).ok()
+        })
+        .collect()
+}
+
+/// A bearing whose coefficients are the parameters `keys`, read with `value` now.
+pub fn from_parameters(
+    name: &str,
+    x: usize,
+    y: usize,
+    keys: [String; 8],
+    mut value: impl FnMut(&str) -> Result<f64, ModelError>,
+) -> Result<DeclaredBearing, ModelError> {
+    let mut c = [0.0; 8];
+    for (v, k) in c.iter_mut().zip(&keys) {
+        *v = value(k)?;
+    }
+    let mut b = DeclaredBearing::constant(name, x, y, Bearing::from_array(c));
+    b.parameters = Some(keys);
+    Ok(b)
+}
