@@ -205,6 +205,24 @@ pub enum Command {
         #[arg(long, value_name = "FILE")]
         csv: Option<PathBuf>,
     },
+    /// The undamped critical speed map: every bearing an isotropic spring k, the synchronous
+    /// critical speeds against k (API 684).
+    Ucs {
+        /// The model.
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Bearing stiffness LO:HI:COUNT (N/m), log-spaced.
+        #[arg(
+            long,
+            value_name = "LO:HI:COUNT",
+            default_value = "1e5:1e10:51",
+            allow_hyphen_values = true
+        )]
+        stiffness: String,
+        /// Also write the map as SVG (log–log axes, with the real bearings' kxx and kyy).
+        #[arg(long, value_name = "FILE.svg", alias = "svg")]
+        plot: Option<PathBuf>,
+    },
     /// Write a rotor saved by ROSS (`Rotor.save`, a TOML file with `ross_version`) as a
     /// station file, which any command then takes as MODEL.
     Import {

@@ -135,6 +135,14 @@ pub fn run_cli(cli: Cli) -> Result<String> {
                 json,
             )
         }
+        Command::Ucs {
+            model,
+            stiffness,
+            plot,
+        } => {
+            let m = load(&model)?;
+            commands::ucs::run(&m, Some(&stiffness), plot.as_deref(), json)
+        }
         Command::Import { file, out } => commands::import::run(&file, &out, json),
         Command::Report {
             model,

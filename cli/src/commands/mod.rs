@@ -12,6 +12,7 @@ pub mod params;
 pub mod report;
 pub mod station;
 pub mod time;
+pub mod ucs;
 pub mod unbalance;
 
 use crate::error::{CliError, Result};

@@ -40,6 +40,7 @@ pub mod stations;
 pub mod sweep_solver;
 pub mod time_response;
 pub mod tracking;
+pub mod ucs;
 pub mod unbalance;
 pub mod whirl;
 pub mod window;
@@ -58,6 +59,7 @@ pub use time_response::{
     TimeResponse, TimeResponseOptions, steady_state_initial_conditions, time_response,
 };
 pub use tracking::mac;
+pub use ucs::{StiffnessRange, UcsMap, ucs_map};
 pub use unbalance::{
     DofResponse, Forcing, LoadScaling, OrbitEllipse, RotatingLoad, StationResponse,
     UnbalanceResponse, forcing_vector, unbalance_response, unbalance_response_with,

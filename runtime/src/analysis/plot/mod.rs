@@ -16,6 +16,7 @@ mod orbit;
 mod rotor;
 mod shaft_mode;
 mod stability;
+mod ucs;
 
 pub use bode::{BodeOptions, bode_svg, bode_svg_with, polar_svg, unwrapped_phase};
 pub use campbell::{CampbellPlot, campbell_frequency_limit, campbell_svg, campbell_svg_with};
@@ -27,6 +28,7 @@ pub use shaft_mode::{
     ElementInterpolation, ShaftModeCurves, shaft_mode_curves, shaft_mode_shapes_svg,
 };
 pub use stability::{LOG_DEC_ACCEPTANCE, LogDecScale, log_dec_svg};
+pub use ucs::ucs_svg;
 
 use super::error::AnalysisError;
 
