@@ -223,6 +223,34 @@ pub enum Command {
         #[arg(long, value_name = "FILE.svg", alias = "svg")]
         plot: Option<PathBuf>,
     },
+    /// Level I stability (API 617 style): cross-coupled stiffness Q at the named stations,
+    /// swept to the threshold Q0 where the least-damped forward mode reaches log dec 0.
+    Level1 {
+        /// The model.
+        #[command(flatten)]
+        model: ModelArgs,
+        /// The operating speed (rpm).
+        #[arg(long, value_name = "RPM", allow_negative_numbers = true)]
+        speed_rpm: f64,
+        /// The stations Q acts at, comma separated (shared by their disk masses on a station
+        /// rotor, else equally).
+        #[arg(long, value_name = "STATION[,STATION...]")]
+        at: String,
+        /// The anticipated cross-coupling q_A (N/m): gives Q0/q_A and the log dec at q_A.
+        #[arg(long, value_name = "N_PER_M", allow_negative_numbers = true)]
+        qa: Option<f64>,
+        /// The largest Q searched (N/m): without a threshold below it, "no threshold below Q".
+        #[arg(
+            long,
+            value_name = "N_PER_M",
+            default_value_t = 1.0e10,
+            allow_negative_numbers = true
+        )]
+        q_max: f64,
+        /// Also write log dec against Q as SVG.
+        #[arg(long, value_name = "FILE.svg", alias = "svg")]
+        plot: Option<PathBuf>,
+    },
     /// Write a rotor saved by ROSS (`Rotor.save`, a TOML file with `ross_version`) as a
     /// station file, which any command then takes as MODEL.
     Import {

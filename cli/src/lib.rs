@@ -143,6 +143,18 @@ pub fn run_cli(cli: Cli) -> Result<String> {
             let m = load(&model)?;
             commands::ucs::run(&m, Some(&stiffness), plot.as_deref(), json)
         }
+        Command::Level1 {
+            model,
+            speed_rpm,
+            at,
+            qa,
+            q_max,
+            plot,
+        } => {
+            let m = load(&model)?;
+            let q = commands::level1::Coupling { q_a: qa, q_max };
+            commands::level1::run(&m, speed_rpm, &at, q, plot.as_deref(), json)
+        }
         Command::Import { file, out } => commands::import::run(&file, &out, json),
         Command::Report {
             model,

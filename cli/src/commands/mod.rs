@@ -5,6 +5,7 @@ pub mod element;
 pub mod equations;
 pub mod generated;
 pub mod import;
+pub mod level1;
 pub mod matrices;
 pub mod modal;
 pub mod models;

@@ -25,6 +25,7 @@ pub mod critical;
 mod eigen;
 pub mod error;
 pub mod examples;
+pub mod level1;
 mod linsolve;
 pub mod margin;
 pub mod matrix_model;

@@ -156,6 +156,13 @@ impl DynMatrices for EightDof {
     fn speed_dependent(&self) -> bool {
         false
     }
+    /// `bearing1` on (x1, y1), `bearing2` on (x3, y3).
+    fn declared_bearings(&self) -> Vec<rotorgen::DeclaredBearing> {
+        vec![
+            rotorgen::DeclaredBearing::constant("bearing1", 0, 1, self.bearing1),
+            rotorgen::DeclaredBearing::constant("bearing2", 6, 7, self.bearing2),
+        ]
+    }
     fn stations(&self) -> Vec<Station> {
         let mut s = rotorgen::analysis::detect_stations(&self.dof_names());
         for (st, z) in s.iter_mut().zip([0.0, self.l, 2.0 * self.l]) {
