@@ -251,6 +251,25 @@ pub enum Command {
         #[arg(long, value_name = "FILE.svg", alias = "svg")]
         plot: Option<PathBuf>,
     },
+    /// Static load under gravity: deflection, bearing reactions, and along a station rotor's
+    /// shaft the shear force and bending moment.
+    Static {
+        /// The model.
+        #[command(flatten)]
+        model: ModelArgs,
+        /// The speed of the bearing coefficients (rpm); default 0, or the lowest speed of the
+        /// model's coefficient tables.
+        #[arg(long, value_name = "RPM", allow_negative_numbers = true)]
+        speed_rpm: Option<f64>,
+        /// Gravity (m/s², along −y).
+        #[arg(
+            long,
+            value_name = "G",
+            default_value_t = 9.80665,
+            allow_negative_numbers = true
+        )]
+        gravity: f64,
+    },
     /// Write a rotor saved by ROSS (`Rotor.save`, a TOML file with `ross_version`) as a
     /// station file, which any command then takes as MODEL.
     Import {

@@ -155,6 +155,15 @@ pub fn run_cli(cli: Cli) -> Result<String> {
             let q = commands::level1::Coupling { q_a: qa, q_max };
             commands::level1::run(&m, speed_rpm, &at, q, plot.as_deref(), json)
         }
+        Command::Static {
+            model,
+            speed_rpm,
+            gravity,
+        } => {
+            let m = load(&model)?;
+            let speed_rpm = sweep::speed_or_default(&m, speed_rpm);
+            commands::static_load::run(&m, speed_rpm, gravity, json)
+        }
         Command::Import { file, out } => commands::import::run(&file, &out, json),
         Command::Report {
             model,

@@ -11,6 +11,7 @@ pub mod modal;
 pub mod models;
 pub mod params;
 pub mod report;
+pub mod static_load;
 pub mod station;
 pub mod time;
 pub mod ucs;

@@ -37,6 +37,7 @@ pub mod rigid_body;
 mod roots;
 pub mod speeds;
 pub mod stability;
+pub mod static_load;
 pub mod stations;
 pub mod sweep_solver;
 pub mod time_response;
