@@ -103,3 +103,35 @@ fn bad_stiffness_ranges_and_models_without_bearings_are_one_line_errors() {
     let e = fails(&["ucs", "jeffcott"]);
     assert!(e.contains("declares no bearings"), "{e}");
 }
+
+/// The report has the map and the static load for a model with bearings, and says why not
+/// for a model without.
+#[test]
+fn the_report_shows_the_map_and_the_static_load() {
+    let dir = std::env::temp_dir().join(format!("rotorgen-ucs-report-{}", std::process::id()));
+    let out = dir.join("eight");
+    let o = out.to_str().expect("utf-8");
+    ok(&["report", "eight-dof", "--speeds", "0:20000:21", "--out", o]);
+    let results = json(&std::fs::read_to_string(out.join("results.json")).expect("results"));
+    let lowest = results["ucs"]["critical_speeds_rpm"][0][0]
+        .as_f64()
+        .expect("a map");
+    assert!((lowest - 668.688).abs() < 0.01, "{lowest}");
+    let fy: f64 = results["static_load"]["reactions"]
+        .as_array()
+        .expect("reactions")
+        .iter()
+        .map(|r| r["fy"].as_f64().expect("fy"))
+        .sum();
+    assert!((fy - 40.0 * 9.80665).abs() < 1e-6, "{fy}");
+    let html = std::fs::read_to_string(out.join("index.html")).expect("page");
+    assert!(html.contains("id=\"ucs-map\"") && html.contains("<figure id=\"ucs\""));
+    assert!(html.contains("id=\"static-load\"") && html.contains("bearing1"));
+    assert!(out.join("ucs.svg").exists());
+    let out = dir.join("jeffcott");
+    let o = out.to_str().expect("utf-8");
+    ok(&["report", "jeffcott", "--speeds", "0:6000:11", "--out", o]);
+    let html = std::fs::read_to_string(out.join("index.html")).expect("page");
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(html.contains("declares no bearings: no undamped critical speed map"));
+}

@@ -2,7 +2,7 @@
 //! −y), the bearings' reactions, and along a station rotor's shaft the shear force and
 //! bending moment.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use rotorgen::analysis::static_load::{StaticLoad, rotor_static_load, static_load};
 
@@ -12,7 +12,7 @@ use crate::model::Loaded;
 use crate::output;
 
 /// The JSON of `static`: the model's label and the runtime's [`StaticLoad`].
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct StaticJson {
     /// The model's label.
     pub model: String,

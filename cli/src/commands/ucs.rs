@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use rotorgen::analysis::plot;
 use rotorgen::analysis::ucs::{BearingCurve, SHOWN, StiffnessRange, UcsMap, ucs_map};
@@ -19,7 +19,7 @@ use crate::output::{self, whirl_name};
 pub const DEFAULT_STIFFNESS: &str = "1e5:1e10:51";
 
 /// The JSON of `ucs`.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct UcsJson {
     /// The model's label.
     pub model: String,

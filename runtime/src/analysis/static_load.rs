@@ -15,7 +15,7 @@
 //! the right end with the signs reversed.
 
 use nalgebra::{DMatrix, DVector};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::error::AnalysisError;
 use crate::DynMatrices;
@@ -24,7 +24,7 @@ use crate::DynMatrices;
 pub const STANDARD_GRAVITY: f64 = 9.80665;
 
 /// The static deflection of one station.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct StationDeflection {
     /// The station's name.
     pub station: String,
@@ -37,7 +37,7 @@ pub struct StationDeflection {
 }
 
 /// The force one bearing exerts on the shaft.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct BearingReaction {
     /// The bearing's name.
     pub name: String,
@@ -48,7 +48,7 @@ pub struct BearingReaction {
 }
 
 /// Shear and moment at one section of the shaft (y–z plane).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SectionForce {
     /// Axial position (m).
     pub z: f64,
@@ -59,7 +59,7 @@ pub struct SectionForce {
 }
 
 /// The result.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct StaticLoad {
     /// The speed of the bearing coefficients (rpm).
     pub speed_rpm: f64,

@@ -16,7 +16,7 @@
 //! into its forward and backward circular shapes.
 
 use nalgebra::{Complex, DMatrix, DVector};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::error::AnalysisError;
 use super::whirl::WhirlDirection;
@@ -76,7 +76,7 @@ impl StiffnessRange {
 }
 
 /// One synchronous critical speed.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct UcsRoot {
     /// The speed (rpm).
     pub speed_rpm: f64,
@@ -87,7 +87,7 @@ pub struct UcsRoot {
 /// A real bearing's direct stiffness over speed, as API 684 draws it on the map.
 ///
 /// JSON fields: `name`, `speeds_rpm`, `kxx`, `kyy`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct BearingCurve {
     /// The bearing's name.
     pub name: String,
@@ -103,7 +103,7 @@ pub struct BearingCurve {
 ///
 /// JSON fields: `stiffness_n_per_m`, `critical_speeds_rpm` (one ascending list per
 /// stiffness), `whirl` (the label of each, same shape), `bearings` (their curves).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct UcsMap {
     /// The bearing stiffnesses (N/m).
     pub stiffness_n_per_m: Vec<f64>,
@@ -217,20 +217,45 @@ pub(crate) fn synchronous_roots(
     let x = lc.solve_lower_triangular(b)?; // L⁻¹ B
     let h = lc.solve_lower_triangular(&x.adjoint())?.adjoint(); // (L⁻¹ (L⁻¹ B)ᴴ)ᴴ
     let h = (&h + h.adjoint()) * Complex::new(0.5, 0.0);
-    let eig = h.symmetric_eigen();
-    let scale = eig.eigenvalues.amax();
+    let (values, vectors) = hermitian_eigen(&h)?;
+    let scale = values.iter().fold(0.0_f64, |a, v| a.max(v.abs()));
     let lt = lc.adjoint();
     let mut shapes: Vec<(f64, DVector<Complex<f64>>)> = (0..n)
-        .filter(|&i| eig.eigenvalues[i] > scale * 1e-12)
+        .filter(|&i| values[i] > scale * 1e-12)
         .filter_map(|i| {
-            let w = eig.eigenvectors.column(i).into_owned();
+            let w = vectors.column(i).into_owned();
             let v = lt.solve_upper_triangular(&w)?;
-            Some((1.0 / eig.eigenvalues[i].sqrt(), v))
+            Some((1.0 / values[i].sqrt(), v))
         })
         .collect();
     shapes.sort_by(|a, b| a.0.total_cmp(&b.0));
     Some(label(shapes, pairs))
 }
+
+/// The eigenvalues and eigenvectors (columns) of the Hermitian `h`: nalgebra's for small
+/// matrices, faer's beyond [`SMALL`] rows.
+fn hermitian_eigen(h: &DMatrix<Complex<f64>>) -> Option<(Vec<f64>, DMatrix<Complex<f64>>)> {
+    let n = h.nrows();
+    if n <= SMALL {
+        let e = h.clone().symmetric_eigen();
+        return Some((e.eigenvalues.iter().copied().collect(), e.eigenvectors));
+    }
+    let a = faer::Mat::<faer::c64>::from_fn(n, n, |i, j| {
+        let v = h[(i, j)];
+        faer::c64::new(v.re, v.im)
+    });
+    let e = a.self_adjoint_eigen(faer::Side::Lower).ok()?;
+    let (s, u) = (e.S().column_vector(), e.U());
+    let values = (0..n).map(|i| s[i].re).collect();
+    let vectors = DMatrix::from_fn(n, n, |i, j| {
+        let v = u[(i, j)];
+        Complex::new(v.re, v.im)
+    });
+    Some((values, vectors))
+}
+
+/// The largest size for nalgebra's Hermitian eigen-solver (faer beyond).
+const SMALL: usize = 24;
 
 /// Labels each root by whirl, splitting double roots into circular shapes.
 fn label(shapes: Vec<(f64, DVector<Complex<f64>>)>, pairs: &[(usize, usize)]) -> Vec<UcsRoot> {

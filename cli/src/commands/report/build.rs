@@ -70,7 +70,9 @@ pub fn build(model: &Loaded, opts: &Options<'_>, progress: &Progress) -> Result<
     let operating = Operating::from_flag(opts.operating_rpm, &spec)?;
     let a = analyses(model, spec, operating, progress)?;
     progress.stage("plots");
-    let drawn = plots::draw(model, &a)?;
+    let mut drawn = plots::draw(model, &a)?;
+    let ucs = super::ucs::section(model, &mut drawn.figures, &mut drawn.notes)?;
+    let static_load = super::static_load::section(model, matrix_rpm, &mut drawn.notes);
     let unb = a.unbalance.as_ref().map(|u| &u.json);
     let lines = summary::lines(&a, unb.and_then(largest_peak));
     let eq = model.equations();
@@ -112,6 +114,8 @@ pub fn build(model: &Loaded, opts: &Options<'_>, progress: &Progress) -> Result<
         campbell: a.campbell,
         stability: a.stability,
         time: a.time,
+        ucs,
+        static_load,
         summary: lines,
         version: env!("CARGO_PKG_VERSION").to_string(),
         date: utc_date(),

@@ -49,6 +49,12 @@ pub struct Report {
     pub unbalance: Option<UnbalanceJson>,
     /// The time response.
     pub time: TimeJson,
+    /// The undamped critical speed map (`ucs --json`), or null (no bearings, or too large).
+    #[serde(default)]
+    pub ucs: Option<crate::commands::ucs::UcsJson>,
+    /// The static load under gravity (`static --json`), or null when K is singular.
+    #[serde(default)]
+    pub static_load: Option<crate::commands::static_load::StaticJson>,
     /// The summary lines (terminal and page).
     pub summary: Vec<String>,
     /// The SVG file names.

@@ -50,6 +50,8 @@ pub fn page(r: &Report) -> String {
                 (modes(r))
                 (campbell(r))
                 (unbalance(r))
+                (super::ucs::html(r, figure))
+                (super::static_load::html(r))
                 h2 #time-response { "Time response" }
                 (figures(r, &["time.svg"]))
                 @for n in &r.page.notes { p.note { (n) } }

@@ -26,9 +26,11 @@ pub mod html;
 mod plots;
 pub mod progress;
 mod sketch;
+mod static_load;
 pub mod summary;
 pub mod table;
 pub mod tables;
+mod ucs;
 
 use std::path::Path;
 
