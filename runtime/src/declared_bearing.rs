@@ -177,3 +177,38 @@ pub fn from_parameters(
     b.parameters = Some(keys);
     Ok(b)
 }
+
+#[cfg(all(test, feature = "files"))]
+mod tests {
+    use super::*;
+    use crate::DynMatrices;
+    use crate::rotor::{MaterialSpec, Rotor, ShaftSpec};
+
+    /// A station rotor's declared bearings sit on (x, y) of their nodes, and replacing them
+    /// by nothing leaves exactly the shaft matrices.
+    #[test]
+    fn a_station_rotors_bearings_replaced_by_nothing_leave_the_shaft() {
+        let b = Bearing {
+            kxy: 3.0e5,
+            cyx: 7.0,
+            ..Bearing::isotropic(2.0e7, 400.0)
+        };
+        let rotor = Rotor::builder()
+            .material(MaterialSpec::with_poisson("steel", 7800.0, 2.0e11, 0.3))
+            .shaft(ShaftSpec::new(0, 0.3, 0.05, 0.0, "steel"))
+            .shaft(ShaftSpec::new(1, 0.3, 0.05, 0.0, "steel"))
+            .bearing(0, &b)
+            .bearing(2, &b)
+            .build()
+            .unwrap();
+        let declared = rotor.declared_bearings();
+        let pairs: Vec<(usize, usize)> = declared.iter().map(|d| (d.x, d.y)).collect();
+        assert_eq!(pairs, [(0, 1), (8, 9)]);
+        assert!(declared.iter().all(|d| d.parameters.is_none()));
+        let mut m = rotor.matrices_at(100.0).unwrap();
+        replace_bearings(&mut m, 100.0, &declared, |_, _| Bearing::default()).unwrap();
+        let shaft = rotor.shaft_matrices();
+        assert!((&m.stiffness - &shaft.stiffness).amax() <= 1e-9 * shaft.stiffness.amax());
+        assert_eq!(m.damping.amax(), 0.0);
+    }
+}
