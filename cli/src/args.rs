@@ -205,6 +205,71 @@ pub enum Command {
         #[arg(long, value_name = "FILE")]
         csv: Option<PathBuf>,
     },
+    /// The undamped critical speed map: every bearing an isotropic spring k, the synchronous
+    /// critical speeds against k (API 684).
+    Ucs {
+        /// The model.
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Bearing stiffness LO:HI:COUNT (N/m), log-spaced.
+        #[arg(
+            long,
+            value_name = "LO:HI:COUNT",
+            default_value = "1e5:1e10:51",
+            allow_hyphen_values = true
+        )]
+        stiffness: String,
+        /// Also write the map as SVG (log–log axes, with the real bearings' kxx and kyy).
+        #[arg(long, value_name = "FILE.svg", alias = "svg")]
+        plot: Option<PathBuf>,
+    },
+    /// Level I stability (API 617 style): cross-coupled stiffness Q at the named stations,
+    /// swept to the threshold Q0 where the least-damped forward mode reaches log dec 0.
+    Level1 {
+        /// The model.
+        #[command(flatten)]
+        model: ModelArgs,
+        /// The operating speed (rpm).
+        #[arg(long, value_name = "RPM", allow_negative_numbers = true)]
+        speed_rpm: f64,
+        /// The stations Q acts at, comma separated (shared by their disk masses on a station
+        /// rotor, else equally).
+        #[arg(long, value_name = "STATION[,STATION...]")]
+        at: String,
+        /// The anticipated cross-coupling q_A (N/m): gives Q0/q_A and the log dec at q_A.
+        #[arg(long, value_name = "N_PER_M", allow_negative_numbers = true)]
+        qa: Option<f64>,
+        /// The largest Q searched (N/m): without a threshold below it, "no threshold below Q".
+        #[arg(
+            long,
+            value_name = "N_PER_M",
+            default_value_t = 1.0e10,
+            allow_negative_numbers = true
+        )]
+        q_max: f64,
+        /// Also write log dec against Q as SVG.
+        #[arg(long, value_name = "FILE.svg", alias = "svg")]
+        plot: Option<PathBuf>,
+    },
+    /// Static load under gravity: deflection, bearing reactions, and along a station rotor's
+    /// shaft the shear force and bending moment.
+    Static {
+        /// The model.
+        #[command(flatten)]
+        model: ModelArgs,
+        /// The speed of the bearing coefficients (rpm); default 0, or the lowest speed of the
+        /// model's coefficient tables.
+        #[arg(long, value_name = "RPM", allow_negative_numbers = true)]
+        speed_rpm: Option<f64>,
+        /// Gravity (m/s², along −y).
+        #[arg(
+            long,
+            value_name = "G",
+            default_value_t = 9.80665,
+            allow_negative_numbers = true
+        )]
+        gravity: f64,
+    },
     /// Write a rotor saved by ROSS (`Rotor.save`, a TOML file with `ross_version`) as a
     /// station file, which any command then takes as MODEL.
     Import {

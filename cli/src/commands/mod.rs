@@ -5,13 +5,16 @@ pub mod element;
 pub mod equations;
 pub mod generated;
 pub mod import;
+pub mod level1;
 pub mod matrices;
 pub mod modal;
 pub mod models;
 pub mod params;
 pub mod report;
+pub mod static_load;
 pub mod station;
 pub mod time;
+pub mod ucs;
 pub mod unbalance;
 
 use crate::error::{CliError, Result};

@@ -25,6 +25,7 @@ pub mod critical;
 mod eigen;
 pub mod error;
 pub mod examples;
+pub mod level1;
 mod linsolve;
 pub mod margin;
 pub mod matrix_model;
@@ -36,10 +37,12 @@ pub mod rigid_body;
 mod roots;
 pub mod speeds;
 pub mod stability;
+pub mod static_load;
 pub mod stations;
 pub mod sweep_solver;
 pub mod time_response;
 pub mod tracking;
+pub mod ucs;
 pub mod unbalance;
 pub mod whirl;
 pub mod window;
@@ -58,6 +61,7 @@ pub use time_response::{
     TimeResponse, TimeResponseOptions, steady_state_initial_conditions, time_response,
 };
 pub use tracking::mac;
+pub use ucs::{StiffnessRange, UcsMap, ucs_map};
 pub use unbalance::{
     DofResponse, Forcing, LoadScaling, OrbitEllipse, RotatingLoad, StationResponse,
     UnbalanceResponse, forcing_vector, unbalance_response, unbalance_response_with,

@@ -11,17 +11,20 @@ mod bode;
 mod campbell;
 mod common;
 mod geometry;
+mod level1;
 mod mode_shape;
 mod orbit;
 mod rotor;
 mod shaft_mode;
 mod shapes;
 mod stability;
+mod ucs;
 
 pub use bode::{BodeOptions, bode_svg, bode_svg_with, polar_svg, unwrapped_phase};
 pub use campbell::{CampbellPlot, campbell_frequency_limit, campbell_svg, campbell_svg_with};
 pub use common::number;
 pub use geometry::{DiskMark, GeometryNode, RotorGeometry, ShaftSection, SupportKind, SupportMark};
+pub use level1::level1_svg;
 pub use mode_shape::mode_shapes_svg;
 pub use orbit::orbit_svg;
 pub use rotor::rotor_svg;
@@ -29,6 +32,7 @@ pub use shaft_mode::{
     ElementInterpolation, ShaftModeCurves, shaft_mode_curves, shaft_mode_shapes_svg,
 };
 pub use stability::{LOG_DEC_ACCEPTANCE, LogDecScale, log_dec_svg};
+pub use ucs::ucs_svg;
 
 use super::error::AnalysisError;
 
