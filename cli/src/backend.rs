@@ -78,6 +78,15 @@ impl DynMatrices for Compiled {
         Ok(self.model.system_matrices())
     }
 
+    /// The compiled model's generated derivatives.
+    fn matrix_derivatives_at(
+        &self,
+        _spin: f64,
+    ) -> Result<Option<rotorgen::MatrixDerivatives>, ModelError> {
+        self.model.validate()?;
+        Ok(self.model.matrix_derivatives())
+    }
+
     fn speed_dependent(&self) -> bool {
         false
     }

@@ -48,6 +48,8 @@ use crate::lagrange::{Derivation, ParamConstraint, SparseMatrix};
 use crate::print::{Names, PrintedEquations};
 use crate::rational::Rational;
 
+mod derivatives;
+
 /// The name of the constant holding the pretty-printed generated source (see [`wrap`]).
 pub const SOURCE_CONST: &str = "GENERATED_SOURCE";
 
@@ -179,14 +181,17 @@ pub fn generate(d: &Derivation, opts: &Options) -> Result<TokenStream, CodegenEr
         fills.extend(fill_fn(fname, label, matrix, names, &locals, opts)?);
     }
     let spin = d.has_spin.then_some(names.spin.as_str());
-    let validate = validate_fn(d, opts);
+    let (derivative_fill, derivative_info) = derivatives::derivative_fns(d, opts)?;
+    fills.extend(derivative_fill);
+    let mut extra = validate_fn(d, opts);
+    extra.extend(derivative_info);
     let info = model_info(
         names,
         spin,
         Some(&d.constraints),
         &d.angles,
         true,
-        validate,
+        extra,
         opts,
     );
     let inherent = inherent(names, &PrintedEquations::new(d), opts);
@@ -814,7 +819,7 @@ fn system_matrices_fn(n: usize, filled: bool, opts: &Options) -> TokenStream {
 }
 
 /// The `ModelInfo` impl; `filled` when the fill methods of [`generate`] exist (not in stubs);
-/// `extra_items` (an overriding `validate`, or nothing) go at its end.
+/// `extra_items` (an overriding `validate`, `matrix_derivatives`, or nothing) go at its end.
 fn model_info(
     names: &Names,
     spin: Option<&str>,

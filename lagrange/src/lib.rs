@@ -30,6 +30,7 @@ pub mod parse;
 pub mod print;
 pub mod rational;
 pub mod seed;
+pub mod sensitivity;
 pub mod series;
 pub mod spec;
 

@@ -57,6 +57,7 @@ extern crate self as rotorgen;
 #[cfg(feature = "analysis")]
 pub mod analysis;
 mod bearing;
+mod derivatives;
 mod error;
 #[cfg(feature = "files")]
 pub mod file_model;
@@ -69,6 +70,7 @@ mod state_space;
 pub mod station;
 
 pub use bearing::Bearing;
+pub use derivatives::{DerivativeEntry, MatrixDerivatives, MatrixKind};
 pub use error::ModelError;
 /// Available with the `files` feature.
 #[cfg(feature = "files")]
@@ -88,5 +90,6 @@ pub use rotorgen_lagrange as lagrange;
 #[doc(hidden)]
 pub mod __private {
     //! Items the generated code uses. Not part of the public API.
+    pub use crate::derivatives::from_slots as matrix_derivatives;
     pub use crate::model::check_params;
 }

@@ -101,6 +101,16 @@ pub trait DynMatrices: Send + Sync {
     /// M, C_b, G and K at spin speed `spin` (rad/s).
     fn matrices_at(&self, spin: f64) -> Result<SystemMatrices, ModelError>;
 
+    /// The exact derivatives of M, C_b, G and K at spin speed `spin` (rad/s) with respect to
+    /// every parameter (see [`MatrixDerivatives`](crate::MatrixDerivatives)). Default: not
+    /// available (`Ok(None)`).
+    fn matrix_derivatives_at(
+        &self,
+        _spin: f64,
+    ) -> Result<Option<crate::MatrixDerivatives>, ModelError> {
+        Ok(None)
+    }
+
     /// Whether [`matrices_at`](DynMatrices::matrices_at) depends on the speed (speed-dependent
     /// bearing coefficients). When false, sweeps fetch the matrices once. Default: true.
     fn speed_dependent(&self) -> bool {
@@ -168,6 +178,13 @@ impl<T: crate::ModelInfo + Send + Sync> DynMatrices for T {
     fn matrices_at(&self, _spin: f64) -> Result<SystemMatrices, ModelError> {
         self.validate()?;
         Ok(self.system_matrices())
+    }
+    fn matrix_derivatives_at(
+        &self,
+        _spin: f64,
+    ) -> Result<Option<crate::MatrixDerivatives>, ModelError> {
+        self.validate()?;
+        Ok(crate::ModelInfo::matrix_derivatives(self))
     }
     fn speed_dependent(&self) -> bool {
         false

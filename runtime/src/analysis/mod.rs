@@ -34,6 +34,7 @@ pub mod peaks;
 pub mod plot;
 pub mod rigid_body;
 mod roots;
+pub mod sensitivity;
 pub mod speeds;
 pub mod stability;
 pub mod stations;

@@ -120,6 +120,8 @@ pub enum DeriveError {
 #[derive(Debug, Clone)]
 pub struct DerivedModel {
     derivation: Arc<Derivation>,
+    /// The symbolic parameter derivatives of the matrices, derived on first use.
+    derivatives: Arc<std::sync::OnceLock<Vec<rotorgen_lagrange::sensitivity::DerivativeEntry>>>,
     description: String,
     meta: Vec<ParamMeta>,
     values: Vec<f64>,
@@ -159,6 +161,7 @@ impl DerivedModel {
         let values = ordered.iter().map(|m| m.default).collect();
         Ok(DerivedModel {
             derivation: Arc::new(derivation),
+            derivatives: Arc::default(),
             description: String::new(),
             meta: ordered,
             values,
@@ -345,6 +348,16 @@ impl DerivedModel {
         out
     }
 
+    /// The exact derivatives of M, C_b, G and K with respect to every parameter, at the
+    /// current parameters (not validated): the run-time engine differentiates the
+    /// derivation's matrices once, on first use.
+    pub fn matrix_derivatives(&self) -> crate::MatrixDerivatives {
+        let symbolic = self
+            .derivatives
+            .get_or_init(|| rotorgen_lagrange::sensitivity::param_derivatives(&self.derivation));
+        super::derivatives::evaluate(self, symbolic)
+    }
+
     /// M, C_b, G and K at the current parameters (not validated).
     pub fn system_matrices(&self) -> SystemMatrices {
         let d = &self.derivation;
@@ -443,6 +456,14 @@ impl DynMatrices for DerivedModel {
     fn matrices_at(&self, _spin: f64) -> Result<SystemMatrices, ModelError> {
         self.validate()?;
         Ok(self.system_matrices())
+    }
+
+    fn matrix_derivatives_at(
+        &self,
+        _spin: f64,
+    ) -> Result<Option<crate::MatrixDerivatives>, ModelError> {
+        self.validate()?;
+        Ok(Some(self.matrix_derivatives()))
     }
 
     /// The matrices of a derived model do not depend on the speed (Ω multiplies G only).

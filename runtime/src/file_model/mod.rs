@@ -80,6 +80,7 @@
 //! `examples/models/eight_dof.toml` in the repository is the 8-DOF rotor with bearings,
 //! gyroscopic moments, static and couple unbalance and station positions.
 
+mod derivatives;
 mod derived;
 mod error;
 mod load;

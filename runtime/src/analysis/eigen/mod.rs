@@ -53,7 +53,8 @@ use hqr::HqrWork;
 pub(crate) use hqr::SMALL_LIMIT;
 use hqr::hessenberg_eigenvalues;
 pub(crate) use pencil::PencilRef;
-use pencil::{PencilWork, capped_bound, pencil_vector_loaded};
+use pencil::capped_bound;
+pub(crate) use pencil::{PencilWork, pencil_vector_loaded};
 
 /// Which back end computed a modal analysis (JSON: `"small"`, `"faer"`,
 /// `"faer_after_small_failed"`, `"krylov"`).
