@@ -205,6 +205,23 @@ pub enum Command {
         #[arg(long, value_name = "FILE")]
         csv: Option<PathBuf>,
     },
+    /// Exact sensitivities of every mode (eigenvalue, frequency, log dec) to every parameter
+    /// at one speed, ranked by their effect on the log dec.
+    Sensitivity {
+        /// The model.
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Spin speed (rpm).
+        #[arg(long, value_name = "RPM", allow_negative_numbers = true)]
+        speed_rpm: f64,
+        /// Only mode K, numbered as the `modal` table numbers them (1 = lowest; JSON
+        /// `index` + 1).
+        #[arg(long, value_name = "K")]
+        mode: Option<usize>,
+        /// Only these parameters (keys as `rotorgen params` prints them).
+        #[arg(long, value_name = "KEY[,KEY...]")]
+        parameter: Option<String>,
+    },
     /// Write a rotor saved by ROSS (`Rotor.save`, a TOML file with `ross_version`) as a
     /// station file, which any command then takes as MODEL.
     Import {

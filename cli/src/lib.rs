@@ -135,6 +135,15 @@ pub fn run_cli(cli: Cli) -> Result<String> {
                 json,
             )
         }
+        Command::Sensitivity {
+            model,
+            speed_rpm,
+            mode,
+            parameter,
+        } => {
+            let m = load(&model)?;
+            commands::sensitivity::run(&m, speed_rpm, mode, parameter.as_deref(), json)
+        }
         Command::Import { file, out } => commands::import::run(&file, &out, json),
         Command::Report {
             model,

@@ -10,6 +10,7 @@ pub mod modal;
 pub mod models;
 pub mod params;
 pub mod report;
+pub mod sensitivity;
 pub mod station;
 pub mod time;
 pub mod unbalance;
