@@ -288,3 +288,40 @@ fn bad_input_is_one_line_with_a_suggestion() {
     let e = fails(&["sensitivity", "eight-dof", "--speed-rpm", "NaN"]);
     assert!(e.contains("--speed-rpm"), "{e}");
 }
+
+#[test]
+fn report_section_what_moves_the_least_damped_mode() {
+    let dir = std::env::temp_dir().join(format!("rotorgen-sens-report-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    ok(&["report", "eight-dof", "--out", dir.to_str().unwrap()]);
+    let r = json(&std::fs::read_to_string(dir.join("results.json")).unwrap());
+    let s = &r["sensitivity"];
+    let rpm = f(&s["speed_rpm"]);
+    assert_eq!(rpm, f(&r["operating_range_rpm"][1]));
+    // The mode with the lowest log dec at that speed, and its top parameters as the command
+    // ranks them.
+    let all = json(&ok(&[
+        "--json",
+        "sensitivity",
+        "eight-dof",
+        "--speed-rpm",
+        &rpm.to_string(),
+    ]));
+    let modes = all["modes"].as_array().unwrap();
+    let least = modes
+        .iter()
+        .min_by(|a, b| f(&a["log_dec"]).total_cmp(&f(&b["log_dec"])))
+        .unwrap();
+    assert_eq!(s["mode_index"], least["index"]);
+    let top = s["parameters"].as_array().unwrap();
+    assert_eq!(top.len(), 8);
+    for (p, q) in top.iter().zip(least["parameters"].as_array().unwrap()) {
+        assert_eq!(p["parameter"], q["parameter"]);
+        assert_eq!(p["normalised_d_log_dec"], q["normalised_d_log_dec"]);
+    }
+    let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    assert!(html.contains("What moves the least-damped mode"));
+    let first = top[0]["parameter"].as_str().unwrap();
+    assert!(html.contains(&format!("<td>{first}</td>")), "{first}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -112,6 +112,7 @@ pub fn build(model: &Loaded, opts: &Options<'_>, progress: &Progress) -> Result<
         campbell: a.campbell,
         stability: a.stability,
         time: a.time,
+        sensitivity: super::sensitivity::compute(model, a.operating.rpm.1),
         summary: lines,
         version: env!("CARGO_PKG_VERSION").to_string(),
         date: utc_date(),

@@ -49,6 +49,10 @@ pub struct Report {
     pub unbalance: Option<UnbalanceJson>,
     /// The time response.
     pub time: TimeJson,
+    /// "What moves the least-damped mode" at the top of the operating range (null for a model
+    /// without parameters).
+    #[serde(default)]
+    pub sensitivity: Option<super::sensitivity::LeastDampedJson>,
     /// The summary lines (terminal and page).
     pub summary: Vec<String>,
     /// The SVG file names.

@@ -162,6 +162,7 @@ fn campbell(r: &Report) -> Markup {
         h2 #stability { "Stability" }
         p { (stability_line(&r.stability)) }
         (figures(r, &["log_dec.svg"]))
+        (super::sensitivity::section(r.sensitivity.as_ref(), table))
     }
 }
 

@@ -25,6 +25,7 @@ pub mod data;
 pub mod html;
 mod plots;
 pub mod progress;
+pub mod sensitivity;
 mod sketch;
 pub mod summary;
 pub mod table;
