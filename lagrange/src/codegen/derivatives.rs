@@ -71,3 +71,41 @@ pub(super) fn derivative_fns(
     };
     Ok((inherent, info))
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::{Decl, Loc, ModelSpec, derive_model, parse::parse_expr};
+
+    /// `k/(k + c)` in K: the derivatives need the reciprocal (computed once) and are exact.
+    fn code() -> String {
+        let spec = ModelSpec {
+            name: "Osc".into(),
+            coordinates: vec![Decl::new("x", Loc(0))],
+            params: vec![
+                Decl::new("m", Loc(0)),
+                Decl::new("k", Loc(0)),
+                Decl::new("c", Loc(0)),
+            ],
+            kinetic: vec![parse_expr("0.5 * m * dot(x).powi(2)").unwrap()],
+            potential: vec![parse_expr("0.5 * k * k / (k + c) * x * x").unwrap()],
+            ..ModelSpec::default()
+        };
+        let d = derive_model(&spec).unwrap();
+        let items = super::super::generate(&d, &super::super::Options::new("Osc", &d.names));
+        super::super::pretty(&items.unwrap()).unwrap()
+    }
+
+    #[test]
+    fn derivatives_are_a_static_table_and_one_fill_method() {
+        let code = code();
+        // ∂M/∂m, ∂K/∂k, ∂K/∂c: (param, matrix, row, col), M = 0 and K = 3.
+        assert!(
+            code.contains("static SLOTS: [(u32, u8, usize, usize); 3] = [(0, 0, 0, 0), (1, 3, 0, 0), (2, 3, 0, 0)];"),
+            "{code}"
+        );
+        assert!(code.contains("fn __rotorgen_fill_derivatives(&self, values: &mut [f64])"));
+        assert!(code.contains("let r0 = 1.0 / (c + k);"), "{code}");
+        assert!(code.contains("values[0] = 1.0;"));
+        assert_eq!(code, self::code(), "deterministic");
+    }
+}
