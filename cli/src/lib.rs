@@ -164,6 +164,15 @@ pub fn run_cli(cli: Cli) -> Result<String> {
             let speed_rpm = sweep::speed_or_default(&m, speed_rpm);
             commands::static_load::run(&m, speed_rpm, gravity, json)
         }
+        Command::Sensitivity {
+            model,
+            speed_rpm,
+            mode,
+            parameter,
+        } => {
+            let m = load(&model)?;
+            commands::sensitivity::run(&m, speed_rpm, mode, parameter.as_deref(), json)
+        }
         Command::Import { file, out } => commands::import::run(&file, &out, json),
         Command::Report {
             model,

@@ -58,6 +58,7 @@ extern crate self as rotorgen;
 pub mod analysis;
 mod bearing;
 mod declared_bearing;
+mod derivatives;
 mod error;
 #[cfg(feature = "files")]
 pub mod file_model;
@@ -74,6 +75,7 @@ pub use declared_bearing::{
     BearingInfo, CoefficientsAt, DeclaredBearing, bearings_of_model, from_parameters,
     replace_bearings,
 };
+pub use derivatives::{DerivativeEntry, MatrixDerivatives, MatrixKind};
 pub use error::ModelError;
 /// Available with the `files` feature.
 #[cfg(feature = "files")]
@@ -93,5 +95,6 @@ pub use rotorgen_lagrange as lagrange;
 #[doc(hidden)]
 pub mod __private {
     //! Items the generated code uses. Not part of the public API.
+    pub use crate::derivatives::from_slots as matrix_derivatives;
     pub use crate::model::check_params;
 }

@@ -12,6 +12,7 @@ pub mod models;
 pub mod params;
 pub mod report;
 pub mod static_load;
+pub mod sensitivity;
 pub mod station;
 pub mod time;
 pub mod ucs;

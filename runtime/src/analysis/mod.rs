@@ -35,6 +35,7 @@ pub mod peaks;
 pub mod plot;
 pub mod rigid_body;
 mod roots;
+pub mod sensitivity;
 pub mod speeds;
 pub mod stability;
 pub mod static_load;

@@ -119,6 +119,7 @@ pub fn build(model: &Loaded, opts: &Options<'_>, progress: &Progress) -> Result<
         time: a.time,
         ucs,
         static_load,
+        sensitivity: super::sensitivity::compute(model, a.operating.rpm.1),
         summary: lines,
         version: env!("CARGO_PKG_VERSION").to_string(),
         date: utc_date(),

@@ -62,6 +62,10 @@ pub struct Report {
     /// The static load under gravity (`static --json`), or null when K is singular.
     #[serde(default)]
     pub static_load: Option<crate::commands::static_load::StaticJson>,
+    /// "What moves the least-damped mode" at the top of the operating range (null for a model
+    /// without parameters).
+    #[serde(default)]
+    pub sensitivity: Option<super::sensitivity::LeastDampedJson>,
     /// The summary lines (terminal and page).
     pub summary: Vec<String>,
     /// The SVG file names.
