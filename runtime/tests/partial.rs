@@ -213,6 +213,10 @@ fn rigid_body_zero_eigenvalues_are_counted_not_reported() {
     let partial = modal_analysis_with(&model, 0.0, &krylov(ModeWindow::lowest(6))).unwrap();
     let w = partial.window.unwrap();
     assert_eq!(w.rigid_body_eigenvalues, 8, "{w:?}");
+    // One home: the analysis itself reports them, as the dense path does.
+    assert_eq!(partial.rigid_body_eigenvalues.len(), 8);
+    assert_eq!(partial.rigid_body_modes, 4);
+    assert_eq!(partial.rigid_body_modes, dense.rigid_body_modes);
     // The flexible modes are the dense solver's (its rigid-body roots come out as tiny
     // numbers of either kind: left out by size).
     let rigid = 1e-3 * partial.modes[0].eigenvalue.norm();

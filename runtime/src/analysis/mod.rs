@@ -19,7 +19,6 @@
 //! [`unbalance_response`], [`find_peaks`], [`time_response()`], [`MatrixModel`], and the
 //! [`plot`] functions.
 
-mod banded;
 pub mod campbell;
 pub mod critical;
 mod eigen;

@@ -293,13 +293,17 @@ pub(crate) fn modal_partial(
         rigid_body_eigenvalues: partial.rigid_body,
         shift: partial.shift,
     };
-    Ok(finish(
-        partial.pairs,
-        mats.ndof(),
-        spin,
-        stations,
-        Some(info),
-    ))
+    let mut analysis = finish(partial.pairs, mats.ndof(), spin, stations, Some(info));
+    // The partial solver's rigid-body roots (left out of its pairs) join any `finish` found:
+    // one home for them, as on the dense path.
+    analysis
+        .rigid_body_eigenvalues
+        .extend(partial.rigid_body_values);
+    analysis
+        .rigid_body_eigenvalues
+        .sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+    analysis.rigid_body_modes = rigid_body_motions(analysis.rigid_body_eigenvalues.len());
+    Ok(analysis)
 }
 
 /// Whether banded solves pay off: the band (lower + upper) at most an eighth of n, plus 8.

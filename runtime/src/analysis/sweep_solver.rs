@@ -1,16 +1,16 @@
 //! The linear solver of the forced-response sweeps: `(K − Ω²M + iΩ(C_b + ΩG)) Q = F` per
-//! speed, dense (LU of the full matrix, `linsolve`) or banded (`banded`:
-//! the bandwidth of the four matrices measured once per sweep for a model whose matrices do
-//! not depend on the speed, once per speed otherwise).
+//! speed, dense (LU of the full matrix, `linsolve`) or banded (the banded LU of the partial
+//! eigen-solver, `eigen::banded`, on the dynamic stiffness `P(iΩ)`: the bandwidth of the
+//! four matrices measured once per sweep for a model whose matrices do not depend on the
+//! speed, once per speed otherwise).
 //!
 //! Both paths equilibrate each row by its reference size (the terms before they cancel) and
 //! call the matrix singular on the same pivot rule (see `linsolve`).
 
-use nalgebra::DMatrix;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
-use super::banded::{BandedLu, bandwidth};
+use super::eigen::{Band as MatrixBand, BandLu, BandedPencil};
 use super::error::AnalysisError;
 use super::linsolve::{ComplexSolver, PIVOT_TOLERANCE};
 use super::unbalance::solve_at;
@@ -35,70 +35,34 @@ fn band_pays(n: usize, kl: usize, ku: usize) -> bool {
     n > 16 && 3 * (2 * kl + ku + 1) <= n
 }
 
-/// The four matrices' band, row by row (stride `kl + ku + 1`, column `j` of row `i` at
-/// `i·stride + j + kl − i`), and the LU workspace.
+/// The four matrices' band (the quadratic pencil's, [`BandedPencil`], moved from speed to
+/// speed) and the LU workspace: memory O(n × bandwidth).
 struct Band {
-    kl: usize,
-    ku: usize,
-    k: Vec<f64>,
-    m: Vec<f64>,
-    c: Vec<f64>,
-    g: Vec<f64>,
-    lu: BandedLu,
+    pencil: BandedPencil,
+    lu: BandLu,
+    /// The inverse reference size of each row at the last speed.
+    scale: Vec<f64>,
 }
 
 impl Band {
-    fn of(mats: &SystemMatrices, kl: usize, ku: usize) -> Band {
-        let n = mats.ndof();
-        let stride = kl + ku + 1;
-        let take = |x: &DMatrix<f64>| {
-            let mut v = vec![0.0; n * stride];
-            for i in 0..n {
-                for j in i.saturating_sub(kl)..(i + ku + 1).min(n) {
-                    v[i * stride + j + kl - i] = x[(i, j)];
-                }
-            }
-            v
-        };
+    fn of(mats: &SystemMatrices, band: MatrixBand) -> Band {
+        let pencil = BandedPencil::new(mats, 0.0, band);
         Band {
-            kl,
-            ku,
-            k: take(&mats.stiffness),
-            m: take(&mats.mass),
-            c: take(&mats.damping),
-            g: take(&mats.gyroscopic),
-            lu: BandedLu::new(n, kl, ku),
+            lu: pencil.workspace(),
+            scale: vec![0.0; pencil.n],
+            pencil,
         }
     }
 
     /// Solves in place at `spin`: fills, equilibrates, factors, solves.
     fn solve(&mut self, q: &mut [Complex64], spin: f64) -> Result<(), AnalysisError> {
-        let n = self.lu.n();
-        let (kl, stride) = (self.kl, self.kl + self.ku + 1);
-        let w2 = spin * spin;
+        let n = self.pencil.n;
         let singular = || AnalysisError::SingularDynamicStiffness { speed: spin };
-        for (i, qi) in q.iter_mut().enumerate() {
-            let cols = self.lu.row_columns(i);
-            let base = i * stride + cols.start + kl - i;
-            let (k, m) = (&self.k[base..], &self.m[base..]);
-            let (c, g) = (&self.c[base..], &self.g[base..]);
-            let row = self.lu.row_mut(i);
-            let mut size = 0.0f64;
-            for (t, d) in row.iter_mut().enumerate() {
-                let (k, m, c, g) = (k[t], m[t], c[t], g[t]);
-                *d = Complex64::new(k - w2 * m, spin * c + w2 * g);
-                size = size.max((k.abs() + w2 * m.abs()).max((spin * c).abs() + w2 * g.abs()));
-            }
-            if !(size > 0.0 && size.is_finite()) {
-                return Err(singular());
-            }
-            let inv = 1.0 / size;
-            row.iter_mut().for_each(|d| *d *= inv);
-            *qi *= inv;
-        }
-        self.lu
-            .factor(PIVOT_TOLERANCE * n as f64)
+        self.pencil.respin(spin);
+        self.pencil
+            .dynamic_stiffness_into(PIVOT_TOLERANCE * n as f64, &mut self.lu, &mut self.scale)
             .map_err(|_| singular())?;
+        q.iter_mut().zip(&self.scale).for_each(|(v, s)| *v *= *s);
         self.lu.solve(q);
         if q.iter().all(|v| v.is_finite()) {
             Ok(())
@@ -136,9 +100,10 @@ impl SweepSolver {
         if self.choice == LinearSolver::Dense || mats.check_shapes().is_err() {
             return None;
         }
-        let (kl, ku) = bandwidth(&[&mats.stiffness, &mats.mass, &mats.damping, &mats.gyroscopic]);
-        let wanted = self.choice == LinearSolver::Banded || band_pays(mats.ndof(), kl, ku);
-        wanted.then(|| Band::of(mats, kl, ku))
+        let band = MatrixBand::of(&[&mats.stiffness, &mats.mass, &mats.damping, &mats.gyroscopic]);
+        let wanted =
+            self.choice == LinearSolver::Banded || band_pays(mats.ndof(), band.lower, band.upper);
+        wanted.then(|| Band::of(mats, band))
     }
 
     /// Solves `(K − Ω²M + iΩ(C_b + ΩG)) Q = F` at `spin`; `constant`: whether `mats` are the

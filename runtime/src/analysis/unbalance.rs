@@ -3,6 +3,7 @@
 
 use nalgebra::DVector;
 use num_complex::Complex64;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::error::{AnalysisError, finite};
@@ -421,10 +422,23 @@ pub fn unbalance_response_with<M: DynMatrices + ?Sized>(
 ) -> Result<UnbalanceResponse, AnalysisError> {
     check_speeds(speeds)?;
     let eval = ResponseEvaluator::with_solver(model, forcing, choice)?;
-    let mut solver = eval.solver();
+    // One contiguous chunk of speeds per worker, each with its own solver workspace.
+    let chunk = speeds
+        .len()
+        .div_ceil(rayon::current_num_threads().max(1))
+        .max(16);
+    let results: Vec<Result<Vec<Complex64>, AnalysisError>> = speeds
+        .par_chunks(chunk)
+        .flat_map_iter(|part| {
+            let mut solver = eval.solver();
+            part.iter()
+                .map(|&s| eval.at(s, &mut solver))
+                .collect::<Vec<_>>()
+        })
+        .collect();
     let (mut solved, mut complex, mut resonances) = (Vec::new(), Vec::new(), Vec::new());
-    for &s in speeds {
-        match eval.at(s, &mut solver) {
+    for (&s, result) in speeds.iter().zip(results) {
+        match result {
             Ok(q) => {
                 solved.push(s);
                 complex.push(q);

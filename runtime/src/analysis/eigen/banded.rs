@@ -3,13 +3,14 @@
 //!
 //! Station rotors and beam models couple each node to its neighbours only, so their matrices
 //! are banded: [`Band::of`] detects the bandwidth of the dense matrices once, [`BandedPencil`]
-//! keeps only the band (memory O(n × bandwidth)), and [`BandLu`] factors `P(λ)` with partial
-//! pivoting (LAPACK `zgbtrf` layout: `kl` extra rows for the fill of the row interchanges) in
+//! keeps only the band (memory O(n × bandwidth)), and [`BandLu`] factors `P(λ)` (or the
+//! row-equilibrated dynamic stiffness of the forced-response sweeps) with partial pivoting in
 //! O(n · kl · (kl + ku)) operations, solves with it or its transpose, and gives its log-det.
 
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 
+pub(crate) use super::band_lu::{BandLu, SingularPencil};
 use crate::state_space::SystemMatrices;
 
 /// Lower and upper bandwidth: `A[i][j] = 0` for `i > j + lower` or `j > i + upper`.
@@ -45,7 +46,9 @@ impl Band {
 }
 
 /// The band of M, C = C_b + ΩG and K at one speed, row-major by diagonal offset: entry
-/// (i, j), `j − i ∈ [−lower, upper]`, at `i · width + (j + lower − i)`.
+/// (i, j), `j − i ∈ [−lower, upper]`, at `i · width + (j + lower − i)`. C_b and G are kept
+/// apart too, so that [`respin`](Self::respin) moves the pencil to another speed without the
+/// dense matrices.
 #[derive(Debug, Clone)]
 pub(crate) struct BandedPencil {
     /// Size n.
@@ -55,8 +58,38 @@ pub(crate) struct BandedPencil {
     m: Vec<f64>,
     c: Vec<f64>,
     k: Vec<f64>,
+    cb: Vec<f64>,
+    g: Vec<f64>,
+    /// The spin speed Ω of `c`.
+    spin: f64,
     /// Frobenius norms of M, C and K.
     pub norms: [f64; 3],
+}
+
+/// `M x`, `C x` and `K x` of one vector (see [`BandedPencil::products`]).
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Products {
+    pub m: Vec<Complex64>,
+    pub c: Vec<Complex64>,
+    pub k: Vec<Complex64>,
+}
+
+impl Products {
+    /// `(a M + b C + c K) x` into `out`.
+    pub(crate) fn combine(&self, [a, b, c]: [Complex64; 3], out: &mut Vec<Complex64>) {
+        out.clear();
+        out.extend(
+            self.m
+                .iter()
+                .zip(&self.c)
+                .zip(&self.k)
+                .map(|((m, cc), k)| a * m + b * cc + c * k),
+        );
+    }
+}
+
+fn fro(v: &[f64]) -> f64 {
+    v.iter().map(|x| x * x).sum::<f64>().sqrt()
 }
 
 impl BandedPencil {
@@ -64,25 +97,41 @@ impl BandedPencil {
     pub(crate) fn new(mats: &SystemMatrices, spin: f64, band: Band) -> BandedPencil {
         let n = mats.ndof();
         let width = band.lower + band.upper + 1;
+        let take = |x: &DMatrix<f64>| {
+            let mut v = vec![0.0; n * width];
+            for i in 0..n {
+                for j in i.saturating_sub(band.lower)..(i + band.upper + 1).min(n) {
+                    v[i * width + j + band.lower - i] = x[(i, j)];
+                }
+            }
+            v
+        };
         let mut out = BandedPencil {
             n,
             band,
-            m: vec![0.0; n * width],
-            c: vec![0.0; n * width],
-            k: vec![0.0; n * width],
+            m: take(&mats.mass),
+            c: Vec::new(),
+            k: take(&mats.stiffness),
+            cb: take(&mats.damping),
+            g: take(&mats.gyroscopic),
+            spin: f64::NAN,
             norms: [0.0; 3],
         };
-        for i in 0..n {
-            for j in i.saturating_sub(band.lower)..(i + band.upper + 1).min(n) {
-                let at = i * width + j + band.lower - i;
-                out.m[at] = mats.mass[(i, j)];
-                out.c[at] = mats.damping[(i, j)] + spin * mats.gyroscopic[(i, j)];
-                out.k[at] = mats.stiffness[(i, j)];
-            }
-        }
-        let fro = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
-        out.norms = [fro(&out.m), fro(&out.c), fro(&out.k)];
+        out.norms = [fro(&out.m), 0.0, fro(&out.k)];
+        out.respin(spin);
         out
+    }
+
+    /// The same model at spin speed `spin`.
+    pub(crate) fn respin(&mut self, spin: f64) {
+        if spin.to_bits() == self.spin.to_bits() {
+            return;
+        }
+        self.spin = spin;
+        self.c.clear();
+        self.c
+            .extend(self.cb.iter().zip(&self.g).map(|(b, g)| b + spin * g));
+        self.norms[1] = fro(&self.c);
     }
 
     fn width(&self) -> usize {
@@ -97,39 +146,71 @@ impl BandedPencil {
         (lo, hi, i * self.width() + lo + self.band.lower - i)
     }
 
-    /// `y = (a M + b C + c K) x` for complex coefficients.
-    pub(crate) fn combine_mul(
-        &self,
-        [a, b, c]: [Complex64; 3],
-        x: &[Complex64],
-        y: &mut [Complex64],
-    ) {
-        for (i, yi) in y.iter_mut().enumerate().take(self.n) {
+    /// `M x`, `C x` and `K x` in one pass.
+    pub(crate) fn products(&self, x: &[Complex64], out: &mut Products) {
+        let zero = Complex64::new(0.0, 0.0);
+        for v in [&mut out.m, &mut out.c, &mut out.k] {
+            v.clear();
+            v.resize(self.n, zero);
+        }
+        for i in 0..self.n {
             let (lo, hi, at) = self.row_range(i);
-            let mut s = Complex64::new(0.0, 0.0);
+            let (mut sm, mut sc, mut sk) = (zero, zero, zero);
+            let len = hi - lo;
+            let (m, c, k) = (
+                &self.m[at..at + len],
+                &self.c[at..at + len],
+                &self.k[at..at + len],
+            );
             for (t, xj) in x[lo..hi].iter().enumerate() {
-                let p = at + t;
-                s += (a * self.m[p] + b * self.c[p] + c * self.k[p]) * xj;
+                sm += xj * m[t];
+                sc += xj * c[t];
+                sk += xj * k[t];
             }
-            *yi = s;
+            (out.m[i], out.c[i], out.k[i]) = (sm, sc, sk);
         }
     }
 
+    /// `Mᵀ x`, `Cᵀ x` and `Kᵀ x` in one pass.
+    pub(crate) fn products_transposed(&self, x: &[Complex64], out: &mut Products) {
+        let zero = Complex64::new(0.0, 0.0);
+        for v in [&mut out.m, &mut out.c, &mut out.k] {
+            v.clear();
+            v.resize(self.n, zero);
+        }
+        for (i, xi) in x.iter().enumerate().take(self.n) {
+            let (lo, hi, at) = self.row_range(i);
+            for (t, j) in (lo..hi).enumerate() {
+                out.m[j] += xi * self.m[at + t];
+                out.c[j] += xi * self.c[at + t];
+                out.k[j] += xi * self.k[at + t];
+            }
+        }
+    }
+
+    /// `y = (a M + b C + c K) x` for complex coefficients.
+    #[cfg(test)]
+    pub(crate) fn combine_mul(&self, coef: [Complex64; 3], x: &[Complex64], y: &mut [Complex64]) {
+        let mut p = Products::default();
+        self.products(x, &mut p);
+        let mut out = Vec::new();
+        p.combine(coef, &mut out);
+        y.copy_from_slice(&out);
+    }
+
     /// `y = (a M + b C + c K)ᵀ x`.
+    #[cfg(test)]
     pub(crate) fn combine_mul_transposed(
         &self,
-        [a, b, c]: [Complex64; 3],
+        coef: [Complex64; 3],
         x: &[Complex64],
         y: &mut [Complex64],
     ) {
-        y.iter_mut().for_each(|v| *v = Complex64::new(0.0, 0.0));
-        for (i, xi) in x.iter().enumerate().take(self.n) {
-            let (lo, hi, at) = self.row_range(i);
-            for (t, yj) in y[lo..hi].iter_mut().enumerate() {
-                let p = at + t;
-                *yj += (a * self.m[p] + b * self.c[p] + c * self.k[p]) * xi;
-            }
-        }
+        let mut p = Products::default();
+        self.products_transposed(x, &mut p);
+        let mut out = Vec::new();
+        p.combine(coef, &mut out);
+        y.copy_from_slice(&out);
     }
 
     /// `y = M x` and `y = C x` for real vectors (the Krylov iteration's operator).
@@ -160,9 +241,90 @@ impl BandedPencil {
         a * a * self.norms[0] + a * self.norms[1] + self.norms[2]
     }
 
-    /// The LU factorization of `P(λ)`.
+    /// An LU workspace of this pencil's size and band.
+    pub(crate) fn workspace(&self) -> BandLu {
+        BandLu::new(self.n, self.band.lower, self.band.upper)
+    }
+
+    /// The LU factorization of `P(λ)` (an exactly zero pivot is [`SingularPencil`]).
     pub(crate) fn factor(&self, lambda: Complex64) -> Result<BandLu, SingularPencil> {
-        BandLu::factor(self, lambda)
+        let mut lu = self.workspace();
+        self.factor_into(lambda, &mut lu)?;
+        Ok(lu)
+    }
+
+    /// [`factor`](Self::factor) into a workspace of [`workspace`](Self::workspace).
+    pub(crate) fn factor_into(
+        &self,
+        lambda: Complex64,
+        lu: &mut BandLu,
+    ) -> Result<(), SingularPencil> {
+        let l2 = lambda * lambda;
+        let real = lambda.im == 0.0;
+        let amax = lu.fill(real, |i, re, im| {
+            let (_, _, at) = self.row_range(i);
+            let len = re.len();
+            let (m, c, k) = (
+                &self.m[at..at + len],
+                &self.c[at..at + len],
+                &self.k[at..at + len],
+            );
+            for t in 0..len {
+                re[t] = l2.re * m[t] + lambda.re * c[t] + k[t];
+            }
+            if !real {
+                for t in 0..len {
+                    im[t] = l2.im * m[t] + lambda.im * c[t];
+                }
+            }
+        });
+        lu.eliminate(amax, 0.0)
+    }
+
+    /// The LU factorization of the dynamic stiffness `P(iΩ) = K − Ω²M + iΩ(C_b + ΩG)` at
+    /// the pencil's speed Ω, each row scaled by its reference size (the terms before they
+    /// cancel: `max_j max(|K_ij| + Ω²|M_ij|, |Ω C_b,ij| + Ω²|G_ij|)`, written to `scale` as
+    /// its inverse); a pivot of the scaled matrix of at most `tiny`, or a row of zero or
+    /// non-finite size, is [`SingularPencil`].
+    pub(crate) fn dynamic_stiffness_into(
+        &self,
+        tiny: f64,
+        lu: &mut BandLu,
+        scale: &mut [f64],
+    ) -> Result<(), SingularPencil> {
+        let spin = self.spin;
+        let w2 = spin * spin;
+        let mut bad = false;
+        let amax = lu.fill(false, |i, re, im| {
+            let (_, _, at) = self.row_range(i);
+            let len = re.len();
+            let (k, m) = (&self.k[at..at + len], &self.m[at..at + len]);
+            let (cb, g) = (&self.cb[at..at + len], &self.g[at..at + len]);
+            let mut size = 0.0f64;
+            for t in 0..len {
+                re[t] = k[t] - w2 * m[t];
+                im[t] = spin * cb[t] + w2 * g[t];
+                let a = k[t].abs() + w2 * m[t].abs();
+                let b = (spin * cb[t]).abs() + w2 * g[t].abs();
+                let s = if a > b { a } else { b };
+                if s > size {
+                    size = s;
+                }
+            }
+            if !(size > 0.0 && size.is_finite()) {
+                bad = true;
+                scale[i] = 0.0;
+                return;
+            }
+            let inv = 1.0 / size;
+            re.iter_mut().for_each(|v| *v *= inv);
+            im.iter_mut().for_each(|v| *v *= inv);
+            scale[i] = inv;
+        });
+        if bad {
+            return Err(SingularPencil);
+        }
+        lu.eliminate(amax, tiny)
     }
 }
 
@@ -173,164 +335,6 @@ pub(crate) enum Which {
     M,
     /// `C_b + ΩG`.
     C,
-}
-
-/// `P(λ)` has an exactly zero pivot (λ is an eigenvalue to the last bit).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct SingularPencil;
-
-/// The LU factorization with partial pivoting `P(λ) = Πᵀ L U` of a banded complex matrix,
-/// column-major with leading dimension `2 kl + ku + 1`: entry (i, j) of the working matrix at
-/// `j · ld + kl + ku + i − j`, U's fill reaching `kl + ku` above the diagonal.
-#[derive(Debug, Clone)]
-pub(crate) struct BandLu {
-    n: usize,
-    kl: usize,
-    ku: usize,
-    ab: Vec<Complex64>,
-    pivots: Vec<usize>,
-    /// Smallest |U_ii| over the largest |P(λ)_ij|: near ε the shift sits on an eigenvalue.
-    pub pivot_ratio: f64,
-}
-
-impl BandLu {
-    fn ld(&self) -> usize {
-        2 * self.kl + self.ku + 1
-    }
-
-    #[inline]
-    fn at(&self, i: usize, j: usize) -> usize {
-        j * self.ld() + self.kl + self.ku + i - j
-    }
-
-    fn factor(p: &BandedPencil, lambda: Complex64) -> Result<BandLu, SingularPencil> {
-        let (n, kl, ku) = (p.n, p.band.lower, p.band.upper);
-        let mut lu = BandLu {
-            n,
-            kl,
-            ku,
-            ab: vec![Complex64::new(0.0, 0.0); n * (2 * kl + ku + 1)],
-            pivots: vec![0; n],
-            pivot_ratio: 1.0,
-        };
-        let l2 = lambda * lambda;
-        let mut amax: f64 = 0.0;
-        for i in 0..n {
-            let (lo, hi, at) = p.row_range(i);
-            for j in lo..hi {
-                let q = at + j - lo;
-                let v = l2 * p.m[q] + lambda * p.c[q] + p.k[q];
-                amax = amax.max(v.norm());
-                let idx = lu.at(i, j);
-                lu.ab[idx] = v;
-            }
-        }
-        let mut umin = f64::INFINITY;
-        for c in 0..n {
-            let last = (c + kl).min(n - 1);
-            let l1 = |v: Complex64| v.re.abs() + v.im.abs();
-            let mut piv = c;
-            let mut best = -1.0;
-            for r in c..=last {
-                let v = l1(lu.ab[lu.at(r, c)]);
-                if v > best {
-                    (piv, best) = (r, v);
-                }
-            }
-            lu.pivots[c] = piv;
-            let right = (c + kl + ku).min(n - 1);
-            if piv != c {
-                for j in c..=right {
-                    let (a, b) = (lu.at(c, j), lu.at(piv, j));
-                    lu.ab.swap(a, b);
-                }
-            }
-            let d = lu.ab[lu.at(c, c)];
-            if d == Complex64::new(0.0, 0.0) {
-                return Err(SingularPencil);
-            }
-            umin = umin.min(d.norm());
-            let inv = d.inv();
-            for r in c + 1..=last {
-                let idx = lu.at(r, c);
-                lu.ab[idx] *= inv;
-            }
-            for j in c + 1..=right {
-                let ucj = lu.ab[lu.at(c, j)];
-                if ucj == Complex64::new(0.0, 0.0) {
-                    continue;
-                }
-                let base = lu.at(c + 1, j);
-                let lbase = lu.at(c + 1, c);
-                for t in 0..last - c {
-                    let l = lu.ab[lbase + t];
-                    lu.ab[base + t] -= l * ucj;
-                }
-            }
-        }
-        lu.pivot_ratio = if amax > 0.0 { umin / amax } else { 0.0 };
-        Ok(lu)
-    }
-
-    /// Solves `P(λ) x = b` in place.
-    #[allow(clippy::needless_range_loop)] // band offsets index both the factor and b
-    pub(crate) fn solve(&self, b: &mut [Complex64]) {
-        let (n, kl) = (self.n, self.kl);
-        for c in 0..n {
-            b.swap(c, self.pivots[c]);
-            let bc = b[c];
-            let last = (c + kl).min(n - 1);
-            let lbase = self.at(c + 1, c);
-            for t in 0..last - c {
-                b[c + 1 + t] -= self.ab[lbase + t] * bc;
-            }
-        }
-        for c in (0..n).rev() {
-            b[c] /= self.ab[self.at(c, c)];
-            let bc = b[c];
-            let first = c.saturating_sub(kl + self.ku);
-            for r in first..c {
-                b[r] -= self.ab[self.at(r, c)] * bc;
-            }
-        }
-    }
-
-    /// Solves `P(λ)ᵀ x = b` in place (no conjugation).
-    #[allow(clippy::needless_range_loop)] // band offsets index both the factor and b
-    pub(crate) fn solve_transposed(&self, b: &mut [Complex64]) {
-        let (n, kl) = (self.n, self.kl);
-        for c in 0..n {
-            let first = c.saturating_sub(kl + self.ku);
-            let mut s = b[c];
-            for r in first..c {
-                s -= self.ab[self.at(r, c)] * b[r];
-            }
-            b[c] = s / self.ab[self.at(c, c)];
-        }
-        for c in (0..n).rev() {
-            let last = (c + kl).min(n - 1);
-            let lbase = self.at(c + 1, c);
-            let mut s = b[c];
-            for t in 0..last - c {
-                s -= self.ab[lbase + t] * b[c + 1 + t];
-            }
-            b[c] = s;
-            b.swap(c, self.pivots[c]);
-        }
-    }
-
-    /// `ln det P(λ)`: `ln|det|` as the real part, the argument (not reduced to (−π, π]) as the
-    /// imaginary part.
-    pub(crate) fn log_det(&self) -> Complex64 {
-        let mut s = Complex64::new(0.0, 0.0);
-        for c in 0..self.n {
-            s += self.ab[self.at(c, c)].ln();
-            if self.pivots[c] != c {
-                s += Complex64::new(0.0, std::f64::consts::PI);
-            }
-        }
-        s
-    }
 }
 
 #[cfg(test)]
@@ -416,6 +420,76 @@ mod tests {
                 assert!((a - e).norm() < 1e-9 * (1.0 + e.norm()));
             }
         }
+    }
+
+    /// The forced-response path: the row-equilibrated dynamic stiffness `P(iΩ)` of a band
+    /// with a weak diagonal (the pivoting must swap rows) solves as the dense LU does; a zero
+    /// row and an undamped resonance met exactly are singular.
+    #[test]
+    fn dynamic_stiffness_matches_dense_solve_and_reports_resonance() {
+        for (n, kl, ku) in [(1, 0, 0), (7, 1, 1), (30, 3, 5), (60, 7, 7), (10, 9, 9)] {
+            let mut s = mats(n, kl, ku);
+            for i in 0..n {
+                s.stiffness[(i, i)] = 1e-3 * (i as f64 + 1.0);
+                s.mass[(i, i)] = 1e-3;
+                s.damping[(i, i)] = 1e-3;
+                s.gyroscopic[(i, i)] = 0.0;
+            }
+            let spin = 0.7;
+            let band = Band::of(&[&s.mass, &s.damping, &s.gyroscopic, &s.stiffness]);
+            let mut p = BandedPencil::new(&s, 0.0, band);
+            p.respin(spin);
+            let mut lu = p.workspace();
+            let mut scale = vec![0.0; n];
+            p.dynamic_stiffness_into(1e-300, &mut lu, &mut scale)
+                .unwrap();
+            let b: Vec<Complex64> = (0..n)
+                .map(|i| Complex64::new(1.0 + i as f64, -0.5))
+                .collect();
+            let mut x: Vec<Complex64> = b.iter().zip(&scale).map(|(v, s)| v * s).collect();
+            lu.solve(&mut x);
+            let dense = dense_p(&s, spin, Complex64::new(0.0, spin));
+            let reference = dense
+                .lu()
+                .solve(&DMatrix::from_column_slice(n, 1, &b))
+                .unwrap();
+            let size = reference.iter().map(|v| v.norm()).fold(0.0, f64::max);
+            for (u, v) in x.iter().zip(reference.iter()) {
+                assert!((u - v).norm() <= 1e-9 * size, "n {n}: {u} vs {v}");
+            }
+            if n > 1 && kl > 0 {
+                assert!(lu.pivots().iter().enumerate().any(|(i, &p)| p != i));
+            }
+        }
+        // Undamped, no gyroscopic term: k = m Ω² on the diagonal is singular at Ω.
+        let eye = DMatrix::<f64>::identity(3, 3);
+        let z = DMatrix::<f64>::zeros(3, 3);
+        let s = SystemMatrices {
+            mass: eye.clone(),
+            damping: z.clone(),
+            gyroscopic: z.clone(),
+            stiffness: &eye * 4.0,
+        };
+        let mut p = BandedPencil::new(&s, 2.0, Band { lower: 0, upper: 0 });
+        let (mut lu, mut scale) = (p.workspace(), vec![0.0; 3]);
+        assert_eq!(
+            p.dynamic_stiffness_into(1e-14, &mut lu, &mut scale),
+            Err(SingularPencil)
+        );
+        p.respin(1.0);
+        assert!(p.dynamic_stiffness_into(1e-14, &mut lu, &mut scale).is_ok());
+        // A zero row.
+        let zero = SystemMatrices {
+            mass: z.clone(),
+            damping: z.clone(),
+            gyroscopic: z.clone(),
+            stiffness: z,
+        };
+        let p = BandedPencil::new(&zero, 1.0, Band { lower: 0, upper: 0 });
+        assert_eq!(
+            p.dynamic_stiffness_into(1e-14, &mut lu, &mut scale),
+            Err(SingularPencil)
+        );
     }
 
     #[test]

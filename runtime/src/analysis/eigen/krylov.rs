@@ -72,16 +72,12 @@ impl<'a> ShiftInvert<'a> {
         self.pencil.mul_real(Which::M, &work.t, &mut work.mv);
         self.pencil.mul_real(Which::C, u, &mut work.cv);
         work.rhs.clear();
-        work.rhs.extend(
-            work.mv
-                .iter()
-                .zip(&work.cv)
-                .map(|(a, b)| Complex64::new(-(a + b), 0.0)),
-        );
-        self.lu.solve(&mut work.rhs);
+        work.rhs
+            .extend(work.mv.iter().zip(&work.cv).map(|(a, b)| -(a + b)));
+        self.lu.solve_real(&mut work.rhs);
         let (top, bottom) = out.split_at_mut(n);
         for i in 0..n {
-            let x = work.rhs[i].re;
+            let x = work.rhs[i];
             top[i] = x;
             bottom[i] = (u[i] + sigma * x) / s;
         }
@@ -93,7 +89,7 @@ struct OpWork {
     t: Vec<f64>,
     mv: Vec<f64>,
     cv: Vec<f64>,
-    rhs: Vec<Complex64>,
+    rhs: Vec<f64>,
 }
 
 /// A converged Ritz pair, Im λ ≥ 0 (a complex one stands for its conjugate too).
@@ -189,8 +185,29 @@ fn start_vector(dim: usize) -> Vec<f64> {
         .collect()
 }
 
+/// `aᵀb` with four partial sums (the compiler vectorizes it; a single running sum it may
+/// not reorder).
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut s = [0.0; 4];
+    let (ac, bc) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = ac
+        .remainder()
+        .iter()
+        .zip(bc.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    for (x, y) in ac.zip(bc) {
+        for k in 0..4 {
+            s[k] += x[k] * y[k];
+        }
+    }
+    (s[0] + s[1]) + (s[2] + s[3]) + tail
+}
+
 fn normalized(mut v: Vec<f64>) -> Vec<f64> {
-    let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let norm = dot(&v, &v).sqrt();
     if norm > 0.0 {
         v.iter_mut().for_each(|x| *x /= norm);
     }
@@ -212,15 +229,15 @@ fn extend(
     for j in start..m {
         let mut w = vec![0.0; dim];
         op.apply(&basis[j], &mut w, work);
-        let before = w.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let before = dot(&w, &w).sqrt();
         for _ in 0..2 {
             for (i, v) in basis.iter().enumerate() {
-                let d: f64 = v.iter().zip(&w).map(|(a, b)| a * b).sum();
+                let d = dot(v, &w);
                 h[(i, j)] += d;
                 w.iter_mut().zip(v).for_each(|(x, a)| *x -= d * a);
             }
         }
-        let norm = w.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let norm = dot(&w, &w).sqrt();
         if norm > 1e-12 * before && norm > 0.0 {
             h[(j + 1, j)] = norm;
             w.iter_mut().for_each(|x| *x /= norm);
@@ -238,7 +255,7 @@ fn fresh_orthogonal(basis: &[Vec<f64>], dim: usize, seed: usize) -> Vec<f64> {
         .collect();
     for _ in 0..2 {
         for v in basis {
-            let d: f64 = v.iter().zip(&w).map(|(a, b)| a * b).sum();
+            let d = dot(v, &w);
             w.iter_mut().zip(v).for_each(|(x, a)| *x -= d * a);
         }
     }

@@ -38,6 +38,7 @@ use std::cell::RefCell;
 use super::error::AnalysisError;
 
 mod balance;
+mod band_lu;
 mod banded;
 mod contour;
 mod hqr;
@@ -45,7 +46,7 @@ mod krylov;
 mod partial;
 mod pencil;
 
-pub(crate) use banded::{Band, BandedPencil};
+pub(crate) use banded::{Band, BandLu, BandedPencil};
 pub(crate) use partial::{PartialRequest, partial_eigenpairs};
 
 #[cfg(test)]

@@ -19,7 +19,7 @@
 
 use num_complex::Complex64;
 
-use super::banded::BandedPencil;
+use super::banded::{BandLu, BandedPencil, Products};
 use super::contour::missing_inside;
 use super::krylov::{KrylovSize, Ritz, ShiftInvert, krylov_schur};
 use super::{CLUSTER_TOLERANCE, EigenSolverPath, Eigenpairs, cluster_bound, same_eigenvalue};
@@ -48,6 +48,8 @@ pub(crate) struct PartialEigen {
     pub counted: usize,
     /// Of those, eigenvalues at zero (rigid-body), left out of `pairs`.
     pub rigid_body: usize,
+    /// Those eigenvalues (conjugates included), ascending by real part.
+    pub rigid_body_values: Vec<Complex64>,
     /// The final shift σ (1/s).
     pub shift: f64,
 }
@@ -209,7 +211,8 @@ fn refine_all(
 ) -> (Vec<Complex64>, Vec<Refined>) {
     let mut found = Vec::with_capacity(2 * ritz.len());
     let mut refined: Vec<Refined> = Vec::with_capacity(ritz.len());
-    for r in ritz {
+    let mut work = RefineWork::new(pencil);
+    for (index, r) in ritz.iter().enumerate() {
         let real = r.lambda.im == 0.0;
         if is_rigid_body(r.lambda, rigid) || r.lambda.norm() >= reach {
             found.push(r.lambda);
@@ -218,7 +221,21 @@ fn refine_all(
             }
             continue;
         }
-        let Some(mut x) = refine(pencil, r.lambda, &r.shape, real) else {
+        // The distance to the nearest other eigenvalue (conjugates included).
+        let gap = ritz
+            .iter()
+            .enumerate()
+            .flat_map(|(j, s)| {
+                let own = j == index;
+                [
+                    (!own).then_some(s.lambda),
+                    (!real).then_some(s.lambda.conj()),
+                ]
+            })
+            .flatten()
+            .map(|l| (l - r.lambda).norm())
+            .fold(f64::INFINITY, f64::min);
+        let Some(mut x) = refine(pencil, r.lambda, &r.shape, real, gap, &mut work) else {
             continue;
         };
         // Numerically equal eigenvalues: a vector independent of the earlier ones.
@@ -306,10 +323,12 @@ fn assemble(
     shift: f64,
 ) -> PartialEigen {
     let counted = found.iter().filter(|l| l.norm() < radius).count();
-    let rigid_body = found
+    let mut rigid_body_values: Vec<Complex64> = found
         .iter()
-        .filter(|l| l.norm() < radius && is_rigid_body(**l, rigid))
-        .count();
+        .copied()
+        .filter(|l| l.norm() < radius && is_rigid_body(*l, rigid))
+        .collect();
+    rigid_body_values.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
     let mut pairs = Eigenpairs {
         oscillatory: Vec::new(),
         error_bounds: Vec::new(),
@@ -328,7 +347,8 @@ fn assemble(
         pairs,
         radius,
         counted,
-        rigid_body,
+        rigid_body: rigid_body_values.len(),
+        rigid_body_values,
         shift,
     }
 }
@@ -336,9 +356,34 @@ fn assemble(
 /// Rayleigh-quotient iterations at most.
 const REFINE_STEPS: usize = 6;
 
+/// Backward error `‖P(μ)x‖ / ((|μ|²‖M‖ + |μ|‖C‖ + ‖K‖)‖x‖)` at which a refined pair is
+/// accepted (a few hundred units of rounding: the residual's own evaluation error is of the
+/// order of the bandwidth times ε).
+const BACKWARD_TOLERANCE: f64 = 1e-13;
+
+/// The buffers of [`refine`], reused across pairs.
+pub(crate) struct RefineWork {
+    lu: BandLu,
+    products: Products,
+    t: Vec<Complex64>,
+}
+
+impl RefineWork {
+    pub(crate) fn new(pencil: &BandedPencil) -> RefineWork {
+        RefineWork {
+            lu: pencil.workspace(),
+            products: Products::default(),
+            t: Vec::with_capacity(pencil.n),
+        }
+    }
+}
+
 /// Refines a Ritz pair on the pencil: inverse iteration `x ← P(λ)⁻¹P'(λ)x` alternating with
-/// the one-sided Rayleigh quotient (the root nearest λ of `xᴴP(μ)x = 0`), then the left
-/// vector by the transposed solve and the error bound
+/// the one-sided Rayleigh quotient (the root nearest λ of `xᴴP(μ)x = 0`) until the backward
+/// error reaches [`BACKWARD_TOLERANCE`] or stops falling (one factorization for a converged
+/// Ritz pair), then the left vector by the transposed solve (`gap`: the distance to the
+/// nearest other eigenvalue, which decides whether the last factorization is close enough
+/// to λ for it) and the error bound
 /// `(‖P(λ)x‖ + 2nε(|λ|²‖M‖ + |λ|‖C‖ + ‖K‖)‖x‖)·‖y‖ / |yᵀP'(λ)x|` (first order: backward
 /// error times condition), at most |λ|.
 fn refine(
@@ -346,46 +391,63 @@ fn refine(
     lambda0: Complex64,
     x0: &[Complex64],
     real: bool,
+    gap: f64,
+    work: &mut RefineWork,
 ) -> Option<Refined> {
     let n = pencil.n;
     let one = Complex64::new(1.0, 0.0);
-    let zero = Complex64::new(0.0, 0.0);
     let mut lambda = lambda0;
     let mut x = unit(x0.to_vec())?;
-    let mut tmp = vec![zero; n];
-    let mut lu = None;
-    for step in 0..REFINE_STEPS {
-        let f = match pencil.factor(lambda) {
-            Ok(f) => f,
-            Err(_) => pencil.factor(lambda * (1.0 + 1e-13)).ok()?,
-        };
-        pencil.combine_mul([2.0 * lambda, one, zero], &x, &mut tmp);
-        f.solve(&mut tmp);
-        x = unit(std::mem::replace(&mut tmp, vec![zero; n]))?;
-        lu = Some(f);
-        let mu = rayleigh(pencil, &x, lambda)?;
-        let mu = if real { Complex64::new(mu.re, 0.0) } else { mu };
-        let delta = (mu - lambda).norm();
-        lambda = mu;
-        if step > 0 && delta <= 1e-14 * lambda.norm() {
+    let mut last_residual = f64::INFINITY;
+    let mut factored = None;
+    for _ in 0..REFINE_STEPS {
+        if pencil.factor_into(lambda, &mut work.lu).is_err() {
+            pencil
+                .factor_into(lambda * (1.0 + 1e-13), &mut work.lu)
+                .ok()?;
+        }
+        factored = Some(lambda);
+        pencil.products(&x, &mut work.products);
+        work.products
+            .combine([2.0 * lambda, one, zero()], &mut work.t);
+        work.lu.solve(&mut work.t);
+        x = unit(std::mem::take(&mut work.t))?;
+        pencil.products(&x, &mut work.products);
+        let mu = rayleigh(&work.products, &x, lambda)?;
+        lambda = if real { Complex64::new(mu.re, 0.0) } else { mu };
+        work.products
+            .combine([lambda * lambda, lambda, one], &mut work.t);
+        let residual = norm(&work.t);
+        if residual <= BACKWARD_TOLERANCE * pencil.scale_at(lambda)
+            || residual > 0.5 * last_residual
+        {
+            last_residual = residual;
             break;
         }
+        last_residual = residual;
     }
-    let lu = lu?;
-    // Left vector: transposed inverse iteration from x.
+    // Left vector: transposed inverse iteration from x, with the last factorization when its
+    // point is close enough to λ next to the neighbours (two steps damp a neighbour by
+    // (shift error / gap)²), otherwise at λ.
+    let mut lu_at = factored?;
+    if (lambda - lu_at).norm() > 1e-6 * gap {
+        pencil.factor_into(lambda, &mut work.lu).ok()?;
+        lu_at = lambda;
+    }
     let mut y = x.clone();
+    let mut tp = Products::default();
     for _ in 0..2 {
-        pencil.combine_mul_transposed([2.0 * lambda, one, zero], &y, &mut tmp);
-        lu.solve_transposed(&mut tmp);
-        y = unit(std::mem::replace(&mut tmp, vec![zero; n]))?;
+        pencil.products_transposed(&y, &mut tp);
+        tp.combine([2.0 * lu_at, one, zero()], &mut work.t);
+        work.lu.solve_transposed(&mut work.t);
+        y = unit(std::mem::take(&mut work.t))?;
     }
-    let mut r = vec![zero; n];
-    pencil.combine_mul([lambda * lambda, lambda, one], &x, &mut r);
-    let res = r.iter().map(|c| c.norm_sqr()).sum::<f64>().sqrt();
-    pencil.combine_mul([2.0 * lambda, one, zero], &x, &mut r);
-    let den: Complex64 = y.iter().zip(&r).map(|(a, b)| a * b).sum();
+    // `work.products` holds M x, C x, K x of the final x.
+    work.products
+        .combine([2.0 * lambda, one, zero()], &mut work.t);
+    let den: Complex64 = y.iter().zip(&work.t).map(|(a, b)| a * b).sum();
     let rounding = (2 * n) as f64 * f64::EPSILON * pencil.scale_at(lambda);
-    let bound = (res + rounding) / den.norm();
+    let bound = (last_residual + rounding) / den.norm();
     let bound = if bound.is_finite() {
         bound.min(lambda.norm())
     } else {
@@ -398,31 +460,35 @@ fn refine(
     })
 }
 
+fn zero() -> Complex64 {
+    Complex64::new(0.0, 0.0)
+}
+
+fn norm(v: &[Complex64]) -> f64 {
+    v.iter().map(|c| c.norm_sqr()).sum::<f64>().sqrt()
+}
+
 /// `v / ‖v‖`, `None` for a zero or non-finite vector.
 fn unit(mut v: Vec<Complex64>) -> Option<Vec<Complex64>> {
-    let norm = v.iter().map(|c| c.norm_sqr()).sum::<f64>().sqrt();
+    let norm = norm(&v);
     if !(norm > 0.0 && norm.is_finite()) {
         return None;
     }
-    v.iter_mut().for_each(|c| *c /= norm);
+    let inv = 1.0 / norm;
+    v.iter_mut().for_each(|c| *c *= inv);
     Some(v)
 }
 
-/// The root nearest `near` of `a μ² + b μ + c = 0`, `a = xᴴMx`, `b = xᴴCx`, `c = xᴴKx`.
-fn rayleigh(pencil: &BandedPencil, x: &[Complex64], near: Complex64) -> Option<Complex64> {
-    let n = pencil.n;
-    let (one, zero) = (Complex64::new(1.0, 0.0), Complex64::new(0.0, 0.0));
-    let mut t = vec![zero; n];
-    let mut form = |coef: [Complex64; 3]| {
-        pencil.combine_mul(coef, x, &mut t);
+/// The root nearest `near` of `a μ² + b μ + c = 0`, `a = xᴴMx`, `b = xᴴCx`, `c = xᴴKx`
+/// (`p`: the products of x).
+fn rayleigh(p: &Products, x: &[Complex64], near: Complex64) -> Option<Complex64> {
+    let form = |v: &[Complex64]| {
         x.iter()
-            .zip(&t)
+            .zip(v)
             .map(|(a, b)| a.conj() * b)
             .sum::<Complex64>()
     };
-    let a = form([one, zero, zero]);
-    let b = form([zero, one, zero]);
-    let c = form([zero, zero, one]);
+    let (a, b, c) = (form(&p.m), form(&p.c), form(&p.k));
     let root = if a.norm()
         <= 1e-14
             * (b.norm() / near.norm().max(f64::MIN_POSITIVE)
