@@ -342,3 +342,27 @@ fn the_clean_text_check_catches_what_the_issue_saw() {
     assert!(!bad("semi-axes 391.1 / 39.37 µm, inclination -12.5°"));
     assert!(!bad("mode 2: 1093 Hz, forward, δ = 0.0005") && !bad("x2 (µm)"));
 }
+
+#[test]
+fn an_orbit_of_angles_is_in_microradians() {
+    let model = eight_dof_example();
+    let r = eight_dof_response(100.0, 30_000.0, 31);
+    let names = model.dof_names();
+    let at = |n: &str| names.iter().position(|d| d == n).unwrap();
+    let tilt = Station {
+        name: "disk tilt".into(),
+        x: at("theta_x"),
+        y: at("theta_y"),
+        position: None,
+    };
+    assert_eq!(r.dofs[tilt.x].unit, "rad");
+    let svg = orbit_svg(&r, &[tilt], "disk tilt", 10).unwrap();
+    let t = texts(&svg);
+    assert!(t.contains(&"theta_x (µrad)".to_string()), "{t:?}");
+    assert!(t.contains(&"theta_y (µrad)".to_string()), "{t:?}");
+    assert!(
+        t.iter()
+            .any(|s| s.starts_with("semi-axes") && s.contains(" µrad,"))
+    );
+    assert!(!t.iter().any(|s| s.contains("µm")), "{t:?}");
+}
