@@ -95,3 +95,19 @@ fn json_speeds_keep_the_round_numbers_given() {
         assert_eq!(v.as_f64().unwrap(), 100.0 * i as f64, "{v}");
     }
 }
+
+#[test]
+fn the_time_header_writes_the_step_without_trailing_zeros() {
+    let text = ok(&[
+        "time",
+        "eight-dof",
+        "--speed-rpm",
+        "3000",
+        "--duration",
+        "0.1",
+    ]);
+    assert!(
+        text.contains("time response at 3000 rpm, 0.1 s in 2000 steps of 5e-5 s"),
+        "{text}"
+    );
+}

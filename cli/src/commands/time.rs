@@ -293,9 +293,9 @@ pub fn run(
         "{}: time response at {} rpm, {} s in {} steps of {} s, from {}{}\n\n",
         model.label,
         s.speed_rpm,
-        output::num(s.duration),
+        rotorgen::analysis::plot::number(s.duration),
         j.steps,
-        output::num(s.dt),
+        rotorgen::analysis::plot::number(s.dt),
         match s.initial {
             Initial::Rest => "rest",
             Initial::Steady => "the steady state",

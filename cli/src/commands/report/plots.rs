@@ -313,7 +313,7 @@ fn time_plot(model: &Loaded, a: &Analyses, plot_dofs: &[String]) -> Figure {
         "time.svg",
         format!(
             "{title}: {} s in {} exact steps",
-            output::num(tj.duration),
+            plot::number(tj.duration),
             tj.steps
         ),
         line_plot(&title, "Time (s)", unit, &tj.times, &series),
