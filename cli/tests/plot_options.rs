@@ -97,7 +97,7 @@ fn json_speeds_keep_the_round_numbers_given() {
 }
 
 #[test]
-fn the_time_header_writes_the_step_without_trailing_zeros() {
+fn the_time_header_writes_the_step_without_trailing_zeros_and_the_table_units() {
     let text = ok(&[
         "time",
         "eight-dof",
@@ -110,4 +110,15 @@ fn the_time_header_writes_the_step_without_trailing_zeros() {
         text.contains("time response at 3000 rpm, 0.1 s in 2000 steps of 5e-5 s"),
         "{text}"
     );
+    // The table's unit column: metres for a displacement, radians for a declared angle.
+    let unit = |dof: &str| {
+        let row = text
+            .lines()
+            .find(|l| l.split_whitespace().next() == Some(dof))
+            .unwrap_or_else(|| panic!("no row {dof}: {text}"));
+        row.split_whitespace().nth(1).unwrap().to_string()
+    };
+    assert!(text.contains("dof      unit    max |q|"), "{text}");
+    assert_eq!(unit("x2"), "m");
+    assert_eq!(unit("theta_x"), "rad");
 }
