@@ -183,9 +183,11 @@ fn model_file_derivatives_equal_the_macros() {
 
 #[test]
 fn an_isotropic_rotor_at_rest_has_repeated_eigenvalues_not_derivatives() {
-    let mut model = EightDof::default();
-    model.bearing1 = Bearing::isotropic(1e7, 2000.0);
-    model.bearing2 = Bearing::isotropic(1e7, 2000.0);
+    let model = EightDof {
+        bearing1: Bearing::isotropic(1e7, 2000.0),
+        bearing2: Bearing::isotropic(1e7, 2000.0),
+        ..EightDof::default()
+    };
     let s = sensitivity_analysis(&model, 0.0).unwrap();
     assert_eq!(s.modes.len(), 8);
     for m in &s.modes {

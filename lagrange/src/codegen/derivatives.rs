@@ -98,14 +98,17 @@ mod tests {
     #[test]
     fn derivatives_are_a_static_table_and_one_fill_method() {
         let code = code();
-        // ∂M/∂m, ∂K/∂k, ∂K/∂c: (param, matrix, row, col), M = 0 and K = 3.
-        assert!(
-            code.contains("static SLOTS: [(u32, u8, usize, usize); 3] = [(0, 0, 0, 0), (1, 3, 0, 0), (2, 3, 0, 0)];"),
-            "{code}"
-        );
+        // ∂M/∂m, ∂K/∂k, ∂K/∂c as (param, matrix, row, col), M = 0 and K = 3.
+        let table = "static SLOTS: [(u32, u8, usize, usize); 3] = [\n            (0, 0, 0, 0),\n            (1, 3, 0, 0),\n            (2, 3, 0, 0),\n        ];";
+        assert!(code.contains(table), "{code}");
         assert!(code.contains("fn __rotorgen_fill_derivatives(&self, values: &mut [f64])"));
-        assert!(code.contains("let r0 = 1.0 / (c + k);"), "{code}");
+        // K = k²/(k + c): ∂/∂k = 2k/(k + c) − k²/(k + c)², ∂/∂c = −k²/(k + c)², the
+        // reciprocal computed once.
+        assert!(code.contains("let r0 = 1.0 / (k + c);"), "{code}");
+        assert!(code.contains("let t0 = k_pow2 * r0_pow2;"), "{code}");
         assert!(code.contains("values[0] = 1.0;"));
+        assert!(code.contains("values[1] = 2.0 * k * r0 - t0;"));
+        assert!(code.contains("values[2] = -t0;"));
         assert_eq!(code, self::code(), "deterministic");
     }
 }

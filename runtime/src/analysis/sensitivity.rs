@@ -261,7 +261,9 @@ fn mode_derivatives(
     // yᴴP′(λ)x = yᴴ(2λM + C)x, against its size ‖y‖‖(2λM + C)x‖ (zero for a defective λ).
     let den = lambda * 2.0 * bilinear(y, &mats.mass, x) + bilinear(y, c, x);
     let size = x.len() as f64 * (lambda.norm() * mats.mass.amax() + c.amax()) * norm(x) * norm(y);
-    if !(den.norm() > 1e-12 * size) {
+    // NaN (a non-finite vector) counts as defective too.
+    let resolved = den.norm() > 1e-12 * size;
+    if !resolved {
         return ModeDerivatives::NotDifferentiable(NotDifferentiable::Defective);
     }
     let coef = |m: MatrixKind| match m {
