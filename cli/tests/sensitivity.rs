@@ -278,13 +278,27 @@ fn bad_input_is_one_line_with_a_suggestion() {
         "0",
     ]);
     assert!(e.contains("a matrix file has none"), "{e}");
+    // A station rotor: its bearing coefficients and disks.
+    let s = sensitivity("../examples/rotors/compressor.toml", &["--mode", "1"]);
+    let names: Vec<&str> = s["modes"][0]["parameters"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["parameter"].as_str().unwrap())
+        .collect();
+    assert!(
+        names.contains(&"drive-end bearing.kxx") && names.contains(&"disks[4].m"),
+        "{names:?}"
+    );
     let e = fails(&[
         "sensitivity",
-        "../examples/rotors/eight_dof.toml",
+        "../examples/rotors/compressor.toml",
         "--speed-rpm",
-        "0",
+        "10000",
+        "--parameter",
+        "drive-end bearing.kxz",
     ]);
-    assert!(e.contains("a station file has none"), "{e}");
+    assert!(e.contains("did you mean `drive-end bearing.kxx`?"), "{e}");
     let e = fails(&["sensitivity", "eight-dof", "--speed-rpm", "NaN"]);
     assert!(e.contains("--speed-rpm"), "{e}");
 }

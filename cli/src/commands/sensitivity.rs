@@ -80,9 +80,9 @@ pub struct SensitivityJson {
 
 /// The sensitivities of `model` at `speed_rpm`, as JSON data (every mode and parameter).
 pub fn compute(model: &Loaded, speed_rpm: f64) -> Result<SensitivityJson> {
-    if model.is_matrix() || model.is_station() {
+    if model.is_matrix() {
         return Err(CliError::Unsupported(format!(
-            "{}: sensitivities need a model with parameters (a built-in or a model file); {} has none",
+            "{}: sensitivities need a model with parameters (a built-in, a model or a station file); {} has none",
             model.label,
             model.kind_phrase()
         )));

@@ -43,6 +43,7 @@ mod builder;
 mod error;
 pub mod file;
 pub mod ross;
+mod sensitivity;
 mod spec;
 mod table;
 mod write;
@@ -256,6 +257,15 @@ impl DynMatrices for Rotor {
             add_bearing(&mut mats.stiffness, &mut mats.damping, b.n, &b.at(spin)?);
         }
         Ok(mats)
+    }
+
+    /// The bearing coefficients at `spin` and the disks' m, it, ip (see
+    /// [`Rotor::matrix_derivatives`]).
+    fn matrix_derivatives_at(
+        &self,
+        spin: f64,
+    ) -> Result<Option<crate::MatrixDerivatives>, ModelError> {
+        self.matrix_derivatives(spin).map(Some)
     }
 
     fn speed_dependent(&self) -> bool {

@@ -30,10 +30,9 @@ pub struct LeastDampedJson {
     pub parameters: Vec<ParamJson>,
 }
 
-/// The section's data at `speed_rpm`; `None` for a model without parameters (a matrix or
-/// station file) or when the analysis fails (the rest of the report says why).
+/// The section's data at `speed_rpm`; `None` for a matrix file (no parameters) or when the analysis fails (the rest of the report says why).
 pub fn compute(model: &Loaded, speed_rpm: f64) -> Option<LeastDampedJson> {
-    if model.params().is_empty() {
+    if model.is_matrix() {
         return None;
     }
     let s = sensitivity::compute(model, speed_rpm).ok()?;
