@@ -185,6 +185,7 @@ impl BandLu {
     }
 
     /// Solves `A x = b` in place.
+    #[allow(clippy::needless_range_loop)] // band offsets index both the factor and b
     pub(crate) fn solve(&self, b: &mut [Complex64]) {
         let (n, kl, ku) = (self.n, self.kl, self.ku);
         for c in 0..n {
@@ -209,6 +210,7 @@ impl BandLu {
     }
 
     /// Solves `A x = b` in place for a real factorization.
+    #[allow(clippy::needless_range_loop)] // band offsets index both the factor and b
     pub(crate) fn solve_real(&self, b: &mut [f64]) {
         debug_assert!(self.real);
         let (n, kl, ku) = (self.n, self.kl, self.ku);
@@ -235,6 +237,7 @@ impl BandLu {
     }
 
     /// Solves `Aᵀ x = b` in place (no conjugation).
+    #[allow(clippy::needless_range_loop)] // band offsets index both the factor and b
     pub(crate) fn solve_transposed(&self, b: &mut [Complex64]) {
         let (n, kl, ku) = (self.n, self.kl, self.ku);
         for c in 0..n {
