@@ -269,6 +269,9 @@ pub enum Command {
             allow_negative_numbers = true
         )]
         gravity: f64,
+        /// Also write the deflection (and a station rotor's bending moment) as SVG.
+        #[arg(long, value_name = "FILE.svg", alias = "svg")]
+        plot: Option<PathBuf>,
     },
     /// Write a rotor saved by ROSS (`Rotor.save`, a TOML file with `ross_version`) as a
     /// station file, which any command then takes as MODEL.

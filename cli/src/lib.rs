@@ -159,10 +159,11 @@ pub fn run_cli(cli: Cli) -> Result<String> {
             model,
             speed_rpm,
             gravity,
+            plot,
         } => {
             let m = load(&model)?;
             let speed_rpm = sweep::speed_or_default(&m, speed_rpm);
-            commands::static_load::run(&m, speed_rpm, gravity, json)
+            commands::static_load::run(&m, speed_rpm, gravity, plot.as_deref(), json)
         }
         Command::Import { file, out } => commands::import::run(&file, &out, json),
         Command::Report {

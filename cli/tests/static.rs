@@ -57,13 +57,20 @@ fn a_station_rotor_reports_shear_and_moment_along_the_shaft() {
         sum_fy(&out)
     );
     assert!(out["sections"].as_array().expect("sections").len() > 10);
+    let dir = std::env::temp_dir().join(format!("rotorgen-static-{}", std::process::id()));
+    let path = dir.join("static.svg");
     let text = ok(&[
         "static",
         "../examples/rotors/compressor.toml",
         "--speed-rpm",
         "8000",
+        "--plot",
+        path.to_str().expect("utf-8"),
     ]);
     assert!(text.contains("bending moment"), "{text:.300}");
+    let svg = std::fs::read_to_string(&path).expect("the plot is written");
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(svg.contains("bending moment (N m)") && svg.contains("y deflection"));
 }
 
 #[test]

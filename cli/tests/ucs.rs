@@ -127,7 +127,7 @@ fn the_report_shows_the_map_and_the_static_load() {
     let html = std::fs::read_to_string(out.join("index.html")).expect("page");
     assert!(html.contains("id=\"ucs-map\"") && html.contains("<figure id=\"ucs\""));
     assert!(html.contains("id=\"static-load\"") && html.contains("bearing1"));
-    assert!(out.join("ucs.svg").exists());
+    assert!(out.join("ucs.svg").exists() && out.join("static.svg").exists());
     let out = dir.join("jeffcott");
     let o = out.to_str().expect("utf-8");
     ok(&["report", "jeffcott", "--speeds", "0:6000:11", "--out", o]);

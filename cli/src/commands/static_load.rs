@@ -2,6 +2,8 @@
 //! −y), the bearings' reactions, and along a station rotor's shaft the shear force and
 //! bending moment.
 
+use std::path::Path;
+
 use serde::{Deserialize, Serialize};
 
 use rotorgen::analysis::static_load::{StaticLoad, rotor_static_load, static_load};
@@ -38,8 +40,18 @@ pub fn analyse(model: &Loaded, speed_rpm: f64, gravity: f64) -> Result<StaticLoa
 }
 
 /// Runs `static`.
-pub fn run(model: &Loaded, speed_rpm: f64, gravity: f64, json: bool) -> Result<String> {
+pub fn run(
+    model: &Loaded,
+    speed_rpm: f64,
+    gravity: f64,
+    plot_path: Option<&Path>,
+    json: bool,
+) -> Result<String> {
     let r = analyse(model, speed_rpm, gravity)?;
+    if let Some(p) = plot_path {
+        let svg = rotorgen::analysis::plot::static_svg(&r).map_err(|e| model.analysis_error(e))?;
+        crate::commands::campbell::write_file(p, &svg)?;
+    }
     if json {
         return Ok(output::json(&StaticJson {
             model: model.label.clone(),
@@ -54,6 +66,9 @@ pub fn run(model: &Loaded, speed_rpm: f64, gravity: f64, json: bool) -> Result<S
         output::num(r.weight)
     );
     out.push_str(&tables(&r));
+    if let Some(p) = plot_path {
+        out.push_str(&format!("\nwrote {}\n", p.display()));
+    }
     Ok(out)
 }
 

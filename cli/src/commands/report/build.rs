@@ -72,7 +72,8 @@ pub fn build(model: &Loaded, opts: &Options<'_>, progress: &Progress) -> Result<
     progress.stage("plots");
     let mut drawn = plots::draw(model, &a)?;
     let ucs = super::ucs::section(model, &mut drawn.figures, &mut drawn.notes)?;
-    let static_load = super::static_load::section(model, matrix_rpm, &mut drawn.notes);
+    let static_load =
+        super::static_load::section(model, matrix_rpm, &mut drawn.figures, &mut drawn.notes);
     let unb = a.unbalance.as_ref().map(|u| &u.json);
     let lines = summary::lines(&a, unb.and_then(largest_peak));
     let eq = model.equations();

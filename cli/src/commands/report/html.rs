@@ -51,7 +51,7 @@ pub fn page(r: &Report) -> String {
                 (campbell(r))
                 (unbalance(r))
                 (super::ucs::html(r, figure))
-                (super::static_load::html(r))
+                (super::static_load::html(r, figure))
                 h2 #time-response { "Time response" }
                 (figures(r, &["time.svg"]))
                 @for n in &r.page.notes { p.note { (n) } }

@@ -3,26 +3,35 @@
 
 use maud::{Markup, html};
 
-use super::data::Report;
+use super::data::{Figure, Report};
 use crate::commands::static_load::{self, StaticJson};
 use crate::model::Loaded;
 use crate::output;
 
-/// The static analysis for `results.json`, or a note when it cannot be done (K singular).
+/// The static analysis for `results.json` with its figure pushed onto `figures`, or a note
+/// when it cannot be done (K singular).
 pub(super) fn section(
     model: &Loaded,
     speed_rpm: f64,
+    figures: &mut Vec<Figure>,
     notes: &mut Vec<String>,
 ) -> Option<StaticJson> {
-    match static_load::analyse(
-        model,
-        speed_rpm,
-        rotorgen::analysis::static_load::STANDARD_GRAVITY,
-    ) {
-        Ok(result) => Some(StaticJson {
-            model: model.label.clone(),
-            result,
-        }),
+    let g = rotorgen::analysis::static_load::STANDARD_GRAVITY;
+    match static_load::analyse(model, speed_rpm, g) {
+        Ok(result) => {
+            match rotorgen::analysis::plot::static_svg(&result) {
+                Ok(svg) => figures.push(Figure {
+                    file: "static.svg".into(),
+                    caption: "Deflection under gravity at the stations (and, for a station rotor, the bending moment along the shaft from the element end forces, sagging positive)".into(),
+                    svg,
+                }),
+                Err(e) => notes.push(format!("No static load plot: {e}.")),
+            }
+            Some(StaticJson {
+                model: model.label.clone(),
+                result,
+            })
+        }
         Err(e) => {
             notes.push(format!("No static analysis: {e}."));
             None
@@ -31,7 +40,7 @@ pub(super) fn section(
 }
 
 /// The section of the page.
-pub(super) fn html(r: &Report) -> Markup {
+pub(super) fn html(r: &Report, figure: impl Fn(&Figure) -> Markup) -> Markup {
     let Some(s) = &r.static_load else {
         return html! {};
     };
@@ -57,5 +66,6 @@ pub(super) fn html(r: &Report) -> Markup {
                 }
             }
         }
+        @if let Some(f) = r.figure("static.svg") { (figure(f)) }
     }
 }

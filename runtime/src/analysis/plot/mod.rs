@@ -17,6 +17,7 @@ mod orbit;
 mod rotor;
 mod shaft_mode;
 mod stability;
+mod static_load;
 mod ucs;
 
 pub use bode::{BodeOptions, bode_svg, bode_svg_with, polar_svg, unwrapped_phase};
@@ -30,6 +31,7 @@ pub use shaft_mode::{
     ElementInterpolation, ShaftModeCurves, shaft_mode_curves, shaft_mode_shapes_svg,
 };
 pub use stability::{LOG_DEC_ACCEPTANCE, LogDecScale, log_dec_svg};
+pub use static_load::static_svg;
 pub use ucs::ucs_svg;
 
 use super::error::AnalysisError;
