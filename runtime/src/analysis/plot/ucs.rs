@@ -50,7 +50,14 @@ pub fn ucs_svg(map: &UcsMap) -> Result<String, AnalysisError> {
             .y_label_area_size(82)
             .build_cartesian_2d(kmin..kmax, y0..y1)
             .map_err(plot_err)?;
-        let power = |v: &f64| number(10f64.powf(*v));
+        // Labels at whole decades only (the grid keeps plotters' steps).
+        let power = |v: &f64| {
+            if (v - v.round()).abs() < 1e-9 {
+                number(10f64.powf(v.round()))
+            } else {
+                String::new()
+            }
+        };
         chart
             .configure_mesh()
             .x_label_formatter(&power)
