@@ -14,7 +14,7 @@
 //! beam on two supports under its weight has `M > 0` between them); at `z_b` the same from
 //! the right end with the signs reversed.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
 
 use super::error::AnalysisError;
@@ -163,8 +163,8 @@ pub fn rotor_static_load(
     // Sum layers on the same span: end forces per element position n.
     let mut ends: Vec<Option<DVector<f64>>> = vec![None; nodes.saturating_sub(1)];
     for (n, em) in &elements {
-        let k = DMatrix::from_fn(8, 8, |i, j| em.stiffness[(i, j)]);
-        let mm = DMatrix::from_fn(8, 8, |i, j| em.mass[(i, j)]);
+        let k = nalgebra::DMatrix::from_fn(8, 8, |i, j| em.stiffness[(i, j)]);
+        let mm = nalgebra::DMatrix::from_fn(8, 8, |i, j| em.mass[(i, j)]);
         let qe = DVector::from_fn(8, |i, _| q[4 * n + i]);
         let mut uy = DVector::zeros(8);
         uy[1] = 1.0;
