@@ -269,6 +269,9 @@ pub enum Command {
             allow_negative_numbers = true
         )]
         gravity: f64,
+        /// Also write the deflection (and a station rotor's bending moment) as SVG.
+        #[arg(long, value_name = "FILE.svg", alias = "svg")]
+        plot: Option<PathBuf>,
     },
     /// Exact sensitivities of every mode (eigenvalue, frequency, log dec) to every parameter
     /// at one speed, ranked by their effect on the log dec.
