@@ -165,6 +165,7 @@ mod tests {
             forcing: vec![Expr::zero()],
             constraints: Vec::new(),
             angles: Vec::new(),
+            bearings: Vec::new(),
         };
         d.names.params = vec!["a".into(), "b".into()];
         let got = param_derivatives(&d);

@@ -63,6 +63,7 @@ mod error;
 #[cfg(feature = "files")]
 pub mod file_model;
 pub mod massless;
+mod metadata;
 mod model;
 #[cfg(feature = "files")]
 pub mod rotor;
@@ -80,6 +81,7 @@ pub use error::ModelError;
 /// Available with the `files` feature.
 #[cfg(feature = "files")]
 pub use file_model::{DerivedModel, FileError, FileErrors};
+pub use metadata::{ModelMetadata, range_problem};
 pub use model::{Equations, LinearModel, MatrixEquations, ModelInfo, ParamInfo};
 pub use rotorgen_derive::Model;
 pub use state_space::{DynMatrices, SystemMatrices, state_matrix};

@@ -116,7 +116,7 @@ pub fn matrix_model(model: &Loaded, speed_rpm: f64) -> Result<rotorgen::analysis
         mm = mm.with_unbalance(f);
     }
     let d = model.as_dyn();
-    mm.with_metadata(rotorgen::lagrange::codegen::Metadata {
+    mm.with_metadata(rotorgen::ModelMetadata {
         description: d.description(),
         speed_range_rpm: d.speed_range_rpm(),
         operating_range_rpm: d.operating_range_rpm(),

@@ -48,13 +48,13 @@
 use std::path::Path;
 
 use nalgebra::DMatrix;
-use rotorgen_lagrange::codegen::{Metadata, range_problem};
 use serde::{Deserialize, Serialize};
 
 use super::error::AnalysisError;
 use super::stations::{Station, detect_stations};
 use super::unbalance::Forcing;
 use crate::error::ModelError;
+use crate::metadata::{ModelMetadata as Metadata, range_problem};
 use crate::state_space::{DynMatrices, SystemMatrices};
 
 /// Tabulated speed-dependent K and C_b (full matrices, linearly interpolated).
