@@ -119,6 +119,12 @@ fn errors_are_located() {
     assert!(e.contains("malformed TOML"), "{e}");
     let e = err("kinetic = \"1\"");
     assert_eq!(e, "m.toml:1:1: missing required key `coordinates`");
+    // An error of the model as a whole (found by the fuzz test: it had no position).
+    let e = err("coordinates = [\"x\"]\npotential = \"0.5 * k * x * x\"\n[parameters]\nk = 2.0\n");
+    assert!(
+        e.starts_with("m.toml:1:1: the model has no kinetic energy"),
+        "{e}"
+    );
     let e = err(&format!(
         "{base}[[bearings]]\nname = \"b\"\nx = \"x\"\ny = \"yy\"\n"
     ));

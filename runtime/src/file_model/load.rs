@@ -246,11 +246,13 @@ impl ModelFile {
         let kind = FileErrorKind::Engine(Box::new(e.kind.clone()));
         match e.loc {
             Some(Loc(offset)) => self.located(offset as usize, kind),
+            // An error of the model as a whole (no kinetic energy, no coordinates) points at
+            // the top of the file, where its top-level keys go.
             None => Source {
                 file: &self.file,
                 text: &self.text,
             }
-            .error_nowhere(None, kind),
+            .error(0, None, kind),
         }
     }
 
