@@ -440,3 +440,40 @@ fn overdamped_eigenvalues_enlarge_the_run_without_losing_modes() {
     // the comparison checks to 1e-9) reach 1.1e-7 relative here.
     assert_matches_dense_within(&partial, &dense, 0.0, 1e-6);
 }
+
+/// A sweep continues each speed's eigenpairs to the next (refined there, the count replayed
+/// on the neighbour's samples) instead of a Krylov run. On the cross-coupled chain (bearings
+/// with kxy ≠ kyx: a non-normal pencil, where a one-sided Rayleigh quotient is only first-order
+/// accurate) most speeds are continued, and every speed's modes are still the dense solver's
+/// to 1e-9 relative.
+#[test]
+fn continued_speeds_match_dense_on_a_cross_coupled_chain() {
+    let model = common::chain_model(20);
+    let m = model.matrices_at(0.0).unwrap();
+    assert!(
+        (m.stiffness[(0, 1)] - m.stiffness[(1, 0)]).abs() > 0.0,
+        "the case is cross-coupled"
+    );
+    let rpm = std::f64::consts::PI / 30.0;
+    let speeds: Vec<f64> = (0..21).map(|i| i as f64 * 400.0 * rpm).collect();
+    let window = krylov(ModeWindow::lowest(12));
+    let sweep = campbell_with(&model, &speeds, &window).unwrap();
+    let runs: Vec<usize> = sweep
+        .modal
+        .iter()
+        .map(|m| m.window.unwrap().krylov_runs)
+        .collect();
+    assert_eq!(runs[0], 1, "the first speed runs Krylov");
+    let continued = runs.iter().filter(|&&r| r == 0).count();
+    assert!(continued >= 15, "continued: {runs:?}");
+    // Against the dense solver (slow in a debug build) at continued speeds near the start,
+    // in the middle and at the end.
+    for k in [2, 9, 15, 20] {
+        let (p, s) = (&sweep.modal[k], speeds[k]);
+        assert_eq!(runs[k], 0, "speed {k} continued: {runs:?}");
+        let dense = modal_analysis_with(&model, s, &ModalOptions::all_modes()).unwrap();
+        // The chain's modes are ill-conditioned: error bounds (not errors, checked to 1e-9)
+        // up to 8e-8 relative, cold or continued.
+        assert_matches_dense_within(p, &dense, 0.0, 1e-6);
+    }
+}

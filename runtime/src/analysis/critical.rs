@@ -82,16 +82,17 @@ pub fn critical_speeds<M: DynMatrices + ?Sized>(
                 if !crosses {
                     continue;
                 }
-                let reference = &diagram.modal[p.speed_index].modes[p.mode_index].shape;
+                let from = &diagram.modal[p.speed_index];
+                let reference = &from.modes[p.mode_index].shape;
                 let g = |s: f64| -> Result<f64, AnalysisError> {
-                    let m = eval.at(s)?;
+                    let m = eval.at_from(s, from)?;
                     let (j, _) = best_match(reference, &m.modes)
                         .ok_or_else(|| AnalysisError::InvalidInput("mode vanished".into()))?;
                     Ok(m.modes[j].damped_natural_frequency_rad_s - h * s)
                 };
                 let tol = CRITICAL_SPEED_TOLERANCE * p.speed_rad_s.abs().max(q.speed_rad_s.abs());
                 let speed = brent(g, p.speed_rad_s, q.speed_rad_s, ga, gb, tol)?;
-                let m = eval.at(speed)?;
+                let m = eval.at_from(speed, from)?;
                 let (j, _) = best_match(reference, &m.modes)
                     .ok_or_else(|| AnalysisError::InvalidInput("mode vanished".into()))?;
                 let mode = &m.modes[j];

@@ -1,12 +1,14 @@
 //! Modal analysis at one speed: complex eigenvalues and eigenvectors of the state matrix.
 
+use std::sync::Arc;
+
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use serde::Serialize;
 
 use super::eigen::{
-    Band, BandedPencil, EigenSolverPath, Eigenpairs, PartialRequest, PencilRef, eigenpairs,
-    eigenpairs_lifted, partial_eigenpairs,
+    Band, BandedPencil, Continuation, EigenSolverPath, Eigenpairs, PartialRequest, PencilRef,
+    SweepState, eigenpairs, eigenpairs_lifted, partial_eigenpairs,
 };
 use super::error::{AnalysisError, above, finite};
 use super::rigid_body::{is_rigid_body, rigid_body_motions};
@@ -122,6 +124,9 @@ pub struct ModalAnalysis {
     /// The frequency window of a partial analysis (`None`, JSON `null`: every mode). The
     /// modes, real eigenvalues and the verdict then cover the window's eigenvalues only.
     pub window: Option<WindowInfo>,
+    /// What an analysis at a neighbouring speed continues from (partial solver only).
+    #[serde(skip)]
+    pub(crate) continuation: Continuation,
 }
 
 /// Relative size (to the largest |λ| at that speed) under which the real part of a real
@@ -264,15 +269,16 @@ pub fn modal_from_matrices(
 }
 
 /// Modal analysis of given matrices by the partial solver: the eigenvalues of `request`'s
-/// window, `band` the matrices' bandwidth (detected when `None`); `warm`: the Krylov start
-/// vector from a neighbouring speed, replaced by this speed's (see [`partial_eigenpairs`]).
+/// window, `band` the matrices' bandwidth (detected when `None`); `warm`: what a neighbouring
+/// speed hands on (its eigenpairs, continued here), replaced by this speed's (see
+/// [`partial_eigenpairs`]).
 pub(crate) fn modal_partial(
     mats: &SystemMatrices,
     spin: f64,
     stations: &[Station],
     request: PartialRequest,
     band: Option<Band>,
-    warm: &mut Option<Vec<f64>>,
+    warm: &mut Option<Arc<SweepState>>,
 ) -> Result<ModalAnalysis, AnalysisError> {
     mats.check_shapes()?;
     // `band` is that of `mats` (detected here or once for a constant model): every entry
@@ -291,7 +297,8 @@ pub(crate) fn modal_partial(
         }
     }
     let mut partial = partial_eigenpairs(&pencil, spin, request, warm.as_deref())?;
-    *warm = Some(std::mem::take(&mut partial.next_start));
+    let next = Arc::new(std::mem::take(&mut partial.next));
+    *warm = Some(Arc::clone(&next));
     let info = WindowInfo {
         radius_rad_s: partial.radius,
         max_frequency_hz: partial.radius / std::f64::consts::TAU,
@@ -300,6 +307,7 @@ pub(crate) fn modal_partial(
         eigenvalues_counted: partial.counted,
         rigid_body_eigenvalues: partial.rigid_body,
         shift: partial.shift,
+        krylov_runs: partial.krylov_runs,
     };
     let mut analysis = finish(partial.pairs, mats.ndof(), spin, stations, Some(info));
     // The partial solver's rigid-body roots (left out of its pairs) join any `finish` found:
@@ -311,6 +319,7 @@ pub(crate) fn modal_partial(
         .rigid_body_eigenvalues
         .sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
     analysis.rigid_body_modes = rigid_body_motions(analysis.rigid_body_eigenvalues.len());
+    analysis.continuation = Continuation(Some(next));
     Ok(analysis)
 }
 
@@ -406,6 +415,7 @@ fn finish(
         rigid_body_modes: rigid_body_motions(rigid_body_eigenvalues.len()),
         rigid_body_eigenvalues,
         window,
+        continuation: Continuation::default(),
     }
 }
 
@@ -622,12 +632,22 @@ impl<'a, M: DynMatrices + ?Sized> ModalEvaluator<'a, M> {
         self.partial.is_some()
     }
 
-    /// [`at`](Self::at) continuing a sweep: `warm` carries the partial solver's start vector
+    /// [`at`](Self::at) continuing from the analysis at a neighbouring speed (`from`, of
+    /// this evaluator's model and window): the same modes, found faster.
+    pub(crate) fn at_from(
+        &self,
+        spin: f64,
+        from: &ModalAnalysis,
+    ) -> Result<ModalAnalysis, AnalysisError> {
+        self.at_warm(spin, &mut from.continuation.0.clone())
+    }
+
+    /// [`at`](Self::at) continuing a sweep: `warm` carries the partial solver's eigenpairs
     /// from the previous speed to the next (unused by the dense solver).
     pub(crate) fn at_warm(
         &self,
         spin: f64,
-        warm: &mut Option<Vec<f64>>,
+        warm: &mut Option<Arc<SweepState>>,
     ) -> Result<ModalAnalysis, AnalysisError> {
         let spin = checked_speed(self.model, spin)?;
         let fetched;

@@ -112,8 +112,8 @@ enum Side {
 /// Finds the peaks of the amplitude of each coordinate in `response` (computed by
 /// [`unbalance_response`](super::unbalance_response) for `model` and `forcing`).
 ///
-/// Each interior local maximum of the sweep is refined by golden-section search on the exact
-/// response between its neighbours; the half-power speeds are found by walking outward (the
+/// Each interior local maximum of the sweep is refined by Brent's search (parabolic steps,
+/// golden sections as the safeguard) on the exact response between its neighbours; the half-power speeds are found by walking outward (the
 /// sweep, then exact evaluations beyond it) to the first amplitude below `peak/√2` and
 /// refining the crossing with Brent's method, to 1e-9 relative. A local maximum next to a
 /// resonance speed of the response (singular dynamic stiffness) is that resonance: an
@@ -241,7 +241,11 @@ impl<M: DynMatrices + ?Sized> Probe<'_, '_, M> {
         i: usize,
         limits: Option<(f64, f64)>,
     ) -> Result<Refined, AnalysisError> {
-        let (nc, q) = golden_max(&mut |s| self.at(s), speeds[i - 1], speeds[i + 1])?;
+        let (nc, q) = brent_max(
+            &mut |s| self.at(s),
+            (speeds[i - 1], speeds[i + 1]),
+            speeds[i],
+        )?;
         if !q.norm().is_finite() {
             return Ok(Refined::unbounded(nc));
         }
@@ -390,34 +394,90 @@ fn verdict(dof: &str, r: Refined, options: &PeakOptions) -> ResponsePeak {
     }
 }
 
-/// Golden-section search for the maximum of |f| on [a, b]; returns (argmax, f there).
-fn golden_max(
+/// Relative accuracy of a peak's speed (the square root of the rounding unit: a smooth
+/// maximum is flat to second order, so its place is not resolved more finely than this).
+const PEAK_SPEED_TOLERANCE: f64 = 1e-8;
+
+/// The maximum of |f| on [a, b] from `x` inside (where |f| is at least its value at both
+/// ends) by Brent's minimization of −|f|: parabolic steps through the three best points,
+/// golden sections where a parabola would not shrink the bracket fast enough; returns
+/// (argmax, f there), the argmax to [`PEAK_SPEED_TOLERANCE`]. A non-finite |f| (a resonance)
+/// ends the search there.
+fn brent_max(
     f: &mut impl FnMut(f64) -> Result<Complex64, AnalysisError>,
-    mut a: f64,
-    mut b: f64,
+    (mut a, mut b): (f64, f64),
+    x: f64,
 ) -> Result<(f64, Complex64), AnalysisError> {
-    let g = (5f64.sqrt() - 1.0) / 2.0;
-    let mut c = b - g * (b - a);
-    let mut d = a + g * (b - a);
-    let (mut fc, mut fd) = (f(c)?, f(d)?);
-    while (b - a) > 1e-10 * b.abs().max(1.0) {
-        if fc.norm() > fd.norm() {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - g * (b - a);
-            fc = f(c)?;
+    const GOLDEN: f64 = 0.381_966_011_250_105_1; // (3 − √5) / 2
+    let at = |v: Complex64| -v.norm();
+    let mut best = (x, f(x)?);
+    let (mut x, mut fx) = (x, at(best.1));
+    if !fx.is_finite() {
+        return Ok(best);
+    }
+    let (mut w, mut fw, mut v, mut fv) = (x, fx, x, fx);
+    // The last step and the one before it.
+    let (mut step, mut before) = (0.0f64, 0.0f64);
+    for _ in 0..200 {
+        let mid = 0.5 * (a + b);
+        let tol = PEAK_SPEED_TOLERANCE * x.abs() + f64::MIN_POSITIVE;
+        if (x - mid).abs() <= 2.0 * tol - 0.5 * (b - a) {
+            break;
+        }
+        let parabolic = (before.abs() > tol)
+            .then(|| parabola_step((x, fx), (w, fw), (v, fv)))
+            .flatten()
+            .filter(|&d| d.abs() < 0.5 * before.abs() && x + d > a && x + d < b);
+        before = step;
+        step = match parabolic {
+            Some(d) if x + d - a < 2.0 * tol || b - (x + d) < 2.0 * tol => tol.copysign(mid - x),
+            Some(d) => d,
+            None => {
+                before = if x >= mid { a - x } else { b - x };
+                GOLDEN * before
+            }
+        };
+        let u = if step.abs() >= tol {
+            x + step
         } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + g * (b - a);
-            fd = f(d)?;
+            x + tol.copysign(step)
+        };
+        let q = f(u)?;
+        let fu = at(q);
+        if !fu.is_finite() {
+            return Ok((u, q));
+        }
+        if fu <= fx {
+            if u >= x {
+                a = x
+            } else {
+                b = x
+            }
+            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
+            best = (u, q);
+        } else {
+            if u < x {
+                a = u
+            } else {
+                b = u
+            }
+            if fu <= fw || w == x {
+                (v, fv, w, fw) = (w, fw, u, fu);
+            } else if fu <= fv || v == x || v == w {
+                (v, fv) = (u, fu);
+            }
         }
     }
-    Ok(if fc.norm() > fd.norm() {
-        (c, fc)
-    } else {
-        (d, fd)
-    })
+    Ok(best)
+}
+
+/// The step from x to the vertex of the parabola through three points, `None` when they are
+/// collinear.
+fn parabola_step((x, fx): (f64, f64), (w, fw): (f64, f64), (v, fv): (f64, f64)) -> Option<f64> {
+    let r = (x - w) * (fx - fv);
+    let q = (x - v) * (fx - fw);
+    let p = (x - v) * q - (x - w) * r;
+    let q = 2.0 * (q - r);
+    let (p, q) = if q > 0.0 { (-p, q) } else { (p, -q) };
+    (q != 0.0).then(|| p / q).filter(|d| d.is_finite())
 }

@@ -87,7 +87,7 @@ pub fn stability_onset<M: DynMatrices + ?Sized>(
     let eval = ModalEvaluator::like(model, diagram.modal.first())?;
     let (lo, hi) = bisect(
         |s| {
-            let m = eval.at(s)?;
+            let m = eval.at_from(s, &diagram.modal[k - 1])?;
             Ok(m.stability_margin)
         },
         diagram.speeds_rad_s[k - 1],
@@ -96,7 +96,7 @@ pub fn stability_onset<M: DynMatrices + ?Sized>(
     )?;
     // The mode that goes unstable: the one whose real part exceeds its tolerance the most at
     // the upper end, unless a real eigenvalue decides the margin.
-    let at = eval.at(hi)?;
+    let at = eval.at_from(hi, &diagram.modal[k - 1])?;
     let margin = |m: &super::Mode| m.eigenvalue.re - m.error_bound.unwrap_or(0.0);
     let unstable = at
         .modes

@@ -133,7 +133,8 @@ impl ModalOptions {
 /// |λ| < R is reported, or is a rigid-body zero), `requested_radius_rad_s`, `min_modes`,
 /// `eigenvalues_counted` (inside |λ| < R by the argument principle, conjugates and real ones
 /// included), `rigid_body_eigenvalues` (of those, at zero, not reported as modes), `shift`
-/// (the Krylov iteration's shift σ, 1/s).
+/// (the Krylov iteration's shift σ, 1/s), `krylov_runs` (0 where a sweep continued the
+/// previous speed's eigenpairs).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct WindowInfo {
     /// R (rad/s).
@@ -150,4 +151,8 @@ pub struct WindowInfo {
     pub rigid_body_eigenvalues: usize,
     /// The shift σ (1/s).
     pub shift: f64,
+    /// Krylov runs at this speed: 0 when a sweep continued the neighbouring speed's
+    /// eigenpairs (refined here, and the same count proved them complete).
+    #[serde(default)]
+    pub krylov_runs: usize,
 }

@@ -47,7 +47,7 @@ mod partial;
 mod pencil;
 
 pub(crate) use banded::{Band, BandLu, BandedPencil};
-pub(crate) use partial::{PartialRequest, partial_eigenpairs};
+pub(crate) use partial::{Continuation, PartialRequest, SweepState, partial_eigenpairs};
 
 #[cfg(test)]
 use hqr::HqrWork;

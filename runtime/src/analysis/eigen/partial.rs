@@ -13,14 +13,21 @@
 //!    ([`contour`](super::contour)) must equal the found ones inside; otherwise the subspace
 //!    grows and the iteration runs again, and an error says so if it never agrees.
 //!
+//! In a sweep, a speed first tries to *continue* its neighbour's eigenpairs ([`SweepState`]):
+//! each is refined on this speed's pencil (step 2 from the neighbour's vector), and the same
+//! count (step 4) must agree; any doubt (a pair that does not converge, two that merge, a
+//! complex pair reaching the real axis, a count that disagrees) falls back to steps 1–4.
+//!
 //! A singular `P(σ)` (an eigenvalue at the shift) moves the shift. Eigenvalues at zero
 //! (rigid-body motion) are found and counted like any other, but [`is_rigid_body`] keeps them
 //! out of the reported modes and the verdict.
 
+use std::sync::Arc;
+
 use num_complex::Complex64;
 
 use super::banded::{BandLu, BandedPencil, Products};
-use super::contour::missing_inside;
+use super::contour::{ContourTrace, missing_inside, missing_inside_along};
 use super::krylov::{KrylovSize, Ritz, ShiftInvert, krylov_schur, warm_start};
 use super::{CLUSTER_TOLERANCE, EigenSolverPath, Eigenpairs, cluster_bound, same_eigenvalue};
 use crate::analysis::error::AnalysisError;
@@ -52,9 +59,61 @@ pub(crate) struct PartialEigen {
     pub rigid_body_values: Vec<Complex64>,
     /// The final shift σ (1/s).
     pub shift: f64,
-    /// A start vector for the iteration at a neighbouring speed (see
-    /// [`partial_eigenpairs`]): from the converged Ritz pairs of the final run.
-    pub next_start: Vec<f64>,
+    /// What a neighbouring speed continues from (see [`partial_eigenpairs`]).
+    pub next: SweepState,
+    /// Krylov runs made (0: the neighbouring speed's pairs were continued).
+    pub krylov_runs: usize,
+}
+
+/// What one speed of a sweep hands to the next: its refined eigenpairs (the window's and the
+/// first mode beyond it), to be continued, and what a Krylov run started from them needs.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct SweepState {
+    /// Refined eigenpairs, Im λ ≥ 0 (real ones included, rigid-body ones not).
+    pairs: Vec<Ritz>,
+    /// The rigid-body eigenvalues counted (conjugates included).
+    rigid: Vec<Complex64>,
+    /// Eigenvalue estimates beyond the carried pairs (conjugates included): only to deflate
+    /// the count (those still outside its circle wind nothing, and keep its function smooth).
+    outside: Vec<Complex64>,
+    /// The samples of the count, replayed by the next speed's.
+    trace: ContourTrace,
+    /// The shift σ of the last Krylov run.
+    shift: f64,
+    /// The velocity scale of the last Krylov run's operator.
+    scale: f64,
+}
+
+/// A speed's [`SweepState`], kept with its modal analysis for the analyses that continue
+/// from that speed (critical speeds, the stability onset). Equal to any other: it records how
+/// the modes were found, not what they are.
+#[derive(Clone, Default)]
+pub(crate) struct Continuation(pub(crate) Option<Arc<SweepState>>);
+
+impl PartialEq for Continuation {
+    fn eq(&self, _: &Continuation) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for Continuation {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(if self.0.is_some() {
+            "Continuation(..)"
+        } else {
+            "Continuation(None)"
+        })
+    }
+}
+
+impl SweepState {
+    /// The Krylov start vector built from the pairs (empty without pairs).
+    fn start(&self) -> Vec<f64> {
+        warm_start(
+            self.pairs.iter().map(|r| (r.lambda, &r.shape[..])),
+            self.scale,
+        )
+    }
 }
 
 /// The rigid-body tolerance of a model: |λ| below `1e-7 √(‖K‖/‖M‖)` counts as zero (the
@@ -81,22 +140,30 @@ struct Refined {
     lambda: Complex64,
     shape: Vec<Complex64>,
     bound: f64,
+    /// The backward error `‖P(λ)x‖ / ((|λ|²‖M‖ + |λ|‖C‖ + ‖K‖)‖x‖)`.
+    backward: f64,
 }
 
-/// Every eigenvalue inside the window of `request`, proved complete. `warm`: the start vector
-/// of the first Krylov run (a neighbouring speed's [`PartialEigen::next_start`]; later runs,
-/// after the count disagreed, start cold): it changes how fast the iteration converges, not
-/// what is accepted (the same refinement and count decide).
+/// Every eigenvalue inside the window of `request`, proved complete. `warm`: a neighbouring
+/// speed's [`PartialEigen::next`], continued when the count agrees, else the start vector of
+/// the first Krylov run (later runs, after the count disagreed, start from the previous run's
+/// Ritz vectors): it changes how fast the solution is found, not what is accepted (the same
+/// refinement and count decide).
 pub(crate) fn partial_eigenpairs(
     pencil: &BandedPencil,
     speed: f64,
     request: PartialRequest,
-    warm: Option<&[f64]>,
+    warm: Option<&SweepState>,
 ) -> Result<PartialEigen, AnalysisError> {
     let dim = 2 * pencil.n;
     let rigid = rigid_body_tolerance(pencil);
     if dim == 0 {
         return Ok(assemble(Vec::new(), Vec::new(), request.radius, rigid, 0.0));
+    }
+    if let Some(state) = warm.filter(|s| !s.pairs.is_empty())
+        && let Some(out) = continued(pencil, request, state, rigid)
+    {
+        return Ok(out);
     }
     let mut rho = initial_rho(pencil, request.radius);
     let mut wanted = request
@@ -116,14 +183,14 @@ pub(crate) fn partial_eigenpairs(
             restarts: 40,
         };
         let start = match attempt {
-            0 => warm.map(<[f64]>::to_vec),
+            0 => warm.map(SweepState::start),
             _ => carried.take(),
         };
         let ritz = krylov_schur(&op, size, start.as_deref());
         // The window from the Ritz values; only the pairs that can fall inside are refined.
         let estimate = window_radius_of(ritz.iter().map(|r| r.lambda), rigid, request);
-        let reach = estimate.map_or(f64::INFINITY, |r| r * 1.01);
-        let (found, refined) = refine_all(pencil, &ritz, rigid, reach);
+        let reach = estimate.map_or(f64::INFINITY, |r| carry_reach(&ritz, r, rigid, request));
+        let (found, refined) = refine_all(pencil, &ritz, (rigid, reach), Start::Given);
         let radius = match estimate {
             Some(r) => r,
             None if wanted >= dim => {
@@ -158,13 +225,27 @@ pub(crate) fn partial_eigenpairs(
         };
         let radius = off_found(radius, &found);
         let inside = found.iter().filter(|l| l.norm() < radius).count();
-        match missing_inside(pencil, radius, &found) {
-            Some(0) => {
+        match missing_inside(pencil, radius, &found).map(|c| (c.missing, c.trace)) {
+            Some((0, trace)) => {
+                let pairs = carried_pairs(&refined, radius, request);
+                let next = SweepState {
+                    trace,
+                    outside: beyond(&found, &pairs, radius),
+                    pairs,
+                    rigid: found
+                        .iter()
+                        .copied()
+                        .filter(|l| is_rigid_body(*l, rigid))
+                        .collect(),
+                    shift: op.sigma(),
+                    scale,
+                };
                 let mut out = assemble(refined, found, radius, rigid, op.sigma());
-                out.next_start = warm_start(ritz.iter().map(|r| (r.lambda, &r.shape[..])), scale);
+                out.next = next;
+                out.krylov_runs = attempt + 1;
                 return Ok(out);
             }
-            Some(missing) => {
+            Some((missing, _)) => {
                 last = format!(
                     "the contour |λ| = {radius} rad/s counts {} eigenvalues inside, the Krylov \
                      iteration found {inside}",
@@ -185,6 +266,116 @@ pub(crate) fn partial_eigenpairs(
              dense solver (--all-modes)"
         ),
     })
+}
+
+/// Continues a neighbouring speed's eigenpairs (`state`) on this speed's pencil: each pair
+/// refined from its vector, every one converged and distinct, no complex pair near the real
+/// axis, and the count inside the window equal to the found ones; `None` (a Krylov run
+/// decides) otherwise.
+fn continued(
+    pencil: &BandedPencil,
+    request: PartialRequest,
+    state: &SweepState,
+    rigid: f64,
+) -> Option<PartialEigen> {
+    let (mut found, refined) = refine_all(
+        pencil,
+        &state.pairs,
+        (rigid, f64::INFINITY),
+        Start::Rayleigh,
+    );
+    let trusted = refined.len() == state.pairs.len()
+        && refined.iter().zip(&state.pairs).all(|(r, p)| {
+            r.backward <= CONTINUE_TOLERANCE
+                && !is_rigid_body(r.lambda, rigid)
+                && (p.lambda.im == 0.0 || r.lambda.im > NEAR_REAL * r.lambda.norm())
+        });
+    if !trusted {
+        return None;
+    }
+    found.extend_from_slice(&state.rigid);
+    let estimate = window_radius_of(refined.iter().map(|r| r.lambda), rigid, request)?;
+    let radius = off_found(estimate, &found);
+    // The estimates beyond the circle join the count's deflation (not the found ones: one
+    // inside the circle would stand for an eigenvalue that was not refined).
+    let mut deflated = found.clone();
+    deflated.extend(
+        state
+            .outside
+            .iter()
+            .filter(|l| l.norm() > radius * (1.0 + 1e-3)),
+    );
+    let count = missing_inside_along(pencil, radius, &deflated, &state.trace)?;
+    if count.missing != 0 {
+        return None;
+    }
+    let next = SweepState {
+        trace: count.trace,
+        pairs: carried_pairs(&refined, radius, request),
+        rigid: state.rigid.clone(),
+        outside: state.outside.clone(),
+        shift: state.shift,
+        scale: state.scale,
+    };
+    let mut out = assemble(refined, found, radius, rigid, state.shift);
+    out.next = next;
+    Some(out)
+}
+
+/// Backward error under which a continued pair counts as converged (a continued pair that
+/// stops short of it is not trusted in the count: a Krylov run decides).
+const CONTINUE_TOLERANCE: f64 = 1e-11;
+
+/// |Im λ| / |λ| under which a continued complex pair may be turning into two real
+/// eigenvalues (both of which its one vector cannot stand for): a Krylov run decides.
+const NEAR_REAL: f64 = 1e-6;
+
+/// The reach of the refinement: every Ritz pair inside the window (`estimate`, widened by
+/// 1 %) and, when the window holds the lowest `min_modes` modes, the next mode beyond it
+/// (the neighbouring speed's window needs it).
+fn carry_reach(ritz: &[Ritz], estimate: f64, rigid: f64, request: PartialRequest) -> f64 {
+    let inside = 1.01 * estimate;
+    if request.min_modes == 0 {
+        return inside;
+    }
+    ritz.iter()
+        .filter(|r| r.lambda.im > 0.0 && !is_rigid_body(r.lambda, rigid))
+        .map(|r| r.lambda.norm())
+        .filter(|&l| l >= estimate)
+        .fold(None, |a: Option<f64>, l| Some(a.map_or(l, |a| a.min(l))))
+        .map_or(inside, |next| inside.max(1.01 * next))
+}
+
+/// The found eigenvalues beyond `radius` that `pairs` do not hold (conjugates included).
+fn beyond(found: &[Complex64], pairs: &[Ritz], radius: f64) -> Vec<Complex64> {
+    let farthest = pairs.iter().map(|p| p.lambda.norm()).fold(radius, f64::max);
+    found
+        .iter()
+        .copied()
+        .filter(|l| l.norm() > farthest * (1.0 + 1e-9))
+        .collect()
+}
+
+/// The refined pairs a neighbouring speed continues: those inside `radius` and the first
+/// mode beyond it when the window holds the lowest `min_modes` modes.
+fn carried_pairs(refined: &[Refined], radius: f64, request: PartialRequest) -> Vec<Ritz> {
+    let next = (request.min_modes > 0)
+        .then(|| {
+            refined
+                .iter()
+                .filter(|r| r.lambda.im > 0.0 && r.lambda.norm() >= radius)
+                .map(|r| r.lambda.norm())
+                .fold(f64::INFINITY, f64::min)
+        })
+        .unwrap_or(0.0);
+    refined
+        .iter()
+        .filter(|r| r.lambda.norm() < radius || r.lambda.norm() <= next)
+        .map(|r| Ritz {
+            lambda: r.lambda,
+            shape: r.shape.clone(),
+        })
+        .collect()
 }
 
 fn grow(wanted: usize, dim: usize) -> usize {
@@ -233,8 +424,8 @@ fn shift_invert<'a>(
 fn refine_all(
     pencil: &BandedPencil,
     ritz: &[Ritz],
-    rigid: f64,
-    reach: f64,
+    (rigid, reach): (f64, f64),
+    start: Start,
 ) -> (Vec<Complex64>, Vec<Refined>) {
     let mut found = Vec::with_capacity(2 * ritz.len());
     let mut refined: Vec<Refined> = Vec::with_capacity(ritz.len());
@@ -262,7 +453,7 @@ fn refine_all(
             .flatten()
             .map(|l| (l - r.lambda).norm())
             .fold(f64::INFINITY, f64::min);
-        let Some(mut x) = refine(pencil, r.lambda, &r.shape, real, gap, &mut work) else {
+        let Some(mut x) = refine(pencil, (r.lambda, &r.shape), start, real, gap, &mut work) else {
             continue;
         };
         // Numerically equal eigenvalues: a vector independent of the earlier ones.
@@ -377,12 +568,17 @@ fn assemble(
         rigid_body: rigid_body_values.len(),
         rigid_body_values,
         shift,
-        next_start: Vec::new(),
+        next: SweepState::default(),
+        krylov_runs: 0,
     }
 }
 
 /// Rayleigh-quotient iterations at most.
 const REFINE_STEPS: usize = 6;
+
+/// The distance from λ, relative to the nearest other eigenvalue, within which [`refine`]
+/// solves with its last factorization instead of factoring again.
+const REUSE_LU: f64 = 1e-3;
 
 /// Backward error `‖P(μ)x‖ / ((|μ|²‖M‖ + |μ|‖C‖ + ‖K‖)‖x‖)` at which a refined pair is
 /// accepted (a few hundred units of rounding: the residual's own evaluation error is of the
@@ -406,36 +602,59 @@ impl RefineWork {
     }
 }
 
-/// Refines a Ritz pair on the pencil: inverse iteration `x ← P(λ)⁻¹P'(λ)x` alternating with
-/// the one-sided Rayleigh quotient (the root nearest λ of `xᴴP(μ)x = 0`) until the backward
-/// error reaches [`BACKWARD_TOLERANCE`] or stops falling (one factorization for a converged
-/// Ritz pair), then the left vector by the transposed solve (`gap`: the distance to the
-/// nearest other eigenvalue, which decides whether the last factorization is close enough
-/// to λ for it) and the error bound
+/// Where [`refine`] starts its iteration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Start {
+    /// At the given eigenvalue: a Ritz value, accurate but not to rounding (an inverse
+    /// iteration there keeps two vectors of a double eigenvalue apart, which one at the
+    /// eigenvalue to rounding would not).
+    Given,
+    /// At the Rayleigh quotient of the given vector on this pencil: a neighbouring speed's
+    /// pair, continued from its vector.
+    Rayleigh,
+}
+
+/// Refines a Ritz pair on the pencil (from `start`): inverse iteration
+/// `x ← P(λ)⁻¹P'(λ)x` (factoring again only when λ moved by more than [`REUSE_LU`] of `gap`,
+/// the distance to the nearest other eigenvalue) alternating with the one-sided Rayleigh
+/// quotient (the root nearest λ of `xᴴP(μ)x = 0`) until the backward error reaches
+/// [`BACKWARD_TOLERANCE`] or stops falling (one factorization for a converged Ritz pair);
+/// then the left vector y by the transposed solve (`gap` decides whether the last
+/// factorization is close enough to λ for it), the two-sided quotient (the root of
+/// `yᵀP(μ)x = 0`) where it stays within the error bound, and the bound
 /// `(‖P(λ)x‖ + 2nε(|λ|²‖M‖ + |λ|‖C‖ + ‖K‖)‖x‖)·‖y‖ / |yᵀP'(λ)x|` (first order: backward
 /// error times condition), at most |λ|.
 fn refine(
     pencil: &BandedPencil,
-    lambda0: Complex64,
-    x0: &[Complex64],
+    (lambda0, x0): (Complex64, &[Complex64]),
+    start: Start,
     real: bool,
     gap: f64,
     work: &mut RefineWork,
 ) -> Option<Refined> {
-    let n = pencil.n;
     let one = Complex64::new(1.0, 0.0);
-    let mut lambda = lambda0;
     let mut x = unit(x0.to_vec())?;
+    let mut lambda = lambda0;
+    // `work.products` holds M x, C x, K x of the current x throughout.
+    pencil.products(&x, &mut work.products);
+    if start == Start::Rayleigh {
+        let mu = rayleigh(&work.products, &x, lambda0).unwrap_or(lambda0);
+        lambda = if real { Complex64::new(mu.re, 0.0) } else { mu };
+    }
     let mut last_residual = f64::INFINITY;
-    let mut factored = None;
+    let mut factored: Option<Complex64> = None;
+    // Within this distance of λ the last factorization serves the next step (each solve
+    // then gains three digits on the nearest other eigenvalue).
+    let reuse = REUSE_LU * gap.min(lambda.norm());
     for _ in 0..REFINE_STEPS {
-        if pencil.factor_into(lambda, &mut work.lu).is_err() {
-            pencil
-                .factor_into(lambda * (1.0 + 1e-13), &mut work.lu)
-                .ok()?;
+        if factored.is_none_or(|at| (lambda - at).norm() > reuse) {
+            if pencil.factor_into(lambda, &mut work.lu).is_err() {
+                pencil
+                    .factor_into(lambda * (1.0 + 1e-13), &mut work.lu)
+                    .ok()?;
+            }
+            factored = Some(lambda);
         }
-        factored = Some(lambda);
-        pencil.products(&x, &mut work.products);
         work.products
             .combine([2.0 * lambda, one, zero()], &mut work.t);
         work.lu.solve(&mut work.t);
@@ -474,18 +693,38 @@ fn refine(
     work.products
         .combine([2.0 * lambda, one, zero()], &mut work.t);
     let den: Complex64 = y.iter().zip(&work.t).map(|(a, b)| a * b).sum();
-    let rounding = (2 * n) as f64 * f64::EPSILON * pencil.scale_at(lambda);
-    let bound = (last_residual + rounding) / den.norm();
-    let bound = if bound.is_finite() {
-        bound.min(lambda.norm())
-    } else {
-        lambda.norm()
-    };
+    let bound = error_bound(pencil, lambda, last_residual, den);
+    // The two-sided quotient (the root nearest λ of yᵀP(μ)x = 0): second order in the two
+    // vectors' errors where the one-sided one is first order for a non-normal pencil. Taken
+    // when it stays within the first-order bound of λ.
+    let bilinear = |v: &[Complex64]| y.iter().zip(v).map(|(a, b)| a * b).sum::<Complex64>();
+    let p = &work.products;
+    if let Some(mu) = nearest_root([bilinear(&p.m), bilinear(&p.c), bilinear(&p.k)], lambda) {
+        let mu = if real { Complex64::new(mu.re, 0.0) } else { mu };
+        if (mu - lambda).norm() <= bound {
+            work.products.combine([mu * mu, mu, one], &mut work.t);
+            lambda = mu;
+            last_residual = norm(&work.t);
+        }
+    }
     Some(Refined {
         lambda,
         shape: x,
-        bound,
+        bound: error_bound(pencil, lambda, last_residual, den),
+        backward: last_residual / pencil.scale_at(lambda),
     })
+}
+
+/// `(‖P(λ)x‖ + 2nε(|λ|²‖M‖ + |λ|‖C‖ + ‖K‖)) / |yᵀP'(λ)x|` for unit x and y (`den` the
+/// denominator), at most |λ|.
+fn error_bound(pencil: &BandedPencil, lambda: Complex64, residual: f64, den: Complex64) -> f64 {
+    let rounding = (2 * pencil.n) as f64 * f64::EPSILON * pencil.scale_at(lambda);
+    let bound = (residual + rounding) / den.norm();
+    if bound.is_finite() {
+        bound.min(lambda.norm())
+    } else {
+        lambda.norm()
+    }
 }
 
 fn zero() -> Complex64 {
@@ -507,8 +746,8 @@ fn unit(mut v: Vec<Complex64>) -> Option<Vec<Complex64>> {
     Some(v)
 }
 
-/// The root nearest `near` of `a μ² + b μ + c = 0`, `a = xᴴMx`, `b = xᴴCx`, `c = xᴴKx`
-/// (`p`: the products of x).
+/// The one-sided Rayleigh quotient: the root nearest `near` of `xᴴP(μ)x = 0` (`p`: the
+/// products of x).
 fn rayleigh(p: &Products, x: &[Complex64], near: Complex64) -> Option<Complex64> {
     let form = |v: &[Complex64]| {
         x.iter()
@@ -516,7 +755,11 @@ fn rayleigh(p: &Products, x: &[Complex64], near: Complex64) -> Option<Complex64>
             .map(|(a, b)| a.conj() * b)
             .sum::<Complex64>()
     };
-    let (a, b, c) = (form(&p.m), form(&p.c), form(&p.k));
+    nearest_root([form(&p.m), form(&p.c), form(&p.k)], near)
+}
+
+/// The root nearest `near` of `a μ² + b μ + c = 0` (`[a, b, c]`), `None` if not finite.
+fn nearest_root([a, b, c]: [Complex64; 3], near: Complex64) -> Option<Complex64> {
     let root = if a.norm()
         <= 1e-14
             * (b.norm() / near.norm().max(f64::MIN_POSITIVE)
