@@ -41,8 +41,10 @@ pub enum Item {
         /// The generalized force.
         value: Expr,
     },
-    /// `bearing(x, y, field)`.
+    /// `bearing(x, y, field)` or `seal(x, y, field)`.
     Bearing {
+        /// `bearing` or `seal`.
+        key: Ident,
         /// The x coordinate.
         x: Ident,
         /// The y coordinate.
@@ -217,15 +219,17 @@ fn struct_item(input: ParseStream) -> syn::Result<Item> {
         input.parse::<Token![=]>()?;
         let value: Expr = input.parse()?;
         Ok(Item::Force { coordinate, value })
-    } else if k == symbol::BEARING {
+    } else if k == symbol::BEARING || k == symbol::SEAL {
         let content;
         let paren = parenthesized!(content in input);
-        let (x, y, field) = three(&content, "bearing(x, y, field)", |c| c.parse())?;
+        let (x, y, field) = three(&content, &format!("{key}(x, y, field)"), |c| c.parse())?;
+        let span = (key.span(), paren.span.close());
         Ok(Item::Bearing {
+            key,
             x,
             y,
             field,
-            span: (key.span(), paren.span.close()),
+            span,
         })
     } else if k == symbol::GYROSCOPIC {
         let content;

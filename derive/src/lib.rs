@@ -41,7 +41,12 @@ use proc_macro::TokenStream;
 /// `gyroscopic` pair are angles without being listed), `variables = [z, ...]` (integration
 /// variables of `integrate(f, z, lo, hi)`), `spin = ident`, `time = ident` (default `t`),
 /// `kinetic = expr`, `potential = expr` (each may repeat: the terms are summed),
-/// `force(q) = expr`, `bearing(x, y, field)`, `gyroscopic(theta_x, theta_y, polar_inertia)`,
+/// `force(q) = expr`, `bearing(x, y, field)` (a linear 8-coefficient bearing on the pair
+/// (x, y), its coefficients those of the `rotorgen::Bearing` field `field`), `seal(x, y,
+/// field)` (the same forces, declared as a seal: `DeclaredBearing::kind` is
+/// `BearingKind::Seal`, so the critical speed map leaves it out, as it does a station file's
+/// `kind = "seal"`; each `Bearing` field is one bearing or one seal),
+/// `gyroscopic(theta_x, theta_y, polar_inertia)`,
 /// `define(name = expr)`, `equation(q) = lhs => rhs` (the direct form) and
 /// `crate = path` (where the `rotorgen` crate is, default `::rotorgen`), and the model's
 /// metadata `description = "..."`, `speed_range_rpm = (lo, hi)` (the default speed range of

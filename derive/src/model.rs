@@ -47,6 +47,7 @@ pub fn build(input: &Input, spans: &mut Spans, errors: &mut Errors) -> Model {
         crate_path: None,
         metadata: Metadata::default(),
         coordinates_key: None,
+        supports: Vec::new(),
         spans,
         errors,
     };
@@ -79,6 +80,8 @@ struct Builder<'a, 'i> {
     metadata: Metadata,
     /// The `coordinates` key, once seen (a second one is an error).
     coordinates_key: Option<&'i Ident>,
+    /// The fields declared as supports so far, with their key (`bearing` or `seal`).
+    supports: Vec<(&'i Ident, &'i Ident)>,
     spans: &'a mut Spans,
     errors: &'a mut Errors,
 }
@@ -127,7 +130,13 @@ impl<'i> Builder<'_, 'i> {
                     self.spec.forces.push(ForceDecl { coordinate, value });
                 }
             }
-            Item::Bearing { x, y, field, span } => self.bearing(input, x, y, field, *span),
+            Item::Bearing {
+                key,
+                x,
+                y,
+                field,
+                span,
+            } => self.bearing(input, key, (x, y), field, *span),
             Item::Gyroscopic {
                 theta_x,
                 theta_y,
@@ -224,36 +233,57 @@ impl<'i> Builder<'_, 'i> {
         }
     }
 
-    /// `bearing(x, y, field)`: `field` must be a `rotorgen::Bearing` field of the struct.
-    fn bearing(&mut self, input: &Input, x: &Ident, y: &Ident, field: &Ident, span: (Span, Span)) {
-        let kind = input
-            .fields
-            .iter()
-            .find(|f| f.name == *field)
-            .map(|f| f.kind);
-        let problem = match kind {
-            Some(FieldKind::Bearing) => None,
-            Some(_) => Some(format!(
-                "`{field}` is not a `rotorgen::Bearing` field: `bearing(x, y, field)` takes the name of a field of type `Bearing`"
-            )),
-            None => Some(format!(
-                "no field `{field}`: `bearing(x, y, field)` takes the name of a field of type `rotorgen::Bearing`, e.g. `pub {field}: rotorgen::Bearing`"
-            )),
-        };
-        if let Some(message) = problem {
+    /// `bearing(x, y, field)` or `seal(x, y, field)`: `field` must be a `rotorgen::Bearing`
+    /// field of the struct, declared as one support only.
+    fn bearing(
+        &mut self,
+        input: &Input,
+        key: &'i Ident,
+        (x, y): (&Ident, &Ident),
+        field: &'i Ident,
+        span: (Span, Span),
+    ) {
+        if let Some(message) = self.support_problem(input, key, field) {
             self.errors
                 .declarations
                 .push(syn::Error::new(field.span(), message));
             return;
         }
+        self.supports.push((field, key));
         let loc = self.spans.range(span.0, span.1);
         let (x, y) = (self.decl(x), self.decl(y));
-        self.spec.bearings.push(BearingDecl::with_prefix(
-            x,
-            y,
-            field.to_string().trim_start_matches("r#"),
-            loc,
-        ));
+        let decl = BearingDecl::with_prefix(x, y, field.to_string().trim_start_matches("r#"), loc);
+        self.spec.bearings.push(if key == symbol::SEAL {
+            decl.as_seal()
+        } else {
+            decl
+        });
+    }
+
+    /// Why `field` cannot be the support `key(x, y, field)`, if it cannot.
+    fn support_problem(&self, input: &Input, key: &Ident, field: &Ident) -> Option<String> {
+        let kind = input
+            .fields
+            .iter()
+            .find(|f| f.name == *field)
+            .map(|f| f.kind);
+        match kind {
+            Some(FieldKind::Bearing) => {}
+            Some(_) => {
+                return Some(format!(
+                    "`{field}` is not a `rotorgen::Bearing` field: `{key}(x, y, field)` takes the name of a field of type `Bearing`"
+                ));
+            }
+            None => {
+                return Some(format!(
+                    "no field `{field}`: `{key}(x, y, field)` takes the name of a field of type `rotorgen::Bearing`, e.g. `pub {field}: rotorgen::Bearing`"
+                ));
+            }
+        }
+        let (_, first) = self.supports.iter().find(|(f, _)| *f == field)?;
+        Some(format!(
+            "`{field}` is already declared as a support by `{first}(..., {field})`: each `Bearing` field is one bearing or one seal"
+        ))
     }
 }
 

@@ -29,6 +29,8 @@ pub const POTENTIAL: Symbol = Symbol("potential");
 pub const FORCE: Symbol = Symbol("force");
 /// `bearing(x, y, field)`
 pub const BEARING: Symbol = Symbol("bearing");
+/// `seal(x, y, field)`: a support of kind seal (not in the critical speed map).
+pub const SEAL: Symbol = Symbol("seal");
 /// `gyroscopic(theta_x, theta_y, ip)`
 pub const GYROSCOPIC: Symbol = Symbol("gyroscopic");
 /// `define(name = expr)`
@@ -48,7 +50,7 @@ pub const PARAMS: Symbol = Symbol("params");
 
 /// The keys accepted on the struct, with their syntax, in the order they are listed in
 /// error messages.
-pub const STRUCT_KEYS: [(Symbol, &str); 16] = [
+pub const STRUCT_KEYS: [(Symbol, &str); 17] = [
     (COORDINATES, "coordinates = [q1, q2, ...]"),
     (ANGLES, "angles = [q1, ...]"),
     (VARIABLES, "variables = [z, ...]"),
@@ -58,6 +60,7 @@ pub const STRUCT_KEYS: [(Symbol, &str); 16] = [
     (POTENTIAL, "potential = expr"),
     (FORCE, "force(q) = expr"),
     (BEARING, "bearing(x, y, field)"),
+    (SEAL, "seal(x, y, field)"),
     (GYROSCOPIC, "gyroscopic(theta_x, theta_y, polar_inertia)"),
     (DEFINE, "define(name = expr)"),
     (EQUATION, "equation(q) = lhs => rhs"),

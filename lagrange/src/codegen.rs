@@ -820,7 +820,7 @@ fn system_matrices_fn(n: usize, filled: bool, opts: &Options) -> TokenStream {
 }
 
 /// `fn bearings`, when the model declares any: each bearing's name, coordinate pair and
-/// coefficient keys.
+/// coefficient keys; and `fn seals`, the names of those declared as seals, when there are any.
 fn bearings_fn(bearings: &[crate::DerivedBearing], opts: &Options) -> TokenStream {
     if bearings.is_empty() {
         return TokenStream::new();
@@ -835,10 +835,23 @@ fn bearings_fn(bearings: &[crate::DerivedBearing], opts: &Options) -> TokenStrea
         let keys = b.coefficients.iter().map(|k| str_lit(k));
         quote!(#krate::BearingInfo { name: #name, x: #x, y: #y, coefficients: [#(#keys),*] },)
     });
+    let seals: Vec<Literal> = bearings
+        .iter()
+        .filter(|b| b.seal)
+        .map(|b| str_lit(&b.name))
+        .collect();
+    let seals_fn = (!seals.is_empty()).then(|| {
+        quote! {
+            fn seals(&self) -> &'static [&'static str] {
+                &[#(#seals),*]
+            }
+        }
+    });
     quote! {
         fn bearings(&self) -> &'static [#krate::BearingInfo] {
             &[#(#items)*]
         }
+        #seals_fn
     }
 }
 

@@ -42,6 +42,10 @@ pub struct BearingDecl {
     pub coefficients: [String; 8],
     /// Where the bearing was declared.
     pub loc: Loc,
+    /// Declared as a seal (`seal(x, y, field)`, `kind = "seal"`): its coefficients act on
+    /// the rotor like a bearing's, but it is not a support (the undamped critical speed map
+    /// leaves it out).
+    pub seal: bool,
 }
 
 impl BearingDecl {
@@ -57,7 +61,14 @@ impl BearingDecl {
             y,
             coefficients,
             loc,
+            seal: false,
         }
+    }
+
+    /// The same declaration as a seal ([`BearingDecl::seal`]).
+    pub fn as_seal(mut self) -> Self {
+        self.seal = true;
+        self
     }
 }
 

@@ -3,13 +3,14 @@
 //!
 //! Every kind of model reports its bearings through
 //! [`DynMatrices::declared_bearings`](crate::DynMatrices::declared_bearings): macro models
-//! from `#[rotorgen(bearing(x, y, field))]` (generated as [`ModelInfo::bearings`]), model
-//! files from `[[bearings]]`, station rotors from their bearings. A bearing enters the
-//! equations only as its 2×2 stiffness and damping on its x–y pair, so replacing its
-//! coefficients is exact on the matrices: subtract what it contributes, add the new ones
-//! ([`replace_bearings`]).
+//! from `#[rotorgen(bearing(x, y, field))]` and `seal(x, y, field)` (generated as
+//! [`ModelInfo::bearings`] and [`ModelInfo::seals`]), model files from `[[bearings]]`,
+//! station rotors from their bearings. A bearing enters the equations only as its 2×2
+//! stiffness and damping on its x–y pair, so replacing its coefficients is exact on the
+//! matrices: subtract what it contributes, add the new ones ([`replace_bearings`]).
 //!
 //! [`ModelInfo::bearings`]: crate::ModelInfo::bearings
+//! [`ModelInfo::seals`]: crate::ModelInfo::seals
 
 use std::fmt;
 use std::sync::Arc;
@@ -201,15 +202,22 @@ pub fn replace_bearings(
 }
 
 /// The declared bearings of a macro model ([`ModelInfo::bearings`](crate::ModelInfo::bearings)),
-/// with coefficients read from its parameters now. (Every generated key is a parameter of the
-/// model, so none is left out in practice.)
+/// with coefficients read from its parameters now, each a seal when
+/// [`ModelInfo::seals`](crate::ModelInfo::seals) names it. (Every generated key is a
+/// parameter of the model, so none is left out in practice.)
 pub fn bearings_of_model<T: crate::ModelInfo + ?Sized>(model: &T) -> Vec<DeclaredBearing> {
+    let seals = model.seals();
     model
         .bearings()
         .iter()
         .filter_map(|b| {
             let keys = b.coefficients.map(str::to_string);
-            from_parameters(b.name, b.x, b.y, keys, |k| model.param(k)).ok()
+            let d = from_parameters(b.name, b.x, b.y, keys, |k| model.param(k)).ok()?;
+            Some(d.with_kind(if seals.contains(&b.name) {
+                BearingKind::Seal
+            } else {
+                BearingKind::Bearing
+            }))
         })
         .collect()
 }

@@ -100,6 +100,13 @@ pub trait ModelInfo {
         &[]
     }
 
+    /// The names of the declared bearings that are seals (`seal(x, y, field)`,
+    /// [`BearingKind::Seal`](crate::BearingKind::Seal)); each is also in
+    /// [`bearings`](ModelInfo::bearings). Default: none.
+    fn seals(&self) -> &'static [&'static str] {
+        &[]
+    }
+
     /// One line saying what the model is, if declared (`description = "..."`).
     fn description(&self) -> Option<&'static str> {
         None

@@ -184,6 +184,7 @@ impl Context<'_> {
                     x,
                     y,
                     coefficients: b.coefficients.clone(),
+                    seal: b.seal,
                 })
             })
             .collect()

@@ -114,6 +114,8 @@ pub struct DerivedBearing {
     pub y: usize,
     /// The parameter keys of kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy, in that order.
     pub coefficients: [String; 8],
+    /// Declared as a seal ([`BearingDecl::seal`](crate::BearingDecl::seal)).
+    pub seal: bool,
 }
 
 /// Derives the linear equations of motion of a model declaration.

@@ -641,7 +641,8 @@ impl<'s> Reader<'s> {
             let x = t.required("x", |v| r.bearing_coordinate(v))?;
             let y = t.required("y", |v| r.bearing_coordinate(v))?;
             let description = t.string("description")?.map(|s| s.0).unwrap_or_default();
-            if t.with("kind", bearing_kind)? == Some(crate::BearingKind::Seal) {
+            let seal = t.with("kind", bearing_kind)? == Some(crate::BearingKind::Seal);
+            if seal {
                 r.file.seals.push(name.name.clone());
             }
             for (field, unit) in BearingDecl::FIELDS.iter().zip(BEARING_UNITS) {
@@ -667,10 +668,11 @@ impl<'s> Reader<'s> {
             r.region(span.start, span.len(), t.path());
             t.finish(&known)?;
             let _ = description;
+            let decl = BearingDecl::with_prefix(x, y, &name.name, loc(span.start));
             r.file
                 .spec
                 .bearings
-                .push(BearingDecl::with_prefix(x, y, &name.name, loc(span.start)));
+                .push(if seal { decl.as_seal() } else { decl });
             Ok(())
         })
     }
