@@ -229,16 +229,17 @@ pub enum Command {
         /// The model.
         #[command(flatten)]
         model: ModelArgs,
-        /// The operating speed (rpm); default: a station file's `[level1].speed_rpm`, else the
-        /// top of its `operating_range_rpm`.
+        /// The operating speed (rpm); default: a station or model file's `[level1].speed_rpm`,
+        /// else the top of its `operating_range_rpm`.
         #[arg(long, value_name = "RPM", allow_negative_numbers = true)]
         speed_rpm: Option<f64>,
         /// The stations Q acts at, comma separated (shared by their disk masses on a station
-        /// rotor, else equally); default: a station file's `[[cross_coupling]]` nodes.
+        /// rotor, else equally); default: a station or model file's
+        /// `[[cross_coupling]]` entries.
         #[arg(long, value_name = "STATION[,STATION...]")]
         at: Option<String>,
         /// The anticipated cross-coupling q_A (N/m): gives Q0/q_A and the log dec at q_A;
-        /// default: a station file's `[level1].qa`.
+        /// default: a station or model file's `[level1].qa`.
         #[arg(long, value_name = "N_PER_M", allow_negative_numbers = true)]
         qa: Option<f64>,
         /// The largest Q searched (N/m): without a threshold below it, "no threshold below Q".

@@ -97,6 +97,52 @@ fn declared_weights_share_the_cross_coupling() {
     assert!((equal - base).abs() > 1e-3 * base, "{equal} vs {base}");
 }
 
+/// A model file's `[[cross_coupling]]` (a station named by its x coordinate) and `[level1]`
+/// stand in for `--at`, `--speed-rpm` and `--qa` as a station file's do: the same analysis.
+#[test]
+fn a_model_files_declaration_stands_in_for_the_flags() {
+    let base = "../examples/models/eight_dof.toml";
+    let text = std::fs::read_to_string(base).expect("the example");
+    let dir = tmp_dir("level1-model-file");
+    let p = dir.join("eight_dof.toml");
+    let declared_text = format!(
+        "{text}\n[[cross_coupling]]\nstation = \"x2\"\n\n[level1]\nqa = 2.0e5\nspeed_rpm = 15000\n"
+    );
+    std::fs::write(&p, &declared_text).expect("write");
+    let declared = json(&ok(&["--json", "level1", p.to_str().expect("utf-8")]));
+    let flags = json(&ok(&[
+        "--json",
+        "level1",
+        base,
+        "--at",
+        "x2",
+        "--speed-rpm",
+        "15000",
+        "--qa",
+        "2e5",
+    ]));
+    // A bad entry is a located error of the file.
+    let bad = p.with_file_name("bad.toml");
+    std::fs::write(
+        &bad,
+        declared_text.replace("station = \"x2\"", "station = \"x9\""),
+    )
+    .expect("write");
+    let e = fails(&["level1", bad.to_str().expect("utf-8")]);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!(f(&declared["speed_rpm"]), 15000.0);
+    assert_eq!(f(&declared["q_a_n_per_m"]), 2.0e5);
+    assert_eq!(declared["sites"], flags["sites"]);
+    assert!(declared["threshold_n_per_m"].is_number(), "{declared}");
+    assert_eq!(declared["threshold_n_per_m"], flags["threshold_n_per_m"]);
+    assert_eq!(declared["curve"], flags["curve"]);
+    assert_eq!(declared["log_dec_at_q_a"], flags["log_dec_at_q_a"]);
+    assert!(
+        e.contains("bad.toml:") && e.contains("cross_coupling[0].station: no station `x9`"),
+        "{e}"
+    );
+}
+
 #[test]
 fn without_a_declaration_the_flags_are_needed() {
     let e = fails(&["level1", "eight-dof", "--at", "2"]);

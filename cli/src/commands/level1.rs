@@ -1,7 +1,7 @@
 //! `rotorgen level1 MODEL --speed-rpm S --at STATIONS [--qa VALUE]`: Level I stability (API
 //! 617 style), the cross-coupled stiffness Q at the named stations swept to the threshold Q0
-//! where the least-damped forward mode reaches log dec 0. A station file's `[[cross_coupling]]`
-//! and `[level1]` stand in for `--at`, `--qa` and `--speed-rpm`.
+//! where the least-damped forward mode reaches log dec 0. A station or model file's
+//! `[[cross_coupling]]` and `[level1]` stand in for `--at`, `--qa` and `--speed-rpm`.
 
 use std::path::Path;
 
@@ -29,8 +29,8 @@ pub struct Level1Json {
     pub result: Level1,
 }
 
-/// Where Q acts, at what speed, and q_A: the command line's, else the station file's
-/// declaration (`[[cross_coupling]]`, `[level1]`).
+/// Where Q acts, at what speed, and q_A: the command line's, else the station or model
+/// file's declaration (`[[cross_coupling]]`, `[level1]`).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Request<'a> {
     /// `--speed-rpm`: default `[level1].speed_rpm`, else the top of the operating range.
@@ -48,23 +48,23 @@ pub struct Request<'a> {
 /// equal shares; the file's `[[cross_coupling]]` entries by their `weight`s, else the same
 /// way.
 pub fn analyse(model: &Loaded, req: &Request<'_>) -> Result<Level1> {
-    let rotor = model.rotor();
+    let declared = Declared::of(model);
     let speed_rpm = match req.speed_rpm {
         Some(s) => check_speed("speed-rpm", s)?,
-        None => rotor.and_then(|r| r.level1_speed_rpm()).ok_or_else(|| {
+        None => declared.speed_rpm.ok_or_else(|| {
             CliError::Argument(
-                "give --speed-rpm: the model declares no Level I speed (`[level1].speed_rpm` or `operating_range_rpm` in a station file)".into(),
+                "give --speed-rpm: the model declares no Level I speed (`[level1].speed_rpm` or `operating_range_rpm` in a station or model file)".into(),
             )
         })?,
     };
     let sites = match req.at {
         Some(at) => named_sites(model, at)?,
-        None => declared_sites(model)?,
+        None => declared_sites(model, declared.sites)?,
     };
     let opts = Level1Options {
         spin: rpm_to_rad_s(speed_rpm),
         sites,
-        q_a: req.q_a.or_else(|| rotor.and_then(|r| r.level1_qa())),
+        q_a: req.q_a.or(declared.q_a),
         q_max: req.q_max,
     };
     level1(model.as_dyn(), &opts).map_err(|e| model.analysis_error(e))
@@ -85,12 +85,33 @@ fn named_sites(model: &Loaded, at: &str) -> Result<Vec<CouplingSite>> {
     Ok(sites)
 }
 
-/// The station file's `[[cross_coupling]]` sites.
-fn declared_sites(model: &Loaded) -> Result<Vec<CouplingSite>> {
-    let sites = model
-        .rotor()
-        .map(|r| r.cross_coupling_sites())
-        .unwrap_or_default();
+/// The Level I analysis a station or model file declares (`[[cross_coupling]]`, `[level1]`).
+#[derive(Default)]
+struct Declared {
+    sites: Vec<CouplingSite>,
+    speed_rpm: Option<f64>,
+    q_a: Option<f64>,
+}
+
+impl Declared {
+    fn of(model: &Loaded) -> Self {
+        if let Some(r) = model.rotor() {
+            return Declared {
+                sites: r.cross_coupling_sites(),
+                speed_rpm: r.level1_speed_rpm(),
+                q_a: r.level1_qa(),
+            };
+        }
+        model.meta().map_or_else(Declared::default, |m| Declared {
+            sites: m.cross_coupling_sites().to_vec(),
+            speed_rpm: m.level1_speed_rpm(),
+            q_a: m.level1_qa(),
+        })
+    }
+}
+
+/// The file's `[[cross_coupling]]` sites, which must not be empty.
+fn declared_sites(model: &Loaded, sites: Vec<CouplingSite>) -> Result<Vec<CouplingSite>> {
     if sites.is_empty() {
         return Err(CliError::Argument(format!(
             "give --at: {} declares no `[[cross_coupling]]` (the stations the cross-coupling acts at)",

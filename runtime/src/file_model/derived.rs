@@ -131,6 +131,10 @@ pub struct DerivedModel {
     operating_range_rpm: Option<(f64, f64)>,
     /// The names of the bearings declared as seals.
     seals: Vec<String>,
+    /// The sites of the file's `[[cross_coupling]]` entries.
+    cross_coupling: Vec<crate::analysis::level1::CouplingSite>,
+    /// The file's `[level1]`.
+    level1: Option<crate::rotor::Level1Spec>,
 }
 
 impl DerivedModel {
@@ -172,7 +176,44 @@ impl DerivedModel {
             speed_range_rpm: None,
             operating_range_rpm: None,
             seals: Vec::new(),
+            cross_coupling: Vec::new(),
+            level1: None,
         })
+    }
+
+    /// Declares the Level I cross-coupling: the sites of `[[cross_coupling]]` and `[level1]`.
+    pub fn with_cross_coupling(
+        mut self,
+        sites: Vec<crate::analysis::level1::CouplingSite>,
+        level1: Option<crate::rotor::Level1Spec>,
+    ) -> Self {
+        self.cross_coupling = sites;
+        self.level1 = level1;
+        self
+    }
+
+    /// The sites of the file's `[[cross_coupling]]` entries, in file order, weighted by their
+    /// `weight`s, else equally. Empty without entries.
+    pub fn cross_coupling_sites(&self) -> &[crate::analysis::level1::CouplingSite] {
+        &self.cross_coupling
+    }
+
+    /// The speed (rpm) of the declared Level I analysis: `[level1].speed_rpm`, else the top
+    /// of `operating_range_rpm`; `None` when the file gives neither, or declares no Level I
+    /// analysis (neither `[[cross_coupling]]` nor `[level1]`).
+    pub fn level1_speed_rpm(&self) -> Option<f64> {
+        if self.cross_coupling.is_empty() && self.level1.is_none() {
+            return None;
+        }
+        self.level1
+            .as_ref()
+            .and_then(|l| l.speed_rpm)
+            .or_else(|| self.operating_range_rpm.map(|(_, hi)| hi))
+    }
+
+    /// The declared anticipated cross-coupling q_A (N/m), if any.
+    pub fn level1_qa(&self) -> Option<f64> {
+        self.level1.as_ref().and_then(|l| l.qa)
     }
 
     /// Declares the bearings named `seals` as seals ([`BearingKind::Seal`](crate::BearingKind)).

@@ -13,7 +13,7 @@ use super::error::{FileError, FileErrorKind, FileErrors, closest};
 use super::walk::{Source, Table, Value};
 
 /// The top-level keys of a model file.
-pub const MODEL_KEYS: [&str; 19] = [
+pub const MODEL_KEYS: [&str; 21] = [
     "name",
     "description",
     "speed_range_rpm",
@@ -33,6 +33,8 @@ pub const MODEL_KEYS: [&str; 19] = [
     "equations",
     "unbalance",
     "stations",
+    "cross_coupling",
+    "level1",
 ];
 
 /// Units of the bearing coefficients, in the order of [`BearingDecl::FIELDS`].
@@ -90,6 +92,13 @@ pub struct ModelFile {
     pub unbalance: Vec<UnbalanceDecl>,
     /// The names of the `[[bearings]]` declared `kind = "seal"`.
     pub seals: Vec<String>,
+    /// The `[[cross_coupling]]` entries: each one's `station` (a station's name or its x
+    /// coordinate, as `--at` takes them) and `weight`, checked when the model is derived.
+    pub cross_coupling: Vec<(String, Option<f64>)>,
+    /// The `[level1]` table (q_A and the speed of the Level I analysis).
+    pub level1: Option<crate::rotor::Level1Spec>,
+    /// Where each `[[cross_coupling]]` entry's `station` is written (byte offset).
+    cross_coupling_offsets: Vec<usize>,
     file: String,
     text: String,
     regions: Vec<(usize, usize, String)>,
@@ -195,6 +204,9 @@ impl ModelFile {
                 stations: Vec::new(),
                 unbalance: Vec::new(),
                 seals: Vec::new(),
+                cross_coupling: Vec::new(),
+                level1: None,
+                cross_coupling_offsets: Vec::new(),
                 file: file.to_string(),
                 text: text.to_string(),
                 regions: Vec::new(),
@@ -231,7 +243,17 @@ impl ModelFile {
         step(r.equations(&root));
         step(r.unbalance(&root));
         step(r.stations(&root));
+        let station = |v: Value<'_, '_>| v.as_str().map(|(s, _)| s.to_string());
+        let coupling = crate::rotor::file::read_cross_coupling(src, &root, "station", station);
         step(root.finish(&MODEL_KEYS));
+        match coupling {
+            Ok(c) => {
+                r.file.cross_coupling = c.sites;
+                r.file.level1 = c.level1;
+                r.file.cross_coupling_offsets = c.offsets;
+            }
+            Err(es) => errors.extend(es),
+        }
         if errors.is_empty() {
             Ok(r.file)
         } else {
@@ -285,12 +307,57 @@ impl ModelFile {
         if !errors.is_empty() {
             return Err(FileErrors(errors));
         }
-        Ok(model
+        let model = model
             .with_description(self.description.clone())
             .with_speed_ranges(self.speed_range_rpm, self.operating_range_rpm)
             .with_stations(stations)
             .with_unbalance(unbalance)
-            .with_seals(self.seals.clone()))
+            .with_seals(self.seals.clone());
+        let sites = self.coupling_sites(&model)?;
+        Ok(model.with_cross_coupling(sites, self.level1.clone()))
+    }
+
+    /// The `[[cross_coupling]]` entries on the model's stations (each named once), weighted
+    /// by their `weight`s, else equally.
+    fn coupling_sites(
+        &self,
+        model: &DerivedModel,
+    ) -> Result<Vec<crate::analysis::level1::CouplingSite>, FileErrors> {
+        let mut sites: Vec<crate::analysis::level1::CouplingSite> = Vec::new();
+        let mut errors = Vec::new();
+        for (i, ((name, weight), offset)) in self
+            .cross_coupling
+            .iter()
+            .zip(&self.cross_coupling_offsets)
+            .enumerate()
+        {
+            let key = format!("cross_coupling[{i}].station");
+            let invalid = |msg: String| {
+                self.source()
+                    .error(*offset, Some(&key), FileErrorKind::Invalid(msg))
+            };
+            let weight = weight.unwrap_or(1.0);
+            match crate::analysis::level1::sites_at(model, &[name.as_str()], |_| weight) {
+                Ok(found) => {
+                    for s in found {
+                        if let Some(first) = sites.iter().position(|o| o.x == s.x) {
+                            errors.push(invalid(format!(
+                                "station `{name}` already carries cross-coupling (cross_coupling[{first}])"
+                            )));
+                        } else {
+                            sites.push(s);
+                        }
+                    }
+                }
+                Err(crate::analysis::AnalysisError::InvalidInput(msg)) => errors.push(invalid(msg)),
+                Err(e) => errors.push(invalid(e.to_string())),
+            }
+        }
+        if errors.is_empty() {
+            Ok(sites)
+        } else {
+            Err(FileErrors(errors))
+        }
     }
 
     /// The file's name and text, to locate errors.

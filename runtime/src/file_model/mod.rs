@@ -31,6 +31,8 @@
 //! | `equations` | table | direct (F = ma) form instead of T, V: `coordinate = "inertia = forces"` |
 //! | `[[unbalance]]` | array of tables | `x`, `y` (a rotating force) or `theta_x`, `theta_y` (a rotating moment), `amount`, optional `phase_deg` (numbers or expressions of the parameters); see [`UnbalanceKind`] |
 //! | `[[stations]]` | array of tables | `x`, `y`, optional `z` (axial position, number or expression of the parameters), optional `name` |
+//! | `[[cross_coupling]]` | array of tables | the stations of the Level I cross-coupling: `station` (a station's `name`, or its x coordinate: the names `--at` takes), optional `weight` (> 0, on every entry or none; default: equal shares) |
+//! | `[level1]` | table | the Level I analysis, as in a station file: `qa` (N/m, the anticipated cross-coupling q_A), `speed_rpm` (default: the top of `operating_range_rpm`); needs `[[cross_coupling]]` |
 //!
 //! Expressions: numbers (read exactly), parameters (`m1`, `bearing1.kxx`), coordinates,
 //! `dot(q)`, `ddot(q)`, the spin and time symbols, definitions, `+ - * /`, `x.powi(n)`,

@@ -403,7 +403,7 @@ fn check_cross_coupling(
     level1: Option<&Level1Spec>,
     last: usize,
 ) -> Result<(), RotorError> {
-    let weighted = sites.first().is_some_and(|c| c.weight.is_some());
+    let weights: Vec<Option<f64>> = sites.iter().map(|c| c.weight).collect();
     for (i, c) in sites.iter().enumerate() {
         let at = |f| Place::field(Section::CrossCoupling, i, f);
         check_node(at("n"), c.n, last)?;
@@ -413,23 +413,40 @@ fn check_cross_coupling(
                 RotorErrorKind::DuplicateCrossCoupling { n: c.n, first },
             ));
         }
-        match c.weight {
-            Some(w) => {
-                positive(at("weight"), "the weight", w)?;
-                if !weighted {
-                    return Err(RotorError::at(at("weight"), RotorErrorKind::SomeWeights(0)));
-                }
-            }
-            None if weighted => {
-                return Err(RotorError::at(
-                    Place::entry(Section::CrossCoupling, i),
-                    RotorErrorKind::SomeWeights(i),
-                ));
-            }
-            None => {}
-        }
+        check_weight(&weights, i)?;
     }
-    let Some(l) = level1 else { return Ok(()) };
+    match level1 {
+        Some(l) => check_level1(l, !sites.is_empty()),
+        None => Ok(()),
+    }
+}
+
+/// The `weight` of `[[cross_coupling]]` entry `i` of entries weighted `weights`: finite and
+/// positive, and given on every entry or on none (station and model files alike).
+pub(crate) fn check_weight(weights: &[Option<f64>], i: usize) -> Result<(), RotorError> {
+    let weighted = weights.first().is_some_and(Option::is_some);
+    match weights.get(i).copied().flatten() {
+        Some(w) => {
+            let at = Place::field(Section::CrossCoupling, i, "weight");
+            positive(at, "the weight", w)?;
+            if !weighted {
+                return Err(RotorError::at(at, RotorErrorKind::SomeWeights(0)));
+            }
+        }
+        None if weighted => {
+            return Err(RotorError::at(
+                Place::entry(Section::CrossCoupling, i),
+                RotorErrorKind::SomeWeights(i),
+            ));
+        }
+        None => {}
+    }
+    Ok(())
+}
+
+/// `[level1]`: q_A positive, the speed finite and not negative, and `has_sites`
+/// (`[[cross_coupling]]` entries to act at).
+pub(crate) fn check_level1(l: &Level1Spec, has_sites: bool) -> Result<(), RotorError> {
     let at = |f| Place::field(Section::Level1, 0, f);
     if let Some(qa) = l.qa {
         positive(at("qa"), "the anticipated cross-coupling q_A", qa)?;
@@ -437,7 +454,7 @@ fn check_cross_coupling(
     if let Some(s) = l.speed_rpm {
         non_negative(at("speed_rpm"), "the speed", s)?;
     }
-    if sites.is_empty() {
+    if !has_sites {
         return Err(RotorError::at(
             Place::entry(Section::Level1, 0),
             RotorErrorKind::Level1WithoutSites,

@@ -114,7 +114,6 @@ const BEARING_KEYS: [&str; 15] = [
     "extrapolate",
 ];
 const UNBALANCE_KEYS: [&str; 3] = ["n", "magnitude", "phase_deg"];
-const CROSS_COUPLING_KEYS: [&str; 2] = ["n", "weight"];
 const LEVEL1_KEYS: [&str; 2] = ["qa", "speed_rpm"];
 
 /// The largest node index a file may name (keeps a typo from allocating a huge rotor).
@@ -221,13 +220,12 @@ fn read_spec(src: Source<'_>) -> Result<(RotorSpec, Spans), FileErrors> {
     spec.disks = r.section(&root, Section::Disks, &DISK_KEYS, disk);
     spec.bearings = r.section(&root, Section::Bearings, &BEARING_KEYS, bearing);
     spec.unbalance = r.section(&root, Section::Unbalance, &UNBALANCE_KEYS, unbalance);
-    spec.cross_coupling = r.section(
-        &root,
-        Section::CrossCoupling,
-        &CROSS_COUPLING_KEYS,
-        cross_coupling,
-    );
-    spec.level1 = r.single(&root, Section::Level1, &LEVEL1_KEYS, level1);
+    let (sites, level1) = r.coupling(&root, "n", node);
+    spec.cross_coupling = sites
+        .into_iter()
+        .map(|(n, weight)| CrossCouplingSpec { n, weight })
+        .collect();
+    spec.level1 = level1;
     let _ = root.with("coordinates", |_| Ok(()));
     r.push(root.finish(&STATION_KEYS));
     if r.errors.is_empty() {
@@ -326,7 +324,82 @@ impl Reader {
     }
 }
 
+/// The `[[cross_coupling]]` and `[level1]` of a station or model file, read and checked
+/// (weights positive, on every entry or none; `[level1]` values in range, with entries to act
+/// at), each entry's site read from its key `site_key` by `site` (a station file's node `n`, a
+/// model file's `station` name). Every error is located at the value at fault.
+pub(crate) fn read_cross_coupling<S>(
+    src: Source<'_>,
+    root: &Table<'_, '_>,
+    site_key: &'static str,
+    site: impl Fn(Value<'_, '_>) -> Result<S, FileError>,
+) -> Result<Coupling<S>, Vec<FileError>> {
+    let mut r = Reader {
+        spans: Spans::new(),
+        errors: Vec::new(),
+    };
+    let (sites, level1) = r.coupling(root, site_key, site);
+    if r.errors.is_empty() {
+        let weights: Vec<Option<f64>> = sites.iter().map(|(_, w)| *w).collect();
+        let checked = (0..sites.len())
+            .try_for_each(|i| super::builder::check_weight(&weights, i))
+            .and_then(|()| match &level1 {
+                Some(l) => super::builder::check_level1(l, !sites.is_empty()),
+                None => Ok(()),
+            });
+        if let Err(e) = checked {
+            r.errors.push(locate(src, &r.spans, &e));
+        }
+    }
+    if !r.errors.is_empty() {
+        return Err(r.errors);
+    }
+    let offsets = (0..sites.len())
+        .map(|i| {
+            let entry = Place::entry(Section::CrossCoupling, i);
+            let at = r
+                .spans
+                .get(&Place::field(Section::CrossCoupling, i, site_key));
+            at.or_else(|| r.spans.get(&entry)).copied().unwrap_or(0)
+        })
+        .collect();
+    Ok(Coupling {
+        sites,
+        level1,
+        offsets,
+    })
+}
+
+/// A file's `[[cross_coupling]]` entries and `[level1]` ([`read_cross_coupling`]).
+#[derive(Debug, Clone)]
+pub(crate) struct Coupling<S> {
+    /// Each entry's site and `weight`, in file order.
+    pub sites: Vec<(S, Option<f64>)>,
+    /// The `[level1]` table.
+    pub level1: Option<Level1Spec>,
+    /// The byte offset of each entry's site value, parallel to `sites`.
+    pub offsets: Vec<usize>,
+}
+
 impl Reader {
+    /// The `[[cross_coupling]]` entries (site from `site_key`, and `weight`) and `[level1]`.
+    fn coupling<S>(
+        &mut self,
+        root: &Table<'_, '_>,
+        site_key: &'static str,
+        site: impl Fn(Value<'_, '_>) -> Result<S, FileError>,
+    ) -> (Vec<(S, Option<f64>)>, Option<Level1Spec>) {
+        let known = [site_key, "weight"];
+        let sites = self.section(root, Section::CrossCoupling, &known, |e| {
+            Ok((
+                e.required(site_key, &site)?,
+                e.value("weight", |v| v.as_number())?,
+            ))
+        });
+        let level1 = self.single(root, Section::Level1, &LEVEL1_KEYS, level1);
+        (sites, level1)
+    }
+
     /// Reads the single table `section` (`[level1]`) with `read`, if the file has it.
     fn single<T>(
         &mut self,
@@ -553,13 +626,6 @@ fn bearing(e: &mut Entry<'_, '_, '_>) -> Result<BearingSpec, FileError> {
     }
     b.extrapolate = e.value("extrapolate", boolean)?.unwrap_or(false);
     Ok(b)
-}
-
-fn cross_coupling(e: &mut Entry<'_, '_, '_>) -> Result<CrossCouplingSpec, FileError> {
-    Ok(CrossCouplingSpec {
-        n: e.node()?,
-        weight: e.value("weight", |v| v.as_number())?,
-    })
 }
 
 fn level1(e: &mut Entry<'_, '_, '_>) -> Result<Level1Spec, FileError> {
