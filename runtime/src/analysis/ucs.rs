@@ -20,7 +20,8 @@
 //! labelled by the whirl of its shape `v = L⁻ᴴ w` at the model's stations, as the modes are
 //! ([`whirl`](super::whirl): the direction of the amplitude-weighted ratio of the circular
 //! components, planar within ±0.1); a double root (a rotor without gyroscopic coupling) is
-//! split into its forward and backward circular shapes (forward first).
+//! split into its backward and forward circular shapes (backward first, the order in which
+//! `modal` lists a repeated pair).
 
 use nalgebra::{Complex, DMatrix, DVector};
 use serde::{Deserialize, Serialize};
@@ -282,8 +283,8 @@ fn hermitian_eigen(h: &DMatrix<Complex<f64>>) -> Option<(Vec<f64>, DMatrix<Compl
 /// The largest size for nalgebra's Hermitian eigen-solver (faer beyond).
 const SMALL: usize = 24;
 
-/// Labels each root by whirl, splitting double roots into their circular shapes (forward
-/// first).
+/// Labels each root by whirl, splitting double roots into their circular shapes (backward
+/// first, as `modal` lists a repeated pair).
 fn label(shapes: Vec<(f64, DVector<Complex<f64>>)>, stations: &[Station]) -> Vec<UcsRoot> {
     let rpm = |w: f64| w * 30.0 / std::f64::consts::PI;
     let root = |w: f64, v: &DVector<Complex<f64>>| UcsRoot {
@@ -301,11 +302,11 @@ fn label(shapes: Vec<(f64, DVector<Complex<f64>>)>, stations: &[Station]) -> Vec
                 Some((back, fwd)) => {
                     out.push(UcsRoot {
                         speed_rpm: rpm(*w),
-                        whirl: whirl_of(&fwd, stations),
+                        whirl: whirl_of(&back, stations),
                     });
                     out.push(UcsRoot {
                         speed_rpm: rpm(*w2),
-                        whirl: whirl_of(&back, stations),
+                        whirl: whirl_of(&fwd, stations),
                     });
                 }
                 None => out.extend([root(*w, v), root(*w2, v2)]),
@@ -493,8 +494,13 @@ mod tests {
             for v in speeds {
                 assert!((v - w).abs() <= 1e-10 * w, "{speeds:?} vs {w}");
             }
-            assert_eq!(whirl, &[WhirlDirection::Forward, WhirlDirection::Backward]);
+            assert_eq!(whirl, &[WhirlDirection::Backward, WhirlDirection::Forward]);
         }
+        // The modes of the same (undamped, isotropic) rotor list their repeated pair in the
+        // same order.
+        let modal = crate::analysis::modal_analysis(&model, 0.0).unwrap();
+        let modes: Vec<WhirlDirection> = modal.modes.iter().map(|m| m.whirl.direction).collect();
+        assert_eq!(modes, map.whirl[0]);
     }
 
     #[test]
