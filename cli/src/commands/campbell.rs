@@ -470,3 +470,11 @@ pub fn run_stability(model: &Loaded, speeds: Option<&str>, json: bool) -> Result
     out.push_str(&output::table(&["rpm", "max Re λ (1/s)"], &rows));
     Ok(out)
 }
+
+/// Runs `rotorgen campbell` on its parsed arguments.
+pub fn run_args(a: &crate::args::CampbellArgs, json: bool) -> Result<String> {
+    let m = crate::load(&a.model)?;
+    let options = crate::commands::modal::options(&a.window)?;
+    let svg = a.svg.as_deref().map(|p| (p, a.max_frequency));
+    run_campbell_with(&m, a.speeds.as_deref(), svg, &options, json)
+}

@@ -210,3 +210,15 @@ pub fn summary(r: &Level1) -> String {
     ));
     out
 }
+
+/// Runs `rotorgen level1` on its parsed arguments.
+pub fn run_args(a: &crate::args::Level1Args, json: bool) -> Result<String> {
+    let m = crate::load(&a.model)?;
+    let req = Request {
+        speed_rpm: a.speed_rpm,
+        at: a.at.as_deref(),
+        q_a: a.qa,
+        q_max: a.q_max,
+    };
+    run(&m, &req, a.plot.as_deref(), json)
+}

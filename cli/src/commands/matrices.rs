@@ -190,3 +190,13 @@ pub fn export(model: &Loaded, speed_rpm: f64, path: &std::path::Path) -> Result<
     }
     std::fs::write(path, text).map_err(|e| CliError::io(path.display(), e))
 }
+
+/// Runs `rotorgen matrices` on its parsed arguments.
+pub fn run_args(a: &crate::args::MatricesArgs, json: bool) -> Result<String> {
+    let m = crate::load(&a.model)?;
+    let speed_rpm = crate::sweep::speed_or_default(&m, a.speed_rpm);
+    if let Some(path) = &a.export {
+        export(&m, speed_rpm, path)?;
+    }
+    run(&m, speed_rpm, json)
+}

@@ -280,3 +280,10 @@ pub fn run_with(
     }
     Ok(out)
 }
+
+/// Runs `rotorgen modal` on its parsed arguments.
+pub fn run_args(a: &crate::args::ModalArgs, json: bool) -> Result<String> {
+    let m = crate::load(&a.model)?;
+    let speed_rpm = crate::sweep::speed_or_default(&m, a.speed_rpm);
+    run_with(&m, speed_rpm, &options(&a.window)?, json)
+}

@@ -313,3 +313,9 @@ fn rows(params: &[&ParamJson]) -> Vec<Vec<String>> {
         })
         .collect()
 }
+
+/// Runs `rotorgen sensitivity` on its parsed arguments.
+pub fn run_args(a: &crate::args::SensitivityArgs, json: bool) -> Result<String> {
+    let m = crate::load(&a.model)?;
+    run(&m, a.speed_rpm, a.mode, a.parameter.as_deref(), json)
+}

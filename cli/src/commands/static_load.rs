@@ -113,3 +113,10 @@ pub fn tables(r: &StaticLoad) -> String {
     }
     out
 }
+
+/// Runs `rotorgen static` on its parsed arguments.
+pub fn run_args(a: &crate::args::StaticArgs, json: bool) -> Result<String> {
+    let m = crate::load(&a.model)?;
+    let speed_rpm = crate::sweep::speed_or_default(&m, a.speed_rpm);
+    run(&m, speed_rpm, a.gravity, a.plot.as_deref(), json)
+}

@@ -345,3 +345,18 @@ pub fn run(
     }
     Ok(out)
 }
+
+/// Runs `rotorgen time` on its parsed arguments.
+pub fn run_args(a: &crate::args::TimeArgs, json: bool) -> Result<String> {
+    let m = crate::load(&a.model)?;
+    run(
+        &m,
+        a.speed_rpm,
+        a.duration,
+        a.dt,
+        a.initial,
+        a.q0.as_deref(),
+        a.csv.as_deref(),
+        json,
+    )
+}

@@ -556,3 +556,17 @@ pub fn run(
     }
     Ok(out)
 }
+
+/// Runs `rotorgen unbalance` on its parsed arguments.
+pub fn run_args(a: &crate::args::UnbalanceArgs, json: bool) -> Result<String> {
+    let m = crate::load(&a.model)?;
+    let svg = a.svg.as_deref().map(|p| (p, a.log_amplitude));
+    run(
+        &m,
+        a.speeds.as_deref(),
+        a.dofs.as_deref(),
+        a.operating_rpm.as_deref(),
+        svg,
+        json,
+    )
+}

@@ -69,5 +69,19 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
     })
 }
 
+/// Runs `rotorgen report` on its parsed arguments: prepares the output directory, loads the
+/// model, and writes the report.
+pub fn run_args(a: &crate::args::ReportArgs, json: bool) -> Result<String> {
+    crate::commands::prepare_out_dir(&a.out)?;
+    let m = crate::load(&a.model)?;
+    let opts = Options {
+        speeds: a.speeds.as_deref(),
+        operating_rpm: a.operating_rpm.as_deref(),
+        progress: !json && std::io::IsTerminal::is_terminal(&std::io::stdout()),
+        all_modes: a.all_modes,
+    };
+    run(&m, &a.out, &opts, json)
+}
+
 #[cfg(test)]
 mod tests;
