@@ -46,7 +46,7 @@
 use nalgebra::DMatrix;
 
 use crate::error::ModelError;
-use crate::state_space::{SystemMatrices, check_finite};
+use crate::state_space::SystemMatrices;
 
 /// Relative size (to the largest |entry| of the same matrix) at or under which an entry of M,
 /// C_b or G counts as zero when looking for massless coordinates.
@@ -86,14 +86,7 @@ impl Partition {
 /// [module docs](self)). Matrices of different shapes or with non-finite entries are an error.
 pub fn partition(mats: &SystemMatrices) -> Result<Partition, ModelError> {
     mats.check_shapes()?;
-    for (name, x) in [
-        ("M", &mats.mass),
-        ("C", &mats.damping),
-        ("G", &mats.gyroscopic),
-        ("K", &mats.stiffness),
-    ] {
-        check_finite(name, x)?;
-    }
+    mats.check_finite()?;
     let tolerance = |x: &DMatrix<f64>| MASSLESS_TOLERANCE * x.amax();
     let (tm, tc, tg) = (
         tolerance(&mats.mass),

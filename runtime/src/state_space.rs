@@ -50,6 +50,28 @@ impl SystemMatrices {
         check_square("K", &self.stiffness, n)
     }
 
+    /// Checks that every entry of M, C_b, G and K is finite: the first that is not is a
+    /// [`ModelError::NonFiniteMatrix`] naming its matrix (`M`, `C`, `G`, `K`, in that order)
+    /// and its row and column.
+    ///
+    /// ```
+    /// use nalgebra::DMatrix;
+    /// let eye = DMatrix::<f64>::identity(2, 2);
+    /// let mut mats = rotorgen::SystemMatrices {
+    ///     mass: eye.clone(), damping: eye.clone(), gyroscopic: DMatrix::zeros(2, 2), stiffness: eye,
+    /// };
+    /// assert!(mats.check_finite().is_ok());
+    /// mats.gyroscopic[(1, 0)] = f64::NAN;
+    /// let e = mats.check_finite().unwrap_err();
+    /// assert!(matches!(e, rotorgen::ModelError::NonFiniteMatrix { ref name, row: 1, col: 0 } if name == "G"));
+    /// ```
+    pub fn check_finite(&self) -> Result<(), ModelError> {
+        check_finite("M", &self.mass)?;
+        check_finite("C", &self.damping)?;
+        check_finite("G", &self.gyroscopic)?;
+        check_finite("K", &self.stiffness)
+    }
+
     /// The state matrix at spin speed `spin` (rad/s); see [`state_matrix`]. Matrices of
     /// different shapes are a [`ModelError::Shape`].
     pub fn state_matrix(&self, spin: f64) -> Result<DMatrix<f64>, ModelError> {

@@ -379,3 +379,39 @@ fn an_unstable_mode_with_massless_coordinates_has_an_error_bound_and_reads_unsta
         assert!(r < 1e-9 * (K + KB[1] + q), "residual {r}");
     }
 }
+
+/// `SystemMatrices::check_finite` guards the partition and the state matrix of a large model
+/// with a full M (the faer path): a NaN in G is named as G, with its row and column, even at
+/// spin 0 where C = C_b + ΩG would hide which matrix it came from.
+#[test]
+fn a_non_finite_entry_is_named_by_its_matrix() {
+    let mut model = disk_on_massless_support();
+    model.mats.gyroscopic[(1, 0)] = f64::NAN;
+    let named = |e: &ModelError| match e {
+        ModelError::NonFiniteMatrix { name, row, col } => Some((name.clone(), *row, *col)),
+        _ => None,
+    };
+    let e = massless::partition(&model.mats).unwrap_err();
+    assert_eq!(named(&e), Some(("G".to_string(), 1, 0)));
+    // 40 DOFs, a full (tridiagonal) mass matrix: the faer state matrix.
+    let n = 40;
+    let m = DMatrix::from_fn(n, n, |i, j| match i.abs_diff(j) {
+        0 => 4.0,
+        1 => 1.0,
+        _ => 0.0,
+    });
+    let k = DMatrix::from_fn(n, n, |i, j| match i.abs_diff(j) {
+        0 => 2.0e4,
+        1 => -1.0e4,
+        _ => 0.0,
+    });
+    let names: Vec<String> = (0..n).map(|i| format!("q{i}")).collect();
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    let mut big = mats_model(&names, m, DMatrix::zeros(n, n), k);
+    assert!(modal_analysis(&big, 0.0).is_ok());
+    big.mats.gyroscopic[(7, 3)] = f64::INFINITY;
+    match modal_analysis(&big, 0.0) {
+        Err(AnalysisError::Model(e)) => assert_eq!(named(&e), Some(("G".to_string(), 7, 3))),
+        other => panic!("{other:?}"),
+    }
+}

@@ -652,10 +652,9 @@ fn state_matrix_faer(mats: &SystemMatrices, spin: f64) -> Result<DMatrix<f64>, A
     use faer::linalg::solvers::Solve;
     let n = mats.ndof();
     let c = mats.damping_at(spin);
-    // Shapes were checked by the caller.
-    for (name, x) in [("M", &mats.mass), ("C", &c), ("K", &mats.stiffness)] {
-        check_finite(name, x)?;
-    }
+    // Shapes were checked by the caller; C = C_b + ΩG may still overflow at a huge speed.
+    mats.check_finite()?;
+    check_finite("C", &c)?;
     let m = faer::Mat::<f64>::from_fn(n, n, |i, j| mats.mass[(i, j)]);
     let lu = m.partial_piv_lu();
     let scale = mats.mass.amax();
