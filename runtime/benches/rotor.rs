@@ -74,22 +74,17 @@ fn station(c: &mut Criterion) {
 
 /// The lowest 12 modes' dλ/dp for one parameter (the seal's kxy) by central differences of
 /// two partial modal analyses (relative step 1e-6).
-fn central_difference_one(spec: &RotorSpec, spin: f64, options: &ModalOptions) -> Vec<f64> {
+fn central_difference_one(
+    spec: &RotorSpec,
+    spin: f64,
+    options: &ModalOptions,
+) -> Vec<num_complex::Complex64> {
     let Coefficient::Constant(v) = spec.bearings[2].kxy else {
         return Vec::new();
     };
-    let h = 1e-6 * v;
-    let eig = |x: f64| {
-        let mut s = spec.clone();
-        s.bearings[2].kxy = Coefficient::Constant(x);
-        let r = s.build().unwrap();
-        modal_analysis_with(&r, spin, options).unwrap().modes
-    };
-    let (hi, lo) = (eig(v + h), eig(v - h));
-    hi.iter()
-        .zip(&lo)
-        .map(|(a, b)| ((a.eigenvalue - b.eigenvalue) / (2.0 * h)).re)
-        .collect()
+    common::eigenvalue_central_differences(spec, spin, options, (v, 1e-6 * v), |s, x| {
+        s.bearings[2].kxy = Coefficient::Constant(x)
+    })
 }
 
 fn station_sensitivity(c: &mut Criterion) {

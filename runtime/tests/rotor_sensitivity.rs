@@ -11,9 +11,7 @@ mod common;
 use rotorgen::analysis::sensitivity::{
     ModeDerivatives, SensitivityAnalysis, sensitivity_analysis, sensitivity_analysis_with,
 };
-use rotorgen::analysis::{
-    EigenMethod, ModalOptions, ModeWindow, modal_analysis, modal_analysis_with, rpm_to_rad_s,
-};
+use rotorgen::analysis::{EigenMethod, ModalOptions, ModeWindow, rpm_to_rad_s};
 use rotorgen::rotor::{
     Coefficient, MaterialSpec, Rotor, RotorSpec, ShaftSpec, ShearCoefficientSpec, ShearFormula,
     load_station_path, read_station_spec,
@@ -28,10 +26,9 @@ fn station_rotor() -> Rotor {
     load_station_path(std::path::Path::new(path)).unwrap()
 }
 
-/// The rotor with disk 1's `field` (m, it, ip) or a constant coefficient of the first
-/// bearing with one (`kxx`...) set to `v`.
-fn with(spec: &RotorSpec, target: &str, v: f64) -> Rotor {
-    let mut s = spec.clone();
+/// Sets disk 1's `field` (m, it, ip) or the kxy of the first bearing with a constant one to
+/// `v`.
+fn set(s: &mut RotorSpec, target: &str, v: f64) {
     match target {
         "disk.m" => s.disks[1].m = v,
         "disk.it" => s.disks[1].it = v,
@@ -45,7 +42,6 @@ fn with(spec: &RotorSpec, target: &str, v: f64) -> Rotor {
             b.kxy = Coefficient::Constant(v);
         }
     }
-    s.build().unwrap()
 }
 
 #[test]
@@ -77,21 +73,18 @@ fn bearing_and_disk_derivatives_match_central_differences() {
         ("disk.ip", format!("{disk}.ip"), spec.disks[1].ip),
         ("kxy", format!("{bname}.kxy"), kxy),
     ];
+    let dense = ModalOptions::default();
     for (target, key, v) in cases {
-        let h = 1e-6 * v.abs();
-        let hi = modal_analysis(&with(spec, target, v + h), spin)
-            .unwrap()
-            .modes;
-        let lo = modal_analysis(&with(spec, target, v - h), spin)
-            .unwrap()
-            .modes;
-        for (m, (a, b)) in s.modes.iter().zip(hi.iter().zip(&lo)).take(6) {
+        let step = (v, 1e-6 * v.abs());
+        let fds = common::eigenvalue_central_differences(spec, spin, &dense, step, |s, x| {
+            set(s, target, x)
+        });
+        for (m, &fd) in s.modes.iter().zip(&fds).take(6) {
             let ModeDerivatives::Differentiable(ps) = &m.derivatives else {
                 panic!("mode {} not differentiable", m.index)
             };
             let p = ps.iter().find(|p| p.parameter == key).unwrap();
             assert_eq!(p.value, v);
-            let fd = (a.eigenvalue - b.eigenvalue) / (2.0 * h);
             assert!(
                 ((p.d_eigenvalue - fd) * v).norm() <= 1e-6 * m.eigenvalue.norm(),
                 "mode {} ∂λ/∂{key}: exact {}, central difference {fd}",
@@ -264,7 +257,7 @@ fn check_eigenvalue_derivatives(
     s: &SensitivityAnalysis,
     keys: &[&str],
     modes: usize,
-    perturbed: impl Fn(&str, f64) -> Vec<num_complex::Complex64>,
+    central_differences: impl Fn(&str, (f64, f64)) -> Vec<num_complex::Complex64>,
 ) {
     for key in keys {
         let m0 = &s.modes[0];
@@ -272,15 +265,13 @@ fn check_eigenvalue_derivatives(
             panic!("mode 0 not differentiable")
         };
         let v = ps.iter().find(|p| p.parameter == *key).unwrap().value;
-        let h = 1e-5 * v;
-        let (hi, lo) = (perturbed(key, v + h), perturbed(key, v - h));
+        let fds = central_differences(key, (v, 1e-5 * v));
         let mut largest: f64 = 0.0;
-        for (m, (a, b)) in s.modes.iter().zip(hi.iter().zip(&lo)).take(modes) {
+        for (m, &fd) in s.modes.iter().zip(&fds).take(modes) {
             let ModeDerivatives::Differentiable(ps) = &m.derivatives else {
                 panic!("mode {} not differentiable", m.index)
             };
             let p = ps.iter().find(|p| p.parameter == *key).unwrap();
-            let fd = (a - b) / (2.0 * h);
             assert!(
                 ((p.d_eigenvalue - fd) * v).norm() <= 1e-6 * m.eigenvalue.norm(),
                 "mode {} ∂λ/∂{key}: exact {}, central difference {fd}",
@@ -312,14 +303,11 @@ fn shaft_eigenvalue_derivatives_match_central_differences() {
         "shaft[6].id",
         "shaft[7].od",
     ];
-    check_eigenvalue_derivatives(&s, &keys, 6, |key, v| {
-        let r = with_shaft(&spec, key, v).build().unwrap();
-        modal_analysis(&r, spin)
-            .unwrap()
-            .modes
-            .iter()
-            .map(|m| m.eigenvalue)
-            .collect()
+    let dense = ModalOptions::default();
+    check_eigenvalue_derivatives(&s, &keys, 6, |key, step| {
+        common::eigenvalue_central_differences(&spec, spin, &dense, step, |sp, x| {
+            *sp = with_shaft(sp, key, x)
+        })
     });
 }
 
@@ -352,19 +340,13 @@ fn partial_solver_sensitivities_of_the_56_node_rotor_match_central_differences()
         "shaft[15].length",
         "seal.kxy",
     ];
-    check_eigenvalue_derivatives(&s, &keys, 12, |key, v| {
-        let mut sp = spec.clone();
-        if key == "seal.kxy" {
-            sp.bearings[2].kxy = Coefficient::Constant(v);
-        } else {
-            sp = with_shaft(&spec, key, v);
-        }
-        let r = sp.build().unwrap();
-        modal_analysis_with(&r, spin, &options)
-            .unwrap()
-            .modes
-            .iter()
-            .map(|m| m.eigenvalue)
-            .collect()
+    check_eigenvalue_derivatives(&s, &keys, 12, |key, step| {
+        common::eigenvalue_central_differences(&spec, spin, &options, step, |sp, x| {
+            if key == "seal.kxy" {
+                sp.bearings[2].kxy = Coefficient::Constant(x);
+            } else {
+                *sp = with_shaft(sp, key, x);
+            }
+        })
     });
 }

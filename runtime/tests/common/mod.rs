@@ -450,3 +450,32 @@ pub fn chain_model(stations: usize) -> MatrixModel {
         .and_then(|m| m.with_station_positions(&positions))
         .expect("valid chain model")
 }
+
+/// dλ/dp of a station rotor's modes by central differences, `(λ(v + h) − λ(v − h)) / 2h` mode
+/// by mode: `set(spec, x)` sets the parameter p of a copy of `spec` to x, and the rebuilt
+/// rotor's modes are those of `modal_analysis_with(rotor, spin, options)`.
+#[cfg(feature = "files")]
+pub fn eigenvalue_central_differences(
+    spec: &rotorgen::rotor::RotorSpec,
+    spin: f64,
+    options: &rotorgen::analysis::ModalOptions,
+    (v, h): (f64, f64),
+    set: impl Fn(&mut rotorgen::rotor::RotorSpec, f64),
+) -> Vec<num_complex::Complex64> {
+    let eigenvalues = |x: f64| {
+        let mut s = spec.clone();
+        set(&mut s, x);
+        let rotor = s.build().expect("the perturbed rotor builds");
+        rotorgen::analysis::modal_analysis_with(&rotor, spin, options)
+            .expect("the perturbed rotor's modes")
+            .modes
+            .into_iter()
+            .map(|m| m.eigenvalue)
+            .collect::<Vec<_>>()
+    };
+    let (hi, lo) = (eigenvalues(v + h), eigenvalues(v - h));
+    hi.iter()
+        .zip(&lo)
+        .map(|(a, b)| (a - b) / (2.0 * h))
+        .collect()
+}
