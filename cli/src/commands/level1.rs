@@ -169,28 +169,57 @@ fn share(r: &Level1, w: f64) -> f64 {
     w / r.sites.iter().map(|s| s.weight).sum::<f64>()
 }
 
+/// The fragments that word a Level I result, shared by [`summary`] and the report's summary
+/// line.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Wording {
+    /// `threshold Q0 = … N/m`, or `no threshold below Q = … N/m`.
+    pub threshold: String,
+    /// With q_A: `q_A = … N/m` and `log dec …`.
+    pub q_a: Option<(String, String)>,
+    /// `, Q0/q_A = …` with q_A and a threshold, else empty.
+    pub ratio: String,
+}
+
+/// The [`Wording`] of `r`.
+pub fn wording(r: &Level1) -> Wording {
+    let threshold = match r.threshold {
+        Some(t) => format!("threshold Q0 = {} N/m", output::num(t)),
+        None => format!("no threshold below Q = {} N/m", output::num(r.q_max)),
+    };
+    let q_a = match (r.q_a, r.log_dec_at_q_a) {
+        (Some(a), Some(d)) => Some((
+            format!("q_A = {} N/m", output::num(a)),
+            format!("log dec {}", output::fixed(d, 4)),
+        )),
+        _ => None,
+    };
+    let ratio = match (&q_a, r.ratio) {
+        (Some(_), Some(ratio)) => format!(", Q0/q_A = {}", output::fixed(ratio, 3)),
+        _ => String::new(),
+    };
+    Wording {
+        threshold,
+        q_a,
+        ratio,
+    }
+}
+
 /// The threshold, the q_A verdict and the curve.
 pub fn summary(r: &Level1) -> String {
+    let w = wording(r);
     let mut out = match r.threshold {
-        Some(t) => format!(
-            "threshold Q0 = {} N/m (log dec of the least-damped forward mode 0)\n",
-            output::num(t)
+        Some(_) => format!(
+            "{} (log dec of the least-damped forward mode 0)\n",
+            w.threshold
         ),
         None => format!(
-            "no threshold below Q = {} N/m: the least-damped forward mode stays damped\n",
-            output::num(r.q_max)
+            "{}: the least-damped forward mode stays damped\n",
+            w.threshold
         ),
     };
-    if let (Some(a), Some(d)) = (r.q_a, r.log_dec_at_q_a) {
-        out.push_str(&format!(
-            "q_A = {} N/m: log dec {}",
-            output::num(a),
-            output::fixed(d, 4)
-        ));
-        if let Some(ratio) = r.ratio {
-            out.push_str(&format!(", Q0/q_A = {}", output::fixed(ratio, 3)));
-        }
-        out.push('\n');
+    if let Some((q_a, log_dec)) = &w.q_a {
+        out.push_str(&format!("{q_a}: {log_dec}{}\n", w.ratio));
     }
     out.push('\n');
     let rows: Vec<Vec<String>> = r

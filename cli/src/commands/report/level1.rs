@@ -56,27 +56,14 @@ pub(super) fn section(
 /// The summary line: Q0, and Q0/q_A with the log dec at q_A when q_A is declared.
 pub(super) fn summary_line(j: Option<&Level1Json>) -> Option<String> {
     let r = &j?.result;
-    let mut line = match r.threshold {
-        Some(t) => format!(
-            "Level I at {} rpm: threshold Q0 = {} N/m",
-            output::num(r.speed_rpm),
-            output::num(t)
-        ),
-        None => format!(
-            "Level I at {} rpm: no threshold below Q = {} N/m",
-            output::num(r.speed_rpm),
-            output::num(r.q_max)
-        ),
-    };
-    if let (Some(a), Some(d)) = (r.q_a, r.log_dec_at_q_a) {
-        line.push_str(&format!(
-            "; at q_A = {} N/m log dec {}",
-            output::num(a),
-            output::fixed(d, 4)
-        ));
-        if let Some(ratio) = r.ratio {
-            line.push_str(&format!(", Q0/q_A = {}", output::fixed(ratio, 3)));
-        }
+    let w = crate::commands::level1::wording(r);
+    let mut line = format!(
+        "Level I at {} rpm: {}",
+        output::num(r.speed_rpm),
+        w.threshold
+    );
+    if let Some((q_a, log_dec)) = &w.q_a {
+        line.push_str(&format!("; at {q_a} {log_dec}{}", w.ratio));
     }
     Some(line)
 }

@@ -321,3 +321,60 @@ fn small_models_and_all_modes_keep_the_dense_solver() {
     assert!(r.campbell.window.is_empty());
     assert!(!r.page.notes.iter().any(|n| n.contains("partial solver")));
 }
+
+/// The `level1` text and the report's summary line word the threshold and q_A with the same
+/// fragments (`commands::level1::wording`): both, exactly, with and without a threshold and
+/// q_A.
+#[test]
+fn level1_text_and_summary_line_share_their_wording() {
+    use crate::commands::level1::{Level1Json, summary as level1_summary};
+    use rotorgen::analysis::level1::Level1;
+    let result = |threshold: Option<f64>, q_a: Option<f64>| Level1 {
+        speed_rpm: 9000.0,
+        sites: Vec::new(),
+        curve: Vec::new(),
+        threshold,
+        q_max: 1.0e10,
+        q_a,
+        ratio: threshold.zip(q_a).map(|(t, a)| t / a),
+        log_dec_at_q_a: q_a.map(|_| 0.125),
+    };
+    let line = |r: &Level1| {
+        let j = Level1Json {
+            model: "m".into(),
+            result: r.clone(),
+        };
+        super::level1::summary_line(Some(&j)).expect("a line")
+    };
+    let first = |r: &Level1| {
+        level1_summary(r)
+            .lines()
+            .take(2)
+            .collect::<Vec<_>>()
+            .join("|")
+    };
+    let both = result(Some(6.0e4), Some(3.0e4));
+    assert_eq!(
+        line(&both),
+        "Level I at 9000 rpm: threshold Q0 = 60000 N/m; at q_A = 30000 N/m log dec 0.1250, Q0/q_A = 2.000"
+    );
+    assert_eq!(
+        first(&both),
+        "threshold Q0 = 60000 N/m (log dec of the least-damped forward mode 0)|q_A = 30000 N/m: log dec 0.1250, Q0/q_A = 2.000"
+    );
+    let none = result(None, Some(3.0e4));
+    assert_eq!(
+        line(&none),
+        "Level I at 9000 rpm: no threshold below Q = 1.0000e10 N/m; at q_A = 30000 N/m log dec 0.1250"
+    );
+    assert_eq!(
+        first(&none),
+        "no threshold below Q = 1.0000e10 N/m: the least-damped forward mode stays damped|q_A = 30000 N/m: log dec 0.1250"
+    );
+    let bare = result(Some(6.0e4), None);
+    assert_eq!(line(&bare), "Level I at 9000 rpm: threshold Q0 = 60000 N/m");
+    assert_eq!(
+        first(&bare),
+        "threshold Q0 = 60000 N/m (log dec of the least-damped forward mode 0)|"
+    );
+}
