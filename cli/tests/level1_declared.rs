@@ -121,6 +121,25 @@ fn a_model_files_declaration_stands_in_for_the_flags() {
         "--qa",
         "2e5",
     ]));
+    // The report runs the same analysis, at the declared speed.
+    let out = dir.join("report");
+    let o = out.to_str().expect("utf-8");
+    ok(&[
+        "report",
+        p.to_str().expect("utf-8"),
+        "--speeds",
+        "0:30000:7",
+        "--out",
+        o,
+    ]);
+    let results = json(&std::fs::read_to_string(out.join("results.json")).expect("results"));
+    let html = std::fs::read_to_string(out.join("index.html")).expect("page");
+    assert_eq!(
+        results["level1"]["threshold_n_per_m"],
+        flags["threshold_n_per_m"]
+    );
+    assert_eq!(results["level1"]["speed_rpm"], flags["speed_rpm"]);
+    assert!(html.contains("station x2 (share 1.000)"), "no sites");
     // A bad entry is a located error of the file.
     let bad = p.with_file_name("bad.toml");
     std::fs::write(

@@ -87,14 +87,18 @@ fn named_sites(model: &Loaded, at: &str) -> Result<Vec<CouplingSite>> {
 
 /// The Level I analysis a station or model file declares (`[[cross_coupling]]`, `[level1]`).
 #[derive(Default)]
-struct Declared {
-    sites: Vec<CouplingSite>,
-    speed_rpm: Option<f64>,
-    q_a: Option<f64>,
+pub(crate) struct Declared {
+    /// The `[[cross_coupling]]` sites (empty without entries).
+    pub(crate) sites: Vec<CouplingSite>,
+    /// `[level1].speed_rpm`, else the top of the operating range (with a declaration).
+    pub(crate) speed_rpm: Option<f64>,
+    /// `[level1].qa`.
+    pub(crate) q_a: Option<f64>,
 }
 
 impl Declared {
-    fn of(model: &Loaded) -> Self {
+    /// The declaration of `model` (none for a matrix file or a built-in without one).
+    pub(crate) fn of(model: &Loaded) -> Self {
         if let Some(r) = model.rotor() {
             return Declared {
                 sites: r.cross_coupling_sites(),

@@ -62,7 +62,7 @@ pub struct Report {
     /// The static load under gravity (`static --json`), or null when K is singular.
     #[serde(default)]
     pub static_load: Option<crate::commands::static_load::StaticJson>,
-    /// Level I stability (`level1 --json`) for a station file that declares
+    /// Level I stability (`level1 --json`) for a station or model file that declares
     /// `[[cross_coupling]]`, else null.
     #[serde(default)]
     pub level1: Option<crate::commands::level1::Level1Json>,

@@ -1,5 +1,5 @@
-//! The report's Level I stability (API 617 style), for a station file that declares its
-//! cross-coupling (`[[cross_coupling]]`, optionally `[level1]`): log dec of the least-damped
+//! The report's Level I stability (API 617 style), for a station or model file that declares
+//! its cross-coupling (`[[cross_coupling]]`, optionally `[level1]`): log dec of the least-damped
 //! forward mode against Q, the threshold Q0 and, given q_A, Q0/q_A and the log dec at q_A.
 
 use maud::{Markup, html};
@@ -19,12 +19,12 @@ pub(super) fn section(
     figures: &mut Vec<Figure>,
     notes: &mut Vec<String>,
 ) -> Option<Level1Json> {
-    let rotor = model.rotor()?;
-    if rotor.spec().cross_coupling.is_empty() {
+    let declared = level1::Declared::of(model);
+    if declared.sites.is_empty() {
         return None;
     }
     let req = Request {
-        speed_rpm: Some(rotor.level1_speed_rpm().unwrap_or(operating_top_rpm)),
+        speed_rpm: Some(declared.speed_rpm.unwrap_or(operating_top_rpm)),
         at: None,
         q_a: None,
         q_max: DEFAULT_Q_MAX,
@@ -81,7 +81,7 @@ pub(super) fn html(r: &Report, figure: impl Fn(&Figure) -> Markup) -> Markup {
             "Cross-coupled stiffness Q (kxy = Q, kyx = −Q) at "
             @for (i, s) in l.sites.iter().enumerate() {
                 @if i > 0 { ", " }
-                "node " (s.station) " (share " (output::fixed(s.weight / total, 3)) ")"
+                "station " (s.station) " (share " (output::fixed(s.weight / total, 3)) ")"
             }
             ", at " (output::num(l.speed_rpm)) " rpm: "
             @match l.threshold {
