@@ -1131,6 +1131,32 @@ mod tests {
         assert!(!code.contains("fn description"));
     }
 
+    /// `fn bearings` lists every declared bearing; `fn seals` names those declared as seals,
+    /// and is left out (the trait's default: none) when there are none.
+    #[test]
+    fn seals_are_listed_when_declared() {
+        let with = |seal: bool| {
+            let mut d = derivation();
+            d.bearings = vec![crate::DerivedBearing {
+                name: "b".into(),
+                x: 0,
+                y: 1,
+                coefficients: crate::BearingDecl::FIELDS.map(|f| format!("b.{f}")),
+                seal,
+            }];
+            pretty(&generate(&d, &Options::new("Two", &d.names)).unwrap()).unwrap()
+        };
+        let bearing = with(false);
+        assert!(bearing.contains("name: \"b\","), "{bearing}");
+        assert!(!bearing.contains("fn seals"), "{bearing}");
+        let seal = with(true);
+        assert!(seal.contains("name: \"b\","), "{seal}");
+        assert!(
+            seal.contains("fn seals(&self) -> &'static [&'static str] {\n        &[\"b\"]\n    }"),
+            "{seal}"
+        );
+    }
+
     #[test]
     fn metadata_is_emitted_when_declared() {
         let d = derivation();

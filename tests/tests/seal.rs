@@ -187,6 +187,9 @@ fn a_macro_seal_gives_the_map_of_a_model_file_seal() {
     let file = load_model("seal.toml", FILE).unwrap();
     let kinds: Vec<BearingKind> = file.declared_bearings().iter().map(|b| b.kind).collect();
     assert_eq!(kinds, [BearingKind::Bearing, BearingKind::Seal]);
+    // The derivation carries the kind, so the code generated from the file declares it too.
+    let seals: Vec<bool> = file.derivation().bearings.iter().map(|b| b.seal).collect();
+    assert_eq!(seals, [false, true]);
     let from_file = ucs_map(&file, &range()).unwrap();
     let from_macro = ucs_map(&with_seal(), &range()).unwrap();
     assert!(same_map(&from_file, &from_macro));
