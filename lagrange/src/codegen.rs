@@ -820,7 +820,7 @@ fn system_matrices_fn(n: usize, filled: bool, opts: &Options) -> TokenStream {
 }
 
 /// `fn bearings`, when the model declares any: each bearing's name, coordinate pair and
-/// coefficient keys.
+/// coefficient keys; and `fn seals`, the names of those declared as seals, when there are any.
 fn bearings_fn(bearings: &[crate::DerivedBearing], opts: &Options) -> TokenStream {
     if bearings.is_empty() {
         return TokenStream::new();
@@ -835,10 +835,23 @@ fn bearings_fn(bearings: &[crate::DerivedBearing], opts: &Options) -> TokenStrea
         let keys = b.coefficients.iter().map(|k| str_lit(k));
         quote!(#krate::BearingInfo { name: #name, x: #x, y: #y, coefficients: [#(#keys),*] },)
     });
+    let seals: Vec<Literal> = bearings
+        .iter()
+        .filter(|b| b.seal)
+        .map(|b| str_lit(&b.name))
+        .collect();
+    let seals_fn = (!seals.is_empty()).then(|| {
+        quote! {
+            fn seals(&self) -> &'static [&'static str] {
+                &[#(#seals),*]
+            }
+        }
+    });
     quote! {
         fn bearings(&self) -> &'static [#krate::BearingInfo] {
             &[#(#items)*]
         }
+        #seals_fn
     }
 }
 
@@ -1116,6 +1129,32 @@ mod tests {
         // no metadata declared: the trait's defaults stay
         assert!(!code.contains("fn speed_range_rpm"));
         assert!(!code.contains("fn description"));
+    }
+
+    /// `fn bearings` lists every declared bearing; `fn seals` names those declared as seals,
+    /// and is left out (the trait's default: none) when there are none.
+    #[test]
+    fn seals_are_listed_when_declared() {
+        let with = |seal: bool| {
+            let mut d = derivation();
+            d.bearings = vec![crate::DerivedBearing {
+                name: "b".into(),
+                x: 0,
+                y: 1,
+                coefficients: crate::BearingDecl::FIELDS.map(|f| format!("b.{f}")),
+                seal,
+            }];
+            pretty(&generate(&d, &Options::new("Two", &d.names)).unwrap()).unwrap()
+        };
+        let bearing = with(false);
+        assert!(bearing.contains("name: \"b\","), "{bearing}");
+        assert!(!bearing.contains("fn seals"), "{bearing}");
+        let seal = with(true);
+        assert!(seal.contains("name: \"b\","), "{seal}");
+        assert!(
+            seal.contains("fn seals(&self) -> &'static [&'static str] {\n        &[\"b\"]\n    }"),
+            "{seal}"
+        );
     }
 
     #[test]

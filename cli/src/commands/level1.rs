@@ -1,7 +1,7 @@
 //! `rotorgen level1 MODEL --speed-rpm S --at STATIONS [--qa VALUE]`: Level I stability (API
 //! 617 style), the cross-coupled stiffness Q at the named stations swept to the threshold Q0
-//! where the least-damped forward mode reaches log dec 0. A station file's `[[cross_coupling]]`
-//! and `[level1]` stand in for `--at`, `--qa` and `--speed-rpm`.
+//! where the least-damped forward mode reaches log dec 0. A station or model file's
+//! `[[cross_coupling]]` and `[level1]` stand in for `--at`, `--qa` and `--speed-rpm`.
 
 use std::path::Path;
 
@@ -29,8 +29,8 @@ pub struct Level1Json {
     pub result: Level1,
 }
 
-/// Where Q acts, at what speed, and q_A: the command line's, else the station file's
-/// declaration (`[[cross_coupling]]`, `[level1]`).
+/// Where Q acts, at what speed, and q_A: the command line's, else the station or model
+/// file's declaration (`[[cross_coupling]]`, `[level1]`).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Request<'a> {
     /// `--speed-rpm`: default `[level1].speed_rpm`, else the top of the operating range.
@@ -48,23 +48,23 @@ pub struct Request<'a> {
 /// equal shares; the file's `[[cross_coupling]]` entries by their `weight`s, else the same
 /// way.
 pub fn analyse(model: &Loaded, req: &Request<'_>) -> Result<Level1> {
-    let rotor = model.rotor();
+    let declared = Declared::of(model);
     let speed_rpm = match req.speed_rpm {
         Some(s) => check_speed("speed-rpm", s)?,
-        None => rotor.and_then(|r| r.level1_speed_rpm()).ok_or_else(|| {
+        None => declared.speed_rpm.ok_or_else(|| {
             CliError::Argument(
-                "give --speed-rpm: the model declares no Level I speed (`[level1].speed_rpm` or `operating_range_rpm` in a station file)".into(),
+                "give --speed-rpm: the model declares no Level I speed (`[level1].speed_rpm` or `operating_range_rpm` in a station or model file)".into(),
             )
         })?,
     };
     let sites = match req.at {
         Some(at) => named_sites(model, at)?,
-        None => declared_sites(model)?,
+        None => declared_sites(model, declared.sites)?,
     };
     let opts = Level1Options {
         spin: rpm_to_rad_s(speed_rpm),
         sites,
-        q_a: req.q_a.or_else(|| rotor.and_then(|r| r.level1_qa())),
+        q_a: req.q_a.or(declared.q_a),
         q_max: req.q_max,
     };
     level1(model.as_dyn(), &opts).map_err(|e| model.analysis_error(e))
@@ -85,12 +85,37 @@ fn named_sites(model: &Loaded, at: &str) -> Result<Vec<CouplingSite>> {
     Ok(sites)
 }
 
-/// The station file's `[[cross_coupling]]` sites.
-fn declared_sites(model: &Loaded) -> Result<Vec<CouplingSite>> {
-    let sites = model
-        .rotor()
-        .map(|r| r.cross_coupling_sites())
-        .unwrap_or_default();
+/// The Level I analysis a station or model file declares (`[[cross_coupling]]`, `[level1]`).
+#[derive(Default)]
+pub(crate) struct Declared {
+    /// The `[[cross_coupling]]` sites (empty without entries).
+    pub(crate) sites: Vec<CouplingSite>,
+    /// `[level1].speed_rpm`, else the top of the operating range (with a declaration).
+    pub(crate) speed_rpm: Option<f64>,
+    /// `[level1].qa`.
+    pub(crate) q_a: Option<f64>,
+}
+
+impl Declared {
+    /// The declaration of `model` (none for a matrix file or a built-in without one).
+    pub(crate) fn of(model: &Loaded) -> Self {
+        if let Some(r) = model.rotor() {
+            return Declared {
+                sites: r.cross_coupling_sites(),
+                speed_rpm: r.level1_speed_rpm(),
+                q_a: r.level1_qa(),
+            };
+        }
+        model.meta().map_or_else(Declared::default, |m| Declared {
+            sites: m.cross_coupling_sites().to_vec(),
+            speed_rpm: m.level1_speed_rpm(),
+            q_a: m.level1_qa(),
+        })
+    }
+}
+
+/// The file's `[[cross_coupling]]` sites, which must not be empty.
+fn declared_sites(model: &Loaded, sites: Vec<CouplingSite>) -> Result<Vec<CouplingSite>> {
     if sites.is_empty() {
         return Err(CliError::Argument(format!(
             "give --at: {} declares no `[[cross_coupling]]` (the stations the cross-coupling acts at)",
@@ -148,28 +173,57 @@ fn share(r: &Level1, w: f64) -> f64 {
     w / r.sites.iter().map(|s| s.weight).sum::<f64>()
 }
 
+/// The fragments that word a Level I result, shared by [`summary`] and the report's summary
+/// line.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Wording {
+    /// `threshold Q0 = … N/m`, or `no threshold below Q = … N/m`.
+    pub threshold: String,
+    /// With q_A: `q_A = … N/m` and `log dec …`.
+    pub q_a: Option<(String, String)>,
+    /// `, Q0/q_A = …` with q_A and a threshold, else empty.
+    pub ratio: String,
+}
+
+/// The [`Wording`] of `r`.
+pub fn wording(r: &Level1) -> Wording {
+    let threshold = match r.threshold {
+        Some(t) => format!("threshold Q0 = {} N/m", output::num(t)),
+        None => format!("no threshold below Q = {} N/m", output::num(r.q_max)),
+    };
+    let q_a = match (r.q_a, r.log_dec_at_q_a) {
+        (Some(a), Some(d)) => Some((
+            format!("q_A = {} N/m", output::num(a)),
+            format!("log dec {}", output::fixed(d, 4)),
+        )),
+        _ => None,
+    };
+    let ratio = match (&q_a, r.ratio) {
+        (Some(_), Some(ratio)) => format!(", Q0/q_A = {}", output::fixed(ratio, 3)),
+        _ => String::new(),
+    };
+    Wording {
+        threshold,
+        q_a,
+        ratio,
+    }
+}
+
 /// The threshold, the q_A verdict and the curve.
 pub fn summary(r: &Level1) -> String {
+    let w = wording(r);
     let mut out = match r.threshold {
-        Some(t) => format!(
-            "threshold Q0 = {} N/m (log dec of the least-damped forward mode 0)\n",
-            output::num(t)
+        Some(_) => format!(
+            "{} (log dec of the least-damped forward mode 0)\n",
+            w.threshold
         ),
         None => format!(
-            "no threshold below Q = {} N/m: the least-damped forward mode stays damped\n",
-            output::num(r.q_max)
+            "{}: the least-damped forward mode stays damped\n",
+            w.threshold
         ),
     };
-    if let (Some(a), Some(d)) = (r.q_a, r.log_dec_at_q_a) {
-        out.push_str(&format!(
-            "q_A = {} N/m: log dec {}",
-            output::num(a),
-            output::fixed(d, 4)
-        ));
-        if let Some(ratio) = r.ratio {
-            out.push_str(&format!(", Q0/q_A = {}", output::fixed(ratio, 3)));
-        }
-        out.push('\n');
+    if let Some((q_a, log_dec)) = &w.q_a {
+        out.push_str(&format!("{q_a}: {log_dec}{}\n", w.ratio));
     }
     out.push('\n');
     let rows: Vec<Vec<String>> = r
@@ -188,4 +242,16 @@ pub fn summary(r: &Level1) -> String {
         &rows,
     ));
     out
+}
+
+/// Runs `rotorgen level1` on its parsed arguments.
+pub fn run_args(a: &crate::args::Level1Args, json: bool) -> Result<String> {
+    let m = crate::load(&a.model)?;
+    let req = Request {
+        speed_rpm: a.speed_rpm,
+        at: a.at.as_deref(),
+        q_a: a.qa,
+        q_max: a.q_max,
+    };
+    run(&m, &req, a.plot.as_deref(), json)
 }
