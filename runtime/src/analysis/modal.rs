@@ -287,14 +287,7 @@ pub(crate) fn modal_partial(
     let band = band.unwrap_or_else(|| band_of(mats));
     let pencil = BandedPencil::new(mats, spin, band);
     if !pencil.all_finite() {
-        for (name, x) in [
-            ("M", &mats.mass),
-            ("C", &mats.damping),
-            ("G", &mats.gyroscopic),
-            ("K", &mats.stiffness),
-        ] {
-            check_finite(name, x)?;
-        }
+        mats.check_finite()?;
     }
     let mut partial = partial_eigenpairs(&pencil, spin, request, warm.as_deref())?;
     let next = Arc::new(std::mem::take(&mut partial.next));
