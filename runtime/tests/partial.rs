@@ -420,25 +420,37 @@ fn warm_started_campbell_equals_cold_per_speed_solves() {
 }
 
 /// The 56-node station rotor (bearings and seals with damping) has overdamped, real
-/// eigenvalues among its lowest ones at 6000 rpm: the first Krylov run finds fewer than the 12
-/// modes asked for, and the next, larger run (started from the first one's Ritz vectors) must
-/// still give exactly the dense solver's modes and real eigenvalues inside the window.
+/// eigenvalues among its lowest ones at 6000 rpm. They take Krylov slots: the run widens its
+/// wanted set to hold the 13 modes the window needs (one run); a run too small for that (a
+/// given subspace of 12) finds fewer and the next, larger run (started from the first one's
+/// Ritz vectors) must finish. Both give exactly the dense solver's modes and real eigenvalues
+/// inside the window.
 #[test]
-fn overdamped_eigenvalues_enlarge_the_run_without_losing_modes() {
+fn overdamped_eigenvalues_widen_the_run_without_losing_modes() {
     let spec = rotorgen::rotor::read_station_spec("bench.toml", &common::station_rotor_56())
         .expect("the bench rotor reads");
     let rotor = spec.build().expect("the bench rotor builds");
     let spin = 6000.0 * std::f64::consts::PI / 30.0;
-    let partial = modal_analysis_with(&rotor, spin, &krylov(ModeWindow::lowest(12))).unwrap();
-    assert!(partial.modes.len() >= 12);
-    assert!(
-        !partial.real_eigenvalues.is_empty(),
-        "the case has real eigenvalues in the window"
-    );
     let dense = modal_analysis_with(&rotor, spin, &ModalOptions::all_modes()).unwrap();
-    // Stiff bearings next to a soft shaft: the modes' error bounds (not their errors, which
-    // the comparison checks to 1e-9) reach 1.1e-7 relative here.
-    assert_matches_dense_within(&partial, &dense, 0.0, 1e-6);
+    let small = ModalOptions {
+        krylov: KrylovSettings {
+            subspace: Some(12),
+            enlargements: 4,
+        },
+        ..krylov(ModeWindow::lowest(12))
+    };
+    for (options, runs) in [(krylov(ModeWindow::lowest(12)), 1), (small, 2)] {
+        let partial = modal_analysis_with(&rotor, spin, &options).unwrap();
+        assert!(partial.modes.len() >= 12);
+        assert!(
+            !partial.real_eigenvalues.is_empty(),
+            "the case has real eigenvalues in the window"
+        );
+        assert_eq!(partial.window.unwrap().krylov_runs, runs);
+        // Stiff bearings next to a soft shaft: the modes' error bounds (not their errors,
+        // which the comparison checks to 1e-9) reach 1.1e-7 relative here.
+        assert_matches_dense_within(&partial, &dense, 0.0, 1e-6);
+    }
 }
 
 /// A sweep continues each speed's eigenpairs to the next (refined there, the count replayed

@@ -106,6 +106,9 @@ pub(crate) struct Ritz {
 pub(crate) struct KrylovSize {
     /// Eigenvalues wanted (the largest |θ|, counted with conjugates).
     pub wanted: usize,
+    /// Complex pairs wanted among them at least: real eigenvalues that take slots widen the
+    /// wanted ones, up to the basis less four ([`wanted_groups`]).
+    pub pairs: usize,
     /// Basis size.
     pub basis: usize,
     /// Restarts at most.
@@ -154,7 +157,7 @@ pub(crate) fn krylov_schur(
             }
             r.norm() / nn.sqrt()
         };
-        let wanted = take_count(&groups, size.wanted.min(m));
+        let wanted = wanted_groups(&groups, size, m);
         let converged: Vec<bool> = groups[..wanted]
             .iter()
             .map(|g| residual(g) <= RITZ_TOLERANCE * g.theta.norm())
@@ -171,8 +174,9 @@ pub(crate) fn krylov_schur(
         }
         // Keep the wanted groups and half the rest, leaving room to extend (two columns at
         // least: a kept pair must not fill the basis).
-        let mut keep = take_count(&groups, (size.wanted + (m - size.wanted.min(m)) / 2).min(m));
         let held = |k: usize| groups[..k].iter().map(|g| g.count).sum::<usize>();
+        let slots = held(wanted).min(m);
+        let mut keep = take_count(&groups, (slots + (m - slots) / 2).min(m));
         while keep > 1 && held(keep) + 2 > m {
             keep -= 1;
         }
@@ -411,6 +415,21 @@ fn sorted_groups(eig: &SmallEig) -> Vec<Group> {
 }
 
 /// The number of leading groups that hold at least `count` eigenvalues.
+/// The leading groups wanted: those holding `size.wanted` slots, and more while fewer than
+/// `size.pairs` of them are complex pairs, within `m − 4` slots.
+fn wanted_groups(groups: &[Group], size: KrylovSize, m: usize) -> usize {
+    let mut k = take_count(groups, size.wanted.min(m));
+    let mut slots: usize = groups[..k].iter().map(|g| g.count).sum();
+    let mut pairs = groups[..k].iter().filter(|g| g.count == 2).count();
+    let cap = m.saturating_sub(4);
+    while pairs < size.pairs && k < groups.len() && slots + groups[k].count <= cap {
+        slots += groups[k].count;
+        pairs += usize::from(groups[k].count == 2);
+        k += 1;
+    }
+    k
+}
+
 fn take_count(groups: &[Group], count: usize) -> usize {
     let mut total = 0;
     for (i, g) in groups.iter().enumerate() {

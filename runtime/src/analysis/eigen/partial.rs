@@ -179,7 +179,9 @@ pub(crate) fn partial_eigenpairs(
         let op = shift_invert(pencil, &mut rho, scale, speed)?;
         let size = KrylovSize {
             wanted,
-            basis: (wanted + (wanted / 2).max(16)).min(dim),
+            // The lowest `min_modes` and the next (the window's radius is half-way to it).
+            pairs: request.min_modes + 1,
+            basis: (wanted + (wanted / 2).max(24)).min(dim),
             restarts: 40,
         };
         let start = match attempt {
