@@ -361,15 +361,15 @@ fn beyond(found: &[Complex64], pairs: &[Ritz], radius: f64) -> Vec<Complex64> {
 /// The refined pairs a neighbouring speed continues: those inside `radius` and the first
 /// mode beyond it when the window holds the lowest `min_modes` modes.
 fn carried_pairs(refined: &[Refined], radius: f64, request: PartialRequest) -> Vec<Ritz> {
-    let next = (request.min_modes > 0)
-        .then(|| {
-            refined
-                .iter()
-                .filter(|r| r.lambda.im > 0.0 && r.lambda.norm() >= radius)
-                .map(|r| r.lambda.norm())
-                .fold(f64::INFINITY, f64::min)
-        })
-        .unwrap_or(0.0);
+    let next = if request.min_modes > 0 {
+        refined
+            .iter()
+            .filter(|r| r.lambda.im > 0.0 && r.lambda.norm() >= radius)
+            .map(|r| r.lambda.norm())
+            .fold(f64::INFINITY, f64::min)
+    } else {
+        0.0
+    };
     refined
         .iter()
         .filter(|r| r.lambda.norm() < radius || r.lambda.norm() <= next)
