@@ -209,16 +209,7 @@ fn struct_item(input: ParseStream) -> syn::Result<Item> {
         let value: Expr = input.parse()?;
         Ok(Item::Energy { key, value })
     } else if k == symbol::FORCE {
-        let content;
-        parenthesized!(content in input);
-        let coordinate: Ident = content.parse()?;
-        let _ = content.parse::<Option<Token![,]>>()?;
-        if !content.is_empty() {
-            return Err(content.error("expected one coordinate: `force(q) = expr`"));
-        }
-        input.parse::<Token![=]>()?;
-        let value: Expr = input.parse()?;
-        Ok(Item::Force { coordinate, value })
+        force_item(input)
     } else if k == symbol::BEARING || k == symbol::SEAL {
         let content;
         let paren = parenthesized!(content in input);
@@ -246,37 +237,9 @@ fn struct_item(input: ParseStream) -> syn::Result<Item> {
             span: (key.span(), paren.span.close()),
         })
     } else if k == symbol::DEFINE {
-        let content;
-        parenthesized!(content in input);
-        let name: Ident = content.parse()?;
-        content.parse::<Token![=]>()?;
-        let value: Expr = content.parse()?;
-        let _ = content.parse::<Option<Token![,]>>()?;
-        if !content.is_empty() {
-            return Err(content.error("expected one definition: `define(name = expr)`"));
-        }
-        Ok(Item::Define { name, value })
+        define_item(input)
     } else if k == symbol::EQUATION {
-        let content;
-        parenthesized!(content in input);
-        let coordinate: Ident = content.parse()?;
-        if !content.is_empty() {
-            return Err(content.error("expected one coordinate: `equation(q) = lhs => rhs`"));
-        }
-        input.parse::<Token![=]>()?;
-        let lhs: Expr = input.parse()?;
-        if !input.peek(Token![=>]) {
-            return Err(
-                input.error("expected `=>` between the two sides: `equation(q) = lhs => rhs`")
-            );
-        }
-        input.parse::<Token![=>]>()?;
-        let rhs: Expr = input.parse()?;
-        Ok(Item::Equation {
-            coordinate,
-            lhs,
-            rhs,
-        })
+        equation_item(input)
     } else if k == symbol::DESCRIPTION
         || k == symbol::SPEED_RANGE_RPM
         || k == symbol::OPERATING_RANGE_RPM
@@ -291,6 +254,56 @@ fn struct_item(input: ParseStream) -> syn::Result<Item> {
     } else {
         Err(unknown_key(&key, "on a model", &symbol::STRUCT_KEYS))
     }
+}
+
+/// `force(q) = expr`, after the key.
+fn force_item(input: ParseStream) -> syn::Result<Item> {
+    let content;
+    parenthesized!(content in input);
+    let coordinate: Ident = content.parse()?;
+    let _ = content.parse::<Option<Token![,]>>()?;
+    if !content.is_empty() {
+        return Err(content.error("expected one coordinate: `force(q) = expr`"));
+    }
+    input.parse::<Token![=]>()?;
+    let value: Expr = input.parse()?;
+    Ok(Item::Force { coordinate, value })
+}
+
+/// `define(name = expr)`, after the key.
+fn define_item(input: ParseStream) -> syn::Result<Item> {
+    let content;
+    parenthesized!(content in input);
+    let name: Ident = content.parse()?;
+    content.parse::<Token![=]>()?;
+    let value: Expr = content.parse()?;
+    let _ = content.parse::<Option<Token![,]>>()?;
+    if !content.is_empty() {
+        return Err(content.error("expected one definition: `define(name = expr)`"));
+    }
+    Ok(Item::Define { name, value })
+}
+
+/// `equation(q) = lhs => rhs`, after the key.
+fn equation_item(input: ParseStream) -> syn::Result<Item> {
+    let content;
+    parenthesized!(content in input);
+    let coordinate: Ident = content.parse()?;
+    if !content.is_empty() {
+        return Err(content.error("expected one coordinate: `equation(q) = lhs => rhs`"));
+    }
+    input.parse::<Token![=]>()?;
+    let lhs: Expr = input.parse()?;
+    if !input.peek(Token![=>]) {
+        return Err(input.error("expected `=>` between the two sides: `equation(q) = lhs => rhs`"));
+    }
+    input.parse::<Token![=>]>()?;
+    let rhs: Expr = input.parse()?;
+    Ok(Item::Equation {
+        coordinate,
+        lhs,
+        rhs,
+    })
 }
 
 /// Three comma-separated parts: two coordinates and a third of type `T`.

@@ -210,14 +210,7 @@ pub(crate) fn partial_eigenpairs(
                     found.len(),
                     request.min_modes
                 );
-                // Overdamped (real) eigenvalues took slots: ask for two more per missing
-                // mode (and a margin), starting from what this run found.
-                let modes = ritz
-                    .iter()
-                    .filter(|r| r.lambda.im > 0.0 && !is_rigid_body(r.lambda, rigid))
-                    .count();
-                let deficit = (request.min_modes + 1).saturating_sub(modes);
-                wanted = (wanted + 2 * deficit + 8).min(dim);
+                wanted = enlarged_for_modes(&ritz, rigid, request, wanted).min(dim);
                 carried = Some(warm_start(
                     ritz.iter().map(|r| (r.lambda, &r.shape[..])),
                     scale,
@@ -234,16 +227,11 @@ pub(crate) fn partial_eigenpairs(
                     trace,
                     outside: beyond(&found, &pairs, radius),
                     pairs,
-                    rigid: found
-                        .iter()
-                        .copied()
-                        .filter(|l| is_rigid_body(*l, rigid))
-                        .collect(),
+                    rigid: Vec::new(),
                     shift: op.sigma(),
                     scale,
                 };
-                let mut out = assemble(refined, found, radius, rigid, op.sigma());
-                out.next = next;
+                let mut out = proved(refined, found, radius, rigid, next);
                 out.krylov_runs = attempt + 1;
                 return Ok(out);
             }
@@ -314,14 +302,42 @@ fn continued(
     let next = SweepState {
         trace: count.trace,
         pairs: carried_pairs(&refined, radius, request),
-        rigid: state.rigid.clone(),
+        rigid: Vec::new(),
         outside: state.outside.clone(),
         shift: state.shift,
         scale: state.scale,
     };
-    let mut out = assemble(refined, found, radius, rigid, state.shift);
+    Some(proved(refined, found, radius, rigid, next))
+}
+
+/// The result of a window proved complete, with what the next speed continues from (`next`,
+/// its rigid-body values taken from `found`).
+fn proved(
+    refined: Vec<Refined>,
+    found: Vec<Complex64>,
+    radius: f64,
+    rigid: f64,
+    mut next: SweepState,
+) -> PartialEigen {
+    next.rigid = found
+        .iter()
+        .copied()
+        .filter(|l| is_rigid_body(*l, rigid))
+        .collect();
+    let mut out = assemble(refined, found, radius, rigid, next.shift);
     out.next = next;
-    Some(out)
+    out
+}
+
+/// The next run's wanted count when this one found too few modes (overdamped, real
+/// eigenvalues took slots): two more per missing mode, and a margin.
+fn enlarged_for_modes(ritz: &[Ritz], rigid: f64, request: PartialRequest, wanted: usize) -> usize {
+    let modes = ritz
+        .iter()
+        .filter(|r| r.lambda.im > 0.0 && !is_rigid_body(r.lambda, rigid))
+        .count();
+    let deficit = (request.min_modes + 1).saturating_sub(modes);
+    wanted + 2 * deficit + 8
 }
 
 /// Backward error under which a continued pair counts as converged (a continued pair that
