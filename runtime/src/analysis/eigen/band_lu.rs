@@ -5,9 +5,10 @@
 //! Row-major, real and imaginary parts apart (the elimination's row updates are then plain
 //! real `axpy`s the compiler vectorizes): row `i` keeps columns `i − kl ..= i + ku + kl`, entry
 //! (i, j) at `i · w + j + kl − i` with `w = 2kl + ku + 1`; the last `kl` columns of a row hold
-//! the fill of the row interchanges. After the elimination the upper part holds U and column
-//! `c` of row `r > c` the multiplier of step `c`. The row swaps are applied to the right-hand
-//! side step by step when solving, as LAPACK does, so earlier multipliers never move.
+//! the fill of the row interchanges. After the elimination the upper part holds U; the
+//! multipliers of step `c` are kept apart, contiguous (`kl` per step), for the solves. The row
+//! swaps are applied to the right-hand side step by step when solving, as LAPACK does, so
+//! earlier multipliers never move.
 //!
 //! A factorization at a real point keeps no imaginary part and solves in real arithmetic
 //! ([`BandLu::solve_real`]). One [`BandLu`] is a workspace: refactoring reuses its storage.
@@ -26,15 +27,73 @@ pub(crate) struct BandLu {
     ku: usize,
     re: Vec<f64>,
     im: Vec<f64>,
+    /// The multipliers of step `c` at `c · kl ..`, for rows `c + 1 ..`.
+    l_re: Vec<f64>,
+    l_im: Vec<f64>,
+    /// The pivot row of the current step (a copy, so that the rows below update without
+    /// borrowing the factor twice).
+    u_re: Vec<f64>,
+    u_im: Vec<f64>,
     pivots: Vec<usize>,
+    /// The last column of row `i` of U that can be nonzero (`i + ku` without interchanges,
+    /// up to `i + kl + ku` with them: LAPACK's `JU`), so that no step updates known zeros.
+    u_last: Vec<usize>,
     /// 1 / U_ii (real and imaginary parts).
     inv_re: Vec<f64>,
     inv_im: Vec<f64>,
+    /// The symmetric scaling of [`fill_scaled`](Self::fill_scaled): `d_j` at `kl + j`, 1
+    /// in the `kl` places before and the `ku` after (the band's columns outside the matrix).
+    scale: Vec<f64>,
+    /// `Σ log₂ d_j`.
+    scale_exponent: i64,
+    /// The factored matrix is `D A D`.
+    scaled: bool,
     /// The matrix is real (no imaginary part stored or used).
     real: bool,
     /// Smallest |U_ii| over the largest |A_ij|: near ε the matrix is numerically singular
     /// (0 after a [`fill`](Self::fill) without `largest`).
     pub pivot_ratio: f64,
+}
+
+/// A product of complex numbers with its binary exponent kept apart (no overflow or
+/// underflow however many factors), for logarithms of determinants.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct ScaledProduct {
+    value: Complex64,
+    exponent: i64,
+}
+
+impl Default for ScaledProduct {
+    fn default() -> Self {
+        ScaledProduct {
+            value: Complex64::new(1.0, 0.0),
+            exponent: 0,
+        }
+    }
+}
+
+impl ScaledProduct {
+    /// Multiplies by `z` (finite, nonzero).
+    #[inline]
+    pub(crate) fn mul(&mut self, z: Complex64) {
+        let v = self.value * z;
+        // Keep the larger part's binary exponent at 0: the scaling by a power of two is exact.
+        let big = v.re.abs().max(v.im.abs());
+        let e = ((big.to_bits() >> 52) & 0x7ff) as i64 - 1023;
+        if e.abs() > 64 && big.is_normal() {
+            self.value = v * power_of_two(-e);
+            self.exponent += e;
+        } else {
+            self.value = v;
+        }
+    }
+
+    /// `ln` of the product: `ln|·|` as the real part, the argument in (−π, π] as the
+    /// imaginary part.
+    pub(crate) fn ln(&self) -> Complex64 {
+        let l = self.value.ln();
+        Complex64::new(l.re + self.exponent as f64 * std::f64::consts::LN_2, l.im)
+    }
 }
 
 impl BandLu {
@@ -47,9 +106,17 @@ impl BandLu {
             ku,
             re: vec![0.0; n * w],
             im: vec![0.0; n * w],
+            l_re: vec![0.0; n * kl],
+            l_im: vec![0.0; n * kl],
+            u_re: vec![0.0; kl + ku],
+            u_im: vec![0.0; kl + ku],
             pivots: (0..n).collect(),
+            u_last: vec![0; n],
             inv_re: vec![0.0; n],
             inv_im: vec![0.0; n],
+            scale: vec![1.0; n + kl + ku],
+            scale_exponent: 0,
+            scaled: false,
             real: true,
             pivot_ratio: 1.0,
         }
@@ -74,6 +141,39 @@ impl BandLu {
         &mut self,
         real: bool,
         largest: bool,
+        row: impl FnMut(usize, &mut [f64], &mut [f64]),
+    ) -> f64 {
+        self.scaled = false;
+        self.fill_rows(real, largest, row)
+    }
+
+    /// [`fill`](Self::fill) of `D A D` instead of A (no largest entry): `d_j` the power of
+    /// two nearest `1/√size(j)`, `size(j)` a reference size of row and column j (a zero or
+    /// non-finite one leaves them unscaled). Powers of two scale exactly, so this only
+    /// changes the pivots: rows of very different sizes (translations beside rotations)
+    /// otherwise force row interchanges at most steps, and with them fill that doubles the
+    /// elimination's work. The solves and [`log_det`](Self::log_det) undo the scaling.
+    pub(crate) fn fill_scaled(
+        &mut self,
+        real: bool,
+        size: impl Fn(usize) -> f64,
+        row: impl FnMut(usize, &mut [f64], &mut [f64]),
+    ) {
+        let mut exponent = 0;
+        for (j, d) in self.scale[self.kl..self.kl + self.n].iter_mut().enumerate() {
+            let e = half_exponent(size(j));
+            *d = power_of_two(-e);
+            exponent -= e;
+        }
+        self.scale_exponent = exponent;
+        self.scaled = true;
+        self.fill_rows(real, false, row);
+    }
+
+    fn fill_rows(
+        &mut self,
+        real: bool,
+        largest: bool,
         mut row: impl FnMut(usize, &mut [f64], &mut [f64]),
     ) -> f64 {
         let (w, band) = (self.w(), self.kl + self.ku + 1);
@@ -93,6 +193,14 @@ impl BandLu {
                 im_fill.fill(0.0);
             }
             row(i, re, im);
+            if self.scaled {
+                let di = self.scale[self.kl + i];
+                let dj = &self.scale[i..i + band];
+                re.iter_mut().zip(dj).for_each(|(v, d)| *v *= di * d);
+                if !real {
+                    im.iter_mut().zip(dj).for_each(|(v, d)| *v *= di * d);
+                }
+            }
             // (A NaN entry fails the pivot test of the elimination.)
             if !largest {
                 continue;
@@ -113,25 +221,35 @@ impl BandLu {
     /// pivoting on the largest `|re| + |im|` of each column; a pivot of at most `tiny` by
     /// that measure (or non-finite) is [`SingularPencil`].
     pub(crate) fn eliminate(&mut self, amax: f64, tiny: f64) -> Result<(), SingularPencil> {
-        let n = self.n;
         let mut umin2 = f64::INFINITY;
-        for c in 0..n {
-            let d2 = self.step(c, tiny)?;
+        // The last column any row of U so far reaches (LAPACK's `JU`).
+        let mut reach = 0;
+        for c in 0..self.n {
+            let piv = self.pivot(c, tiny)?;
+            reach = reach.max((piv + self.ku).min(self.n - 1));
+            self.u_last[c] = reach;
+            let len = reach - c + 1;
+            let d2 = if self.real {
+                self.step_real(c, piv, len)
+            } else {
+                self.step_complex(c, piv, len)
+            };
             umin2 = umin2.min(d2);
         }
         self.pivot_ratio = if amax > 0.0 { umin2.sqrt() / amax } else { 0.0 };
         Ok(())
     }
 
-    /// Step `c` of the elimination; returns |U_cc|².
+    /// The pivot row of step `c`: the largest `|re| + |im|` of column `c` on and below the
+    /// diagonal.
     #[inline]
-    fn step(&mut self, c: usize, tiny: f64) -> Result<f64, SingularPencil> {
-        let (n, kl, ku) = (self.n, self.kl, self.ku);
-        let last_row = (c + kl).min(n - 1);
-        let last_col = (c + kl + ku).min(n - 1);
+    fn pivot(&self, c: usize, tiny: f64) -> Result<usize, SingularPencil> {
+        let last_row = (c + self.kl).min(self.n - 1);
+        let stride = self.w() - 1;
+        let first = self.at(c, c);
         let (mut piv, mut best) = (c, -1.0);
-        for r in c..=last_row {
-            let p = self.at(r, c);
+        for (t, r) in (c..=last_row).enumerate() {
+            let p = first + t * stride;
             let v = if self.real {
                 self.re[p].abs()
             } else {
@@ -141,11 +259,17 @@ impl BandLu {
                 (piv, best) = (r, v);
             }
         }
-        if !(best > tiny && best.is_finite()) {
-            return Err(SingularPencil);
+        if best > tiny && best.is_finite() {
+            Ok(piv)
+        } else {
+            Err(SingularPencil)
         }
+    }
+
+    /// The row interchange of step `c` (rows `c` and `piv`, columns `c ..= c + len − 1`).
+    #[inline]
+    fn interchange(&mut self, c: usize, piv: usize, len: usize) {
         self.pivots[c] = piv;
-        let len = last_col - c + 1;
         if piv != c {
             let (a, b) = (self.at(c, c), self.at(piv, c));
             swap_segments(&mut self.re, a, b, len);
@@ -153,111 +277,191 @@ impl BandLu {
                 swap_segments(&mut self.im, a, b, len);
             }
         }
+    }
+
+    /// Step `c` of a complex elimination with pivot row `piv`, columns `c .. c + len`;
+    /// returns |U_cc|².
+    fn step_complex(&mut self, c: usize, piv: usize, len: usize) -> f64 {
+        let (n, kl) = (self.n, self.kl);
+        let rows = (c + kl).min(n - 1) - c;
+        self.interchange(c, piv, len);
         let dc = self.at(c, c);
-        let d = Complex64::new(self.re[dc], if self.real { 0.0 } else { self.im[dc] });
+        let d = Complex64::new(self.re[dc], self.im[dc]);
         let inv = d.inv();
         (self.inv_re[c], self.inv_im[c]) = (inv.re, inv.im);
-        let urow = dc + 1;
-        for r in c + 1..=last_row {
-            let rc = self.at(r, c);
-            // Row r's columns c + 1 ..= last_col start right after (r, c).
-            let (head, tail) = (rc + 1, rc + len);
-            if self.real {
-                let f = self.re[rc] * inv.re;
-                self.re[rc] = f;
-                if f != 0.0 {
-                    let (lo, hi) = self.re.split_at_mut(rc + 1);
-                    axpy(&mut hi[..tail - head], -f, &lo[urow..urow + len - 1]);
-                }
-            } else {
-                let f = Complex64::new(self.re[rc], self.im[rc]) * inv;
-                (self.re[rc], self.im[rc]) = (f.re, f.im);
-                if f.re != 0.0 || f.im != 0.0 {
-                    let (lr, hr) = self.re.split_at_mut(rc + 1);
-                    let (li, hi) = self.im.split_at_mut(rc + 1);
-                    let m = len - 1;
-                    complex_axpy(
-                        (&mut hr[..m], &mut hi[..m]),
-                        -f,
-                        (&lr[urow..urow + m], &li[urow..urow + m]),
-                    );
+        let m = len - 1;
+        let stride = self.w() - 1;
+        let (ur, ui) = (&mut self.u_re[..m], &mut self.u_im[..m]);
+        ur.copy_from_slice(&self.re[dc + 1..dc + len]);
+        ui.copy_from_slice(&self.im[dc + 1..dc + len]);
+        let (lr, li) = (&mut self.l_re[c * kl..], &mut self.l_im[c * kl..]);
+        for t in 0..rows {
+            let rc = dc + (t + 1) * stride;
+            let f = Complex64::new(self.re[rc], self.im[rc]) * inv;
+            (lr[t], li[t]) = (f.re, f.im);
+            let yr = &mut self.re[rc + 1..rc + len];
+            let yi = &mut self.im[rc + 1..rc + len];
+            if f.re != 0.0 || f.im != 0.0 {
+                complex_axpy(yr, yi, -f, ur, ui);
+            }
+        }
+        d.norm_sqr()
+    }
+
+    /// Step `c` of a real elimination with pivot row `piv`, columns `c .. c + len`; returns
+    /// U_cc².
+    fn step_real(&mut self, c: usize, piv: usize, len: usize) -> f64 {
+        let (n, kl) = (self.n, self.kl);
+        let rows = (c + kl).min(n - 1) - c;
+        self.interchange(c, piv, len);
+        let dc = self.at(c, c);
+        let d = self.re[dc];
+        let inv = 1.0 / d;
+        (self.inv_re[c], self.inv_im[c]) = (inv, 0.0);
+        let m = len - 1;
+        let stride = self.w() - 1;
+        let ur = &mut self.u_re[..m];
+        ur.copy_from_slice(&self.re[dc + 1..dc + len]);
+        let (lr, li) = (&mut self.l_re[c * kl..], &mut self.l_im[c * kl..]);
+        for t in 0..rows {
+            let rc = dc + (t + 1) * stride;
+            let f = self.re[rc] * inv;
+            (lr[t], li[t]) = (f, 0.0);
+            if f != 0.0 {
+                let y = &mut self.re[rc + 1..rc + len];
+                for (y, u) in y.iter_mut().zip(ur.iter()) {
+                    *y -= f * u;
                 }
             }
         }
-        Ok(d.norm_sqr())
+        d * d
     }
 
     /// Solves `A x = b` in place.
-    #[allow(clippy::needless_range_loop)] // band offsets index both the factor and b
     pub(crate) fn solve(&self, b: &mut [Complex64]) {
-        let (n, kl, ku) = (self.n, self.kl, self.ku);
+        let (n, kl) = (self.n, self.kl);
+        if n == 0 {
+            return;
+        }
+        self.unscale(b);
         for c in 0..n {
             b.swap(c, self.pivots[c]);
             let bc = b[c];
-            if bc == Complex64::new(0.0, 0.0) {
-                continue;
-            }
-            for r in c + 1..=(c + kl).min(n - 1) {
-                b[r] -= self.entry(r, c) * bc;
+            let rows = (c + kl).min(n - 1) - c;
+            let (lr, li) = (
+                &self.l_re[c * kl..c * kl + rows],
+                &self.l_im[c * kl..c * kl + rows],
+            );
+            for ((x, r), i) in b[c + 1..=c + rows].iter_mut().zip(lr).zip(li) {
+                *x -= Complex64::new(*r, *i) * bc;
             }
         }
+        let w = self.w();
         for i in (0..n).rev() {
-            let hi = (i + kl + ku).min(n - 1);
-            let p = self.at(i, i);
-            let mut acc = b[i];
-            for (t, x) in b[i + 1..=hi].iter().enumerate() {
-                acc -= self.complex_at(p + 1 + t) * x;
+            let m = self.u_last[i] - i;
+            let p = i * w + self.kl + 1;
+            let (ur, ui) = (&self.re[p..p + m], &self.im[p..p + m]);
+            let (head, tail) = b.split_at_mut(i + 1);
+            let mut acc = head[i];
+            if self.real {
+                for (u, x) in ur.iter().zip(&tail[..m]) {
+                    acc -= x * *u;
+                }
+            } else {
+                for ((r, im), x) in ur.iter().zip(ui).zip(&tail[..m]) {
+                    acc -= Complex64::new(*r, *im) * x;
+                }
             }
-            b[i] = acc * Complex64::new(self.inv_re[i], self.inv_im[i]);
+            head[i] = acc * Complex64::new(self.inv_re[i], self.inv_im[i]);
+        }
+        self.unscale(b);
+    }
+
+    /// `b ← D b` (the solves of `D A D` on both sides).
+    fn unscale(&self, b: &mut [Complex64]) {
+        if self.scaled {
+            let d = &self.scale[self.kl..self.kl + self.n];
+            b.iter_mut().zip(d).for_each(|(x, d)| *x *= d);
         }
     }
 
     /// Solves `A x = b` in place for a real factorization.
-    #[allow(clippy::needless_range_loop)] // band offsets index both the factor and b
     pub(crate) fn solve_real(&self, b: &mut [f64]) {
         debug_assert!(self.real);
-        let (n, kl, ku) = (self.n, self.kl, self.ku);
+        let (n, kl) = (self.n, self.kl);
+        if n == 0 {
+            return;
+        }
+        let d = &self.scale[kl..kl + n];
+        if self.scaled {
+            b.iter_mut().zip(d).for_each(|(x, d)| *x *= d);
+        }
         for c in 0..n {
             b.swap(c, self.pivots[c]);
             let bc = b[c];
-            if bc == 0.0 {
-                continue;
-            }
-            for r in c + 1..=(c + kl).min(n - 1) {
-                b[r] -= self.re[self.at(r, c)] * bc;
+            let rows = (c + kl).min(n - 1) - c;
+            for (x, l) in b[c + 1..=c + rows].iter_mut().zip(&self.l_re[c * kl..]) {
+                *x -= l * bc;
             }
         }
+        let w = self.w();
         for i in (0..n).rev() {
-            let hi = (i + kl + ku).min(n - 1);
-            let p = self.at(i, i);
-            let acc: f64 = self.re[p + 1..=p + hi - i]
+            let m = self.u_last[i] - i;
+            let p = i * w + self.kl + 1;
+            let acc: f64 = self.re[p..p + m]
                 .iter()
-                .zip(&b[i + 1..=hi])
+                .zip(&b[i + 1..i + 1 + m])
                 .map(|(u, x)| u * x)
                 .sum();
             b[i] = (b[i] - acc) * self.inv_re[i];
         }
+        if self.scaled {
+            b.iter_mut().zip(d).for_each(|(x, d)| *x *= d);
+        }
     }
 
     /// Solves `Aᵀ x = b` in place (no conjugation).
-    #[allow(clippy::needless_range_loop)] // band offsets index both the factor and b
     pub(crate) fn solve_transposed(&self, b: &mut [Complex64]) {
-        let (n, kl, ku) = (self.n, self.kl, self.ku);
-        for c in 0..n {
-            let mut s = b[c];
-            for r in c.saturating_sub(kl + ku)..c {
-                s -= self.entry(r, c) * b[r];
-            }
-            b[c] = s * Complex64::new(self.inv_re[c], self.inv_im[c]);
+        let (n, kl) = (self.n, self.kl);
+        if n == 0 {
+            return;
         }
-        for c in (0..n).rev() {
-            let mut s = b[c];
-            for r in c + 1..=(c + kl).min(n - 1) {
-                s -= self.entry(r, c) * b[r];
+        self.unscale(b);
+        let w = self.w();
+        // Uᵀ z = b, row by row of U: z_i from b_i, then b_j −= U_ij z_i.
+        for i in 0..n {
+            let z = b[i] * Complex64::new(self.inv_re[i], self.inv_im[i]);
+            b[i] = z;
+            let m = self.u_last[i] - i;
+            let p = i * w + self.kl + 1;
+            let (ur, ui) = (&self.re[p..p + m], &self.im[p..p + m]);
+            let tail = &mut b[i + 1..i + 1 + m];
+            if self.real {
+                for (x, u) in tail.iter_mut().zip(ur) {
+                    *x -= z * *u;
+                }
+            } else {
+                for ((x, r), im) in tail.iter_mut().zip(ur).zip(ui) {
+                    *x -= Complex64::new(*r, *im) * z;
+                }
             }
-            b[c] = s;
+        }
+        // Lᵀ, backwards, with the interchanges.
+        for c in (0..n).rev() {
+            let rows = (c + kl).min(n - 1) - c;
+            let (lr, li) = (
+                &self.l_re[c * kl..c * kl + rows],
+                &self.l_im[c * kl..c * kl + rows],
+            );
+            let (head, tail) = b.split_at_mut(c + 1);
+            let mut s = head[c];
+            for ((x, r), i) in tail[..rows].iter().zip(lr).zip(li) {
+                s -= Complex64::new(*r, *i) * x;
+            }
+            head[c] = s;
             b.swap(c, self.pivots[c]);
         }
+        self.unscale(b);
     }
 
     /// The row interchanges (tests).
@@ -266,32 +470,50 @@ impl BandLu {
         &self.pivots
     }
 
-    #[inline]
-    fn complex_at(&self, p: usize) -> Complex64 {
-        if self.real {
-            Complex64::new(self.re[p], 0.0)
-        } else {
-            Complex64::new(self.re[p], self.im[p])
-        }
-    }
-
-    #[inline]
-    fn entry(&self, i: usize, j: usize) -> Complex64 {
-        self.complex_at(self.at(i, j))
-    }
-
-    /// `ln det A`: `ln|det|` as the real part, the argument (not reduced to (−π, π]) as the
-    /// imaginary part.
+    /// `ln det A`: `ln|det|` as the real part, the argument (in (−π, π]) as the imaginary
+    /// part.
     pub(crate) fn log_det(&self) -> Complex64 {
-        let mut s = Complex64::new(0.0, 0.0);
+        let mut inverse = ScaledProduct::default();
+        let mut swaps = false;
         for c in 0..self.n {
-            s += Complex64::new(self.inv_re[c], self.inv_im[c]).inv().ln();
-            if self.pivots[c] != c {
-                s += Complex64::new(0.0, std::f64::consts::PI);
-            }
+            inverse.mul(Complex64::new(self.inv_re[c], self.inv_im[c]));
+            swaps ^= self.pivots[c] != c;
         }
-        s
+        // det A = det(D A D) / (det D)².
+        let l = -inverse.ln()
+            - Complex64::new(
+                2.0 * self.scale_exponent as f64 * std::f64::consts::LN_2,
+                0.0,
+            );
+        if swaps {
+            let arg = l.im + std::f64::consts::PI;
+            Complex64::new(
+                l.re,
+                if arg > std::f64::consts::PI {
+                    arg - std::f64::consts::TAU
+                } else {
+                    arg
+                },
+            )
+        } else {
+            l
+        }
     }
+}
+
+/// `⌊e / 2⌋` for the binary exponent e of `x` (so that `2^−⌊e/2⌋ ≈ 1/√x`); 0 for a zero,
+/// subnormal or non-finite x.
+fn half_exponent(x: f64) -> i64 {
+    if !x.is_normal() {
+        return 0;
+    }
+    let e = ((x.abs().to_bits() >> 52) & 0x7ff) as i64 - 1023;
+    e.div_euclid(2)
+}
+
+/// `2^e` for |e| ≤ 511 (exact).
+fn power_of_two(e: i64) -> f64 {
+    f64::from_bits(((1023 + e) as u64) << 52)
 }
 
 fn swap_segments(v: &mut [f64], a: usize, b: usize, len: usize) {
@@ -301,18 +523,9 @@ fn swap_segments(v: &mut [f64], a: usize, b: usize, len: usize) {
 }
 
 #[inline]
-fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
-    for (y, x) in y.iter_mut().zip(x) {
-        *y += a * x;
-    }
-}
-
-#[inline]
-fn complex_axpy(y: (&mut [f64], &mut [f64]), a: Complex64, x: (&[f64], &[f64])) {
-    let (yr, yi) = y;
-    let (xr, xi) = x;
-    let n = yr.len().min(yi.len()).min(xr.len()).min(xi.len());
-    let (yr, yi, xr, xi) = (&mut yr[..n], &mut yi[..n], &xr[..n], &xi[..n]);
+fn complex_axpy(yr: &mut [f64], yi: &mut [f64], a: Complex64, xr: &[f64], xi: &[f64]) {
+    let n = yr.len();
+    let (yi, xr, xi) = (&mut yi[..n], &xr[..n], &xi[..n]);
     for t in 0..n {
         let (p, q) = (xr[t], xi[t]);
         yr[t] += a.re * p - a.im * q;

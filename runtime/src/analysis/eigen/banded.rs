@@ -274,15 +274,53 @@ impl BandedPencil {
         BandLu::new(self.n, self.band.lower, self.band.upper)
     }
 
-    /// The LU factorization of `P(λ)` (an exactly zero pivot is [`SingularPencil`]).
+    /// The LU factorization of `P(λ)` (an exactly zero pivot is [`SingularPencil`]), unscaled,
+    /// with its [`pivot_ratio`](BandLu::pivot_ratio).
     pub(crate) fn factor(&self, lambda: Complex64) -> Result<BandLu, SingularPencil> {
         let mut lu = self.workspace();
-        self.factor_into(lambda, &mut lu)?;
+        self.factor_unscaled_into(lambda, &mut lu)?;
         Ok(lu)
     }
 
-    /// [`factor`](Self::factor) into a workspace of [`workspace`](Self::workspace).
+    /// [`factor`](Self::factor) into a workspace of [`workspace`](Self::workspace), of the
+    /// symmetrically scaled `D P(λ) D` (see [`BandLu::fill_scaled`]; the diagonal's terms
+    /// `|λ|²|M_jj| + |λ||C_jj| + |K_jj|` the sizes), so without a pivot ratio. The solves and
+    /// the log-det are those of `P(λ)`.
     pub(crate) fn factor_into(
+        &self,
+        lambda: Complex64,
+        lu: &mut BandLu,
+    ) -> Result<(), SingularPencil> {
+        let l2 = lambda * lambda;
+        let real = lambda.im == 0.0;
+        let (w, l) = (self.width(), self.band.lower);
+        let a = lambda.norm();
+        let size = |j: usize| {
+            let d = j * w + l;
+            a * a * self.m[d].abs() + a * self.c[d].abs() + self.k[d].abs()
+        };
+        lu.fill_scaled(real, size, |i, re, im| {
+            let at = i * w;
+            let (m, c, k) = (
+                &self.m[at..at + w],
+                &self.c[at..at + w],
+                &self.k[at..at + w],
+            );
+            for (((r, m), c), k) in re.iter_mut().zip(m).zip(c).zip(k) {
+                *r = l2.re * m + lambda.re * c + k;
+            }
+            if !real {
+                for ((r, m), c) in im.iter_mut().zip(m).zip(c) {
+                    *r = l2.im * m + lambda.im * c;
+                }
+            }
+        });
+        lu.eliminate(0.0, 0.0)
+    }
+
+    /// The LU factorization of `P(λ)` unscaled, with the pivot ratio (the shift of the
+    /// Krylov iteration).
+    fn factor_unscaled_into(
         &self,
         lambda: Complex64,
         lu: &mut BandLu,
@@ -451,40 +489,91 @@ mod tests {
             let lambda = Complex64::new(-0.4, 1.7);
             let band = Band::of(&[&s.mass, &s.damping, &s.gyroscopic, &s.stiffness]);
             let p = BandedPencil::new(&s, spin, band);
-            let lu = p.factor(lambda).unwrap();
-            let dense = dense_p(&s, spin, lambda);
-            let b: Vec<Complex64> = (0..n)
-                .map(|i| Complex64::new(i as f64 + 1.0, 0.5 - i as f64))
-                .collect();
-            let mut x = b.clone();
-            lu.solve(&mut x);
-            let r = &dense * DMatrix::from_column_slice(n, 1, &x)
-                - DMatrix::from_column_slice(n, 1, &b);
-            assert!(
-                r.norm() < 1e-12 * dense.norm() * (1.0 + x.iter().map(|v| v.norm()).sum::<f64>())
-            );
-            let mut y = b.clone();
-            lu.solve_transposed(&mut y);
-            let r = dense.transpose() * DMatrix::from_column_slice(n, 1, &y)
-                - DMatrix::from_column_slice(n, 1, &b);
-            assert!(
-                r.norm() < 1e-12 * dense.norm() * (1.0 + y.iter().map(|v| v.norm()).sum::<f64>())
-            );
-            let det = dense.clone().lu().determinant();
-            let ld = lu.log_det();
-            let ours = ld.exp();
-            assert!((ours - det).norm() < 1e-10 * det.norm(), "{ours} vs {det}");
-            // The product forms agree.
-            let mut y2 = vec![Complex64::new(0.0, 0.0); n];
-            let c = [lambda * lambda, lambda, Complex64::new(1.0, 0.0)];
-            p.combine_mul(c, &x, &mut y2);
-            for (a, e) in y2.iter().zip(&b) {
-                assert!((a - e).norm() < 1e-9 * (1.0 + e.norm()));
+            // Unscaled (the Krylov shift's) and scaled (`factor_into`'s) alike.
+            let mut scaled = p.workspace();
+            p.factor_into(lambda, &mut scaled).unwrap();
+            for lu in [p.factor(lambda).unwrap(), scaled] {
+                check_lu(&p, &s, spin, lambda, &lu);
             }
-            p.combine_mul_transposed(c, &y, &mut y2);
-            for (a, e) in y2.iter().zip(&b) {
-                assert!((a - e).norm() < 1e-9 * (1.0 + e.norm()));
+        }
+    }
+
+    /// Rows and columns of sizes far apart (as translations beside rotations): the scaled
+    /// factorization solves and gives the determinant as the unscaled one, with fewer row
+    /// interchanges.
+    #[test]
+    fn scaled_lu_of_rows_far_apart_matches_with_fewer_interchanges() {
+        let (n, kl, ku) = (24, 3, 3);
+        let mut s = mats(n, kl, ku);
+        let size = |i: usize| if i % 4 < 2 { 1.0 } else { 1e-3 };
+        for m in [
+            &mut s.mass,
+            &mut s.damping,
+            &mut s.gyroscopic,
+            &mut s.stiffness,
+        ] {
+            for i in 0..n {
+                for j in 0..n {
+                    m[(i, j)] *= size(i) * size(j);
+                }
             }
+        }
+        let band = Band::of(&[&s.mass, &s.damping, &s.gyroscopic, &s.stiffness]);
+        let p = BandedPencil::new(&s, 0.7, band);
+        let lambda = Complex64::new(-0.2, 1.1);
+        let mut scaled = p.workspace();
+        p.factor_into(lambda, &mut scaled).unwrap();
+        let unscaled = p.factor(lambda).unwrap();
+        let swaps = |lu: &BandLu| {
+            lu.pivots()
+                .iter()
+                .enumerate()
+                .filter(|(c, r)| c != *r)
+                .count()
+        };
+        assert!(
+            swaps(&scaled) < swaps(&unscaled),
+            "{} vs {}",
+            swaps(&scaled),
+            swaps(&unscaled)
+        );
+        for lu in [unscaled, scaled] {
+            check_lu(&p, &s, 0.7, lambda, &lu);
+        }
+    }
+
+    /// `lu` (of `p` at `lambda`) solves, solves transposed and gives the determinant as the
+    /// dense LU of `s` does.
+    fn check_lu(p: &BandedPencil, s: &SystemMatrices, spin: f64, lambda: Complex64, lu: &BandLu) {
+        let n = s.ndof();
+        let dense = dense_p(s, spin, lambda);
+        let b: Vec<Complex64> = (0..n)
+            .map(|i| Complex64::new(i as f64 + 1.0, 0.5 - i as f64))
+            .collect();
+        let mut x = b.clone();
+        lu.solve(&mut x);
+        let r =
+            &dense * DMatrix::from_column_slice(n, 1, &x) - DMatrix::from_column_slice(n, 1, &b);
+        assert!(r.norm() < 1e-12 * dense.norm() * (1.0 + x.iter().map(|v| v.norm()).sum::<f64>()));
+        let mut y = b.clone();
+        lu.solve_transposed(&mut y);
+        let r = dense.transpose() * DMatrix::from_column_slice(n, 1, &y)
+            - DMatrix::from_column_slice(n, 1, &b);
+        assert!(r.norm() < 1e-12 * dense.norm() * (1.0 + y.iter().map(|v| v.norm()).sum::<f64>()));
+        let det = dense.clone().lu().determinant();
+        let ld = lu.log_det();
+        let ours = ld.exp();
+        assert!((ours - det).norm() < 1e-10 * det.norm(), "{ours} vs {det}");
+        // The product forms agree.
+        let mut y2 = vec![Complex64::new(0.0, 0.0); n];
+        let c = [lambda * lambda, lambda, Complex64::new(1.0, 0.0)];
+        p.combine_mul(c, &x, &mut y2);
+        for (a, e) in y2.iter().zip(&b) {
+            assert!((a - e).norm() < 1e-9 * (1.0 + e.norm()));
+        }
+        p.combine_mul_transposed(c, &y, &mut y2);
+        for (a, e) in y2.iter().zip(&b) {
+            assert!((a - e).norm() < 1e-9 * (1.0 + e.norm()));
         }
     }
 

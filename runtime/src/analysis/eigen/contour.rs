@@ -13,6 +13,7 @@
 
 use num_complex::Complex64;
 
+use super::band_lu::ScaledProduct;
 use super::banded::{BandLu, BandedPencil};
 
 /// Initial samples over the half circle.
@@ -24,7 +25,8 @@ const MAX_PHASE_STEP: f64 = std::f64::consts::PI / 8.0;
 /// Largest accepted change of ln|g| per step.
 const MAX_MODULUS_STEP: f64 = 1.0;
 
-/// `ln g(λ)` at `R e^{it}`; `None` where P(λ) is exactly singular.
+/// `ln g(λ)` at `R e^{it}` (its argument modulo 2π); `None` where P(λ) is exactly singular
+/// (or λ is a found value).
 fn log_g(
     pencil: &BandedPencil,
     lu: &mut BandLu,
@@ -34,11 +36,11 @@ fn log_g(
 ) -> Option<Complex64> {
     let lambda = Complex64::from_polar(radius, t);
     pencil.factor_into(lambda, lu).ok()?;
-    let mut s = lu.log_det();
+    let mut product = ScaledProduct::default();
     for &l in found {
-        s -= (lambda - l).ln();
+        product.mul(lambda - l);
     }
-    Some(s)
+    Some(lu.log_det() - product.ln())
 }
 
 /// The rates (d arg g/dt, d ln|g|/dt) at `t` extrapolated linearly from the last two

@@ -280,7 +280,7 @@ fn continued(
                 && !is_rigid_body(r.lambda, rigid)
                 && (p.lambda.im == 0.0 || r.lambda.im > NEAR_REAL * r.lambda.norm())
         });
-    if !trusted {
+    if !trusted || !separated(&refined) {
         return None;
     }
     found.extend_from_slice(&state.rigid);
@@ -309,6 +309,31 @@ fn continued(
     };
     Some(proved(refined, found, radius, rigid, next))
 }
+
+/// Whether every refined pair is resolved from the others: its error bound at most
+/// [`SEPARATION`] of the distance to each other eigenvalue (conjugates included) that is not
+/// numerically the same one. A vector continued from a repeated eigenvalue (an isotropic
+/// rotor at rest) is any mix of the two that split at the next speed; its iteration stalls
+/// there with a small residual, and its value lies between them with a bound of the order of
+/// their split.
+fn separated(refined: &[Refined]) -> bool {
+    refined.iter().enumerate().all(|(i, a)| {
+        let near = CLUSTER_TOLERANCE * a.lambda.norm();
+        refined.iter().enumerate().all(|(j, b)| {
+            [(i != j).then_some(b.lambda), Some(b.lambda.conj())]
+                .into_iter()
+                .flatten()
+                .all(|l| {
+                    same_eigenvalue(l, a.lambda, near)
+                        || a.bound <= SEPARATION * (l - a.lambda).norm()
+                })
+        })
+    })
+}
+
+/// The largest error bound of a continued pair, relative to the distance to the nearest
+/// other eigenvalue (see [`separated`]).
+const SEPARATION: f64 = 0.25;
 
 /// The result of a window proved complete, with what the next speed continues from (`next`,
 /// its rigid-body values taken from `found`).
