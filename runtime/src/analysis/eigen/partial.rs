@@ -69,8 +69,10 @@ pub(crate) struct PartialEigen {
 /// first mode beyond it), to be continued, and what a Krylov run started from them needs.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct SweepState {
+    /// The speed Ω (rad/s) of the pairs.
+    speed: f64,
     /// Refined eigenpairs, Im λ ≥ 0 (real ones included, rigid-body ones not).
-    pairs: Vec<Ritz>,
+    pairs: Vec<Carried>,
     /// The rigid-body eigenvalues counted (conjugates included).
     rigid: Vec<Complex64>,
     /// Eigenvalue estimates beyond the carried pairs (conjugates included): only to deflate
@@ -82,6 +84,19 @@ pub(crate) struct SweepState {
     shift: f64,
     /// The velocity scale of the last Krylov run's operator.
     scale: f64,
+}
+
+/// A refined eigenpair as a neighbouring speed continues it.
+#[derive(Debug, Clone)]
+struct Carried {
+    lambda: Complex64,
+    /// The right vector x (`P(λ)x = 0`).
+    shape: Vec<Complex64>,
+    /// The left vector y (`yᵀP(λ) = 0`).
+    left: Vec<Complex64>,
+    /// dλ/dΩ from this speed and the one it was continued from (`None` after a Krylov run):
+    /// the next speed starts at `λ + (dλ/dΩ) ΔΩ`, whose error is second order in ΔΩ.
+    drift: Option<Complex64>,
 }
 
 /// A speed's [`SweepState`], kept with its modal analysis for the analyses that continue
@@ -139,6 +154,10 @@ pub(crate) fn is_rigid_body(lambda: Complex64, tolerance: f64) -> bool {
 struct Refined {
     lambda: Complex64,
     shape: Vec<Complex64>,
+    /// The left vector (unit).
+    left: Vec<Complex64>,
+    /// dλ/dΩ, when continued from a neighbouring speed (see [`Carried::drift`]).
+    drift: Option<Complex64>,
     bound: f64,
     /// The backward error `‖P(λ)x‖ / ((|λ|²‖M‖ + |λ|‖C‖ + ‖K‖)‖x‖)`.
     backward: f64,
@@ -161,7 +180,7 @@ pub(crate) fn partial_eigenpairs(
         return Ok(assemble(Vec::new(), Vec::new(), request.radius, rigid, 0.0));
     }
     if let Some(state) = warm.filter(|s| !s.pairs.is_empty())
-        && let Some(out) = continued(pencil, request, state, rigid)
+        && let Some(out) = continued(pencil, (speed, request), state, rigid)
     {
         return Ok(out);
     }
@@ -192,7 +211,16 @@ pub(crate) fn partial_eigenpairs(
         // The window from the Ritz values; only the pairs that can fall inside are refined.
         let estimate = window_radius_of(ritz.iter().map(|r| r.lambda), rigid, request);
         let reach = estimate.map_or(f64::INFINITY, |r| carry_reach(&ritz, r, rigid, request));
-        let (found, refined) = refine_all(pencil, &ritz, (rigid, reach), Start::Given);
+        let seeds: Vec<Seed<'_>> = ritz
+            .iter()
+            .map(|r| Seed {
+                lambda: r.lambda,
+                shape: &r.shape,
+                left: None,
+                start: Start::Given,
+            })
+            .collect();
+        let (found, refined) = refine_all(pencil, &seeds, (rigid, reach));
         let radius = match estimate {
             Some(r) => r,
             None if wanted >= dim => {
@@ -224,6 +252,7 @@ pub(crate) fn partial_eigenpairs(
             Some((0, trace)) => {
                 let pairs = carried_pairs(&refined, radius, request);
                 let next = SweepState {
+                    speed,
                     trace,
                     outside: beyond(&found, &pairs, radius),
                     pairs,
@@ -264,16 +293,28 @@ pub(crate) fn partial_eigenpairs(
 /// decides) otherwise.
 fn continued(
     pencil: &BandedPencil,
-    request: PartialRequest,
+    (speed, request): (f64, PartialRequest),
     state: &SweepState,
     rigid: f64,
 ) -> Option<PartialEigen> {
-    let (mut found, refined) = refine_all(
-        pencil,
-        &state.pairs,
-        (rigid, f64::INFINITY),
-        Start::Rayleigh,
-    );
+    let step = speed - state.speed;
+    let seeds: Vec<Seed<'_>> = state
+        .pairs
+        .iter()
+        .map(|p| {
+            let (lambda, start) = match p.drift {
+                Some(d) => (p.lambda + d * step, Start::Given),
+                None => (p.lambda, Start::Rayleigh),
+            };
+            Seed {
+                lambda,
+                shape: &p.shape,
+                left: Some(&p.left),
+                start,
+            }
+        })
+        .collect();
+    let (mut found, mut refined) = refine_all(pencil, &seeds, (rigid, f64::INFINITY));
     let trusted = refined.len() == state.pairs.len()
         && refined.iter().zip(&state.pairs).all(|(r, p)| {
             r.backward <= CONTINUE_TOLERANCE
@@ -282,6 +323,14 @@ fn continued(
         });
     if !trusted || !separated(&refined) {
         return None;
+    }
+    for (r, p) in refined.iter_mut().zip(&state.pairs) {
+        let drift = (r.lambda - p.lambda) / step;
+        r.drift = if drift.is_finite() {
+            Some(drift)
+        } else {
+            p.drift
+        };
     }
     found.extend_from_slice(&state.rigid);
     let estimate = window_radius_of(refined.iter().map(|r| r.lambda), rigid, request)?;
@@ -300,6 +349,7 @@ fn continued(
         return None;
     }
     let next = SweepState {
+        speed,
         trace: count.trace,
         pairs: carried_pairs(&refined, radius, request),
         rigid: Vec::new(),
@@ -390,7 +440,7 @@ fn carry_reach(ritz: &[Ritz], estimate: f64, rigid: f64, request: PartialRequest
 }
 
 /// The found eigenvalues beyond `radius` that `pairs` do not hold (conjugates included).
-fn beyond(found: &[Complex64], pairs: &[Ritz], radius: f64) -> Vec<Complex64> {
+fn beyond(found: &[Complex64], pairs: &[Carried], radius: f64) -> Vec<Complex64> {
     let farthest = pairs.iter().map(|p| p.lambda.norm()).fold(radius, f64::max);
     found
         .iter()
@@ -401,7 +451,7 @@ fn beyond(found: &[Complex64], pairs: &[Ritz], radius: f64) -> Vec<Complex64> {
 
 /// The refined pairs a neighbouring speed continues: those inside `radius` and the first
 /// mode beyond it when the window holds the lowest `min_modes` modes.
-fn carried_pairs(refined: &[Refined], radius: f64, request: PartialRequest) -> Vec<Ritz> {
+fn carried_pairs(refined: &[Refined], radius: f64, request: PartialRequest) -> Vec<Carried> {
     let next = if request.min_modes > 0 {
         refined
             .iter()
@@ -414,9 +464,11 @@ fn carried_pairs(refined: &[Refined], radius: f64, request: PartialRequest) -> V
     refined
         .iter()
         .filter(|r| r.lambda.norm() < radius || r.lambda.norm() <= next)
-        .map(|r| Ritz {
+        .map(|r| Carried {
             lambda: r.lambda,
             shape: r.shape.clone(),
+            left: r.left.clone(),
+            drift: r.drift,
         })
         .collect()
 }
@@ -466,9 +518,8 @@ fn shift_invert<'a>(
 /// refined non-rigid ones (Im λ ≥ 0).
 fn refine_all(
     pencil: &BandedPencil,
-    ritz: &[Ritz],
+    ritz: &[Seed<'_>],
     (rigid, reach): (f64, f64),
-    start: Start,
 ) -> (Vec<Complex64>, Vec<Refined>) {
     let mut found = Vec::with_capacity(2 * ritz.len());
     let mut refined: Vec<Refined> = Vec::with_capacity(ritz.len());
@@ -496,7 +547,7 @@ fn refine_all(
             .flatten()
             .map(|l| (l - r.lambda).norm())
             .fold(f64::INFINITY, f64::min);
-        let Some(mut x) = refine(pencil, (r.lambda, &r.shape), start, real, gap, &mut work) else {
+        let Some(mut x) = refine(pencil, r, real, gap, &mut work) else {
             continue;
         };
         // Numerically equal eigenvalues: a vector independent of the earlier ones.
@@ -657,6 +708,18 @@ enum Start {
     Rayleigh,
 }
 
+/// What [`refine`] starts from.
+struct Seed<'a> {
+    /// The eigenvalue estimate (a Ritz value, or a neighbouring speed's extrapolated).
+    lambda: Complex64,
+    /// The right vector estimate.
+    shape: &'a [Complex64],
+    /// The left vector estimate (a neighbouring speed's), if any; else the right vector.
+    left: Option<&'a [Complex64]>,
+    /// Where the iteration starts.
+    start: Start,
+}
+
 /// Refines a Ritz pair on the pencil (from `start`): inverse iteration
 /// `x ← P(λ)⁻¹P'(λ)x` (factoring again only when λ moved by more than [`REUSE_LU`] of `gap`,
 /// the distance to the nearest other eigenvalue) alternating with the one-sided Rayleigh
@@ -669,18 +732,18 @@ enum Start {
 /// error times condition), at most |λ|.
 fn refine(
     pencil: &BandedPencil,
-    (lambda0, x0): (Complex64, &[Complex64]),
-    start: Start,
+    seed: &Seed<'_>,
     real: bool,
     gap: f64,
     work: &mut RefineWork,
 ) -> Option<Refined> {
     let one = Complex64::new(1.0, 0.0);
-    let mut x = unit(x0.to_vec())?;
+    let lambda0 = seed.lambda;
+    let mut x = unit(seed.shape.to_vec())?;
     let mut lambda = lambda0;
     // `work.products` holds M x, C x, K x of the current x throughout.
     pencil.products(&x, &mut work.products);
-    if start == Start::Rayleigh {
+    if seed.start == Start::Rayleigh {
         let mu = rayleigh(&work.products, &x, lambda0).unwrap_or(lambda0);
         lambda = if real { Complex64::new(mu.re, 0.0) } else { mu };
     }
@@ -716,17 +779,17 @@ fn refine(
         }
         last_residual = residual;
     }
-    // Left vector: transposed inverse iteration from x, with the last factorization when its
-    // point is close enough to λ next to the neighbours (two steps damp a neighbour by
-    // (shift error / gap)²), otherwise at λ.
+    // Left vector: transposed inverse iteration from the neighbouring speed's (or from x),
+    // with the last factorization when its point is within REUSE_LU of the gap from λ (each
+    // step damps a neighbour by shift error / gap; enough steps for 1e-12), otherwise at λ.
     let mut lu_at = factored?;
-    if (lambda - lu_at).norm() > 1e-6 * gap {
+    if (lambda - lu_at).norm() > REUSE_LU * gap {
         pencil.factor_into(lambda, &mut work.lu).ok()?;
         lu_at = lambda;
     }
-    let mut y = x.clone();
+    let mut y = unit(seed.left.unwrap_or(&x).to_vec())?;
     let mut tp = Products::default();
-    for _ in 0..2 {
+    for _ in 0..left_steps((lambda - lu_at).norm() / gap) {
         pencil.products_transposed(&y, &mut tp);
         tp.combine([2.0 * lu_at, one, zero()], &mut work.t);
         work.lu.solve_transposed(&mut work.t);
@@ -753,9 +816,23 @@ fn refine(
     Some(Refined {
         lambda,
         shape: x,
+        left: y,
+        drift: None,
         bound: error_bound(pencil, lambda, last_residual, den),
         backward: last_residual / pencil.scale_at(lambda),
     })
+}
+
+/// Transposed inverse-iteration steps that damp a neighbouring eigenvalue's part by 1e-12 at
+/// a shift whose distance to λ is `ratio` of the gap to that neighbour: 2 to 4.
+fn left_steps(ratio: f64) -> usize {
+    if ratio <= 1e-6 {
+        2
+    } else if ratio <= 1e-4 {
+        3
+    } else {
+        4
+    }
 }
 
 /// `(‖P(λ)x‖ + 2nε(|λ|²‖M‖ + |λ|‖C‖ + ‖K‖)) / |yᵀP'(λ)x|` for unit x and y (`den` the
