@@ -217,14 +217,35 @@ pub fn nice_ceil(x: f64) -> f64 {
 /// rotor, the model doc's speeds of interest); otherwise 0 to 1.5 × the second-lowest damped natural frequency at rest (or 2 × the
 /// lowest when there is one mode), in rpm, rounded up.
 pub fn default_range(model: &Loaded) -> Result<(f64, f64)> {
+    default_range_with(model, None)
+}
+
+/// Whether [`default_range`] of `model` comes from its modes at rest.
+pub fn range_from_modes_at_rest(model: &Loaded) -> bool {
+    model.as_dyn().speed_limits().is_none() && model.as_dyn().speed_range_rpm().is_none()
+}
+
+/// [`default_range`] with the modal analysis at rest when the caller has it (`at_rest`:
+/// [`modal_analysis`](rotorgen::analysis::modal_analysis) at 0 rad/s).
+pub fn default_range_with(
+    model: &Loaded,
+    at_rest: Option<&rotorgen::analysis::ModalAnalysis>,
+) -> Result<(f64, f64)> {
     if let Some((lo, hi)) = model.as_dyn().speed_limits() {
         return Ok(limits_rpm(lo, hi));
     }
     if let Some(range) = model.as_dyn().speed_range_rpm() {
         return Ok(range);
     }
-    let modal = rotorgen::analysis::modal_analysis(model.as_dyn(), 0.0)
-        .map_err(|e| model.analysis_error(e))?;
+    let computed;
+    let modal = match at_rest {
+        Some(m) => m,
+        None => {
+            computed = rotorgen::analysis::modal_analysis(model.as_dyn(), 0.0)
+                .map_err(|e| model.analysis_error(e))?;
+            &computed
+        }
+    };
     let f: Vec<f64> = modal
         .modes
         .iter()
@@ -270,10 +291,21 @@ fn limits_rpm(lo: f64, hi: f64) -> (f64, f64) {
 
 /// The sweep of `--speeds`, or the model's default range with `count` speeds.
 pub fn speeds_or_default(model: &Loaded, speeds: Option<&str>, count: usize) -> Result<SpeedSpec> {
+    speeds_or_default_with(model, speeds, count, None)
+}
+
+/// [`speeds_or_default`] with the modal analysis at rest when the caller has it (see
+/// [`default_range_with`]).
+pub fn speeds_or_default_with(
+    model: &Loaded,
+    speeds: Option<&str>,
+    count: usize,
+    at_rest: Option<&rotorgen::analysis::ModalAnalysis>,
+) -> Result<SpeedSpec> {
     match speeds {
         Some(s) => parse_speeds("speeds", s),
         None => {
-            let (a, b) = default_range(model)?;
+            let (a, b) = default_range_with(model, at_rest)?;
             Ok(SpeedSpec {
                 start_rpm: a,
                 stop_rpm: b,

@@ -16,6 +16,7 @@
 //!   steady unbalance response, so no margin verdict is given (`meets` is false).
 
 use num_complex::Complex64;
+use rayon::prelude::*;
 use serde::Serialize;
 
 use super::error::AnalysisError;
@@ -132,43 +133,53 @@ pub fn find_peaks<M: DynMatrices + ?Sized>(
         )));
     }
     let eval = ResponseEvaluator::new(model, forcing)?;
-    let mut solver = eval.solver();
     let names = model.dof_names();
     let selected = selected_dofs(&names, options.dofs.as_deref())?;
     let speeds = &response.speeds_rad_s;
     let limits = model.speed_limits();
-    let mut out = Vec::new();
-    for &dof in &selected {
-        let amp = &response.dofs[dof].amplitude;
-        let top = amp.iter().copied().fold(0.0, f64::max);
-        if !super::error::above(top, 0.0) {
-            continue;
-        }
-        for i in 1..amp.len().saturating_sub(1) {
-            if !(amp[i] > amp[i - 1]
-                && amp[i] >= amp[i + 1]
-                && amp[i] >= options.min_relative_height * top)
-            {
-                continue;
-            }
-            let resonance = response
-                .resonance_speeds_rad_s
-                .iter()
-                .copied()
-                .find(|&r| r > speeds[i - 1] && r < speeds[i + 1]);
-            let mut probe = Probe {
-                eval: &eval,
-                solver: &mut solver,
-                dof,
-            };
-            let refined = match resonance {
-                Some(r) => Refined::unbounded(r),
-                None => probe.refine(speeds, amp, i, limits)?,
-            };
-            out.push(verdict(&names[dof], refined, options));
-        }
-    }
-    Ok(out)
+    // The sampled maxima (dof, index), in order; each refined on its own (in parallel, one
+    // solver workspace per worker).
+    let maxima: Vec<(usize, usize)> = selected
+        .iter()
+        .flat_map(|&dof| {
+            sampled_maxima(&response.dofs[dof].amplitude, options).map(move |i| (dof, i))
+        })
+        .collect();
+    maxima
+        .par_iter()
+        .map_init(
+            || eval.solver(),
+            |solver, &(dof, i)| {
+                let amp = &response.dofs[dof].amplitude;
+                let resonance = response
+                    .resonance_speeds_rad_s
+                    .iter()
+                    .copied()
+                    .find(|&r| r > speeds[i - 1] && r < speeds[i + 1]);
+                let mut probe = Probe {
+                    eval: &eval,
+                    solver,
+                    dof,
+                };
+                let refined = match resonance {
+                    Some(r) => Refined::unbounded(r),
+                    None => probe.refine(speeds, amp, i, limits)?,
+                };
+                Ok(verdict(&names[dof], refined, options))
+            },
+        )
+        .collect()
+}
+
+/// The indices of the sampled local maxima of `amp` at least `min_relative_height` of its
+/// largest value (none when it is not positive).
+fn sampled_maxima<'a>(amp: &'a [f64], options: &PeakOptions) -> impl Iterator<Item = usize> + 'a {
+    let top = amp.iter().copied().fold(0.0, f64::max);
+    let floor = options.min_relative_height * top;
+    let positive = super::error::above(top, 0.0);
+    (1..amp.len().saturating_sub(1)).filter(move |&i| {
+        positive && amp[i] > amp[i - 1] && amp[i] >= amp[i + 1] && amp[i] >= floor
+    })
 }
 
 fn selected_dofs(names: &[String], dofs: Option<&[String]>) -> Result<Vec<usize>, AnalysisError> {

@@ -25,7 +25,7 @@ use crate::commands::unbalance::{self, Operating, PeakJson, Unbalance, Unbalance
 use crate::commands::{equations, matrices, params, rpm_to_rad_s};
 use crate::error::Result;
 use crate::model::Loaded;
-use crate::sweep::{SpeedSpec, speeds_or_default};
+use crate::sweep::{SpeedSpec, range_from_modes_at_rest, speeds_or_default_with};
 
 /// Options of the report.
 #[derive(Debug, Clone, Default)]
@@ -74,7 +74,13 @@ pub(super) struct Analyses {
 /// summary lines. `progress` shows the stages.
 pub fn build(model: &Loaded, opts: &Options<'_>, progress: &Progress) -> Result<Report> {
     let started = Instant::now();
-    let spec = speeds_or_default(model, opts.speeds, SPEEDS)?;
+    // The modes at rest, when the default range needs them: computed once, for the range
+    // and for the first mode table.
+    let at_rest = match opts.speeds.is_none() && range_from_modes_at_rest(model) {
+        true => Some(modal_analysis(model.as_dyn(), 0.0).map_err(|e| model.analysis_error(e))?),
+        false => None,
+    };
+    let spec = speeds_or_default_with(model, opts.speeds, SPEEDS, at_rest.as_ref())?;
     let matrix_rpm = matrices_speed(model, spec.start_rpm);
     let m0 = model.matrices_at(rpm_to_rad_s(matrix_rpm))?;
     let declared = model.as_dyn().operating_range_rpm();
@@ -82,7 +88,7 @@ pub fn build(model: &Loaded, opts: &Options<'_>, progress: &Progress) -> Result<
     // The sweeps (one after the other: each needs the one before) beside the analyses that
     // need none of them, on the other core while the sweeps' sequential parts run.
     let (a, side) = rayon::join(
-        || analyses(model, spec, operating, opts, progress),
+        || analyses(model, (spec, at_rest), operating, opts, progress),
         || side_sections(model, matrix_rpm, operating.rpm.1),
     );
     let (a, mut side) = (a?, side?);
@@ -183,18 +189,19 @@ fn side_sections(model: &Loaded, matrix_rpm: f64, top_rpm: f64) -> Result<Side> 
     })
 }
 
-/// Runs the analyses: modes at three speeds beside the Campbell diagram, its 1X critical
+/// Runs the analyses (`at_rest`: the modes at 0 rpm, when already computed): modes at three
+/// speeds beside the Campbell diagram, its 1X critical
 /// speeds beside the stability onset, the unbalance sweep, the time response.
 fn analyses(
     model: &Loaded,
-    spec: SpeedSpec,
+    (spec, at_rest): (SpeedSpec, Option<ModalAnalysis>),
     operating: Operating,
     opts: &Options<'_>,
     progress: &Progress,
 ) -> Result<Analyses> {
     progress.stage("modes and Campbell diagram");
     let (modes, d) = rayon::join(
-        || modes(model, &spec),
+        || modes(model, &spec, at_rest),
         || diagram_with(model, &spec, &campbell_options(model, opts.all_modes)),
     );
     let ((modal, modal_json), d) = (modes?, d?);
@@ -304,15 +311,23 @@ fn window_note(model: &Loaded, c: &CampbellJson) -> Option<String> {
 }
 
 /// The modes at the first, middle and last speed of `spec` (the first only for one speed).
-fn modes(model: &Loaded, spec: &SpeedSpec) -> Result<(Vec<ModalAnalysis>, Vec<ModalJson>)> {
+fn modes(
+    model: &Loaded,
+    spec: &SpeedSpec,
+    at_rest: Option<ModalAnalysis>,
+) -> Result<(Vec<ModalAnalysis>, Vec<ModalJson>)> {
     let mut speeds = vec![spec.start_rpm];
     if spec.stop_rpm > spec.start_rpm {
         speeds.push(0.5 * (spec.start_rpm + spec.stop_rpm));
         speeds.push(spec.stop_rpm);
     }
+    let mut at_rest = at_rest.filter(|_| spec.start_rpm == 0.0);
     let results: Vec<ModalAnalysis> = speeds
         .iter()
-        .map(|&s| modal_analysis(model.as_dyn(), rpm_to_rad_s(s)))
+        .map(|&s| match (s == 0.0).then(|| at_rest.take()).flatten() {
+            Some(m) => Ok(m),
+            None => modal_analysis(model.as_dyn(), rpm_to_rad_s(s)),
+        })
         .collect::<std::result::Result<_, _>>()
         .map_err(|e| model.analysis_error(e))?;
     let json = speeds

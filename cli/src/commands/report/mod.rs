@@ -55,12 +55,18 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
         let p = out.join(name);
         std::fs::write(&p, text).map_err(|e| CliError::io(p.display(), e))
     };
-    for f in &report.page.figures {
-        write(&f.file, &f.svg)?;
-    }
-    let results = output::json(&report);
+    // `results.json` (megabytes of numbers) beside the page and the plots.
+    let (results, page) = rayon::join(
+        || output::json(&report),
+        || -> Result<()> {
+            for f in &report.page.figures {
+                write(&f.file, &f.svg)?;
+            }
+            write("index.html", &html::page(&report))
+        },
+    );
+    page?;
     write("results.json", &results)?;
-    write("index.html", &html::page(&report))?;
     progress.done();
     Ok(if json {
         results

@@ -41,7 +41,7 @@ pub(crate) struct BandLu {
     /// 1 / U_ii (real and imaginary parts).
     inv_re: Vec<f64>,
     inv_im: Vec<f64>,
-    /// The symmetric scaling of [`fill_scaled`](Self::fill_scaled): `d_j` at `kl + j`, 1
+    /// The symmetric scaling of [`fill_quadratic`](Self::fill_quadratic): `d_j` at `kl + j`, 1
     /// in the `kl` places before and the `ku` after (the band's columns outside the matrix).
     scale: Vec<f64>,
     /// `Σ log₂ d_j`.
@@ -141,43 +141,12 @@ impl BandLu {
         &mut self,
         real: bool,
         largest: bool,
-        row: impl FnMut(usize, &mut [f64], &mut [f64]),
-    ) -> f64 {
-        self.scaled = false;
-        self.fill_rows(real, largest, row)
-    }
-
-    /// [`fill`](Self::fill) of `D A D` instead of A (no largest entry): `d_j` the power of
-    /// two nearest `1/√size(j)`, `size(j)` a reference size of row and column j (a zero or
-    /// non-finite one leaves them unscaled). Powers of two scale exactly, so this only
-    /// changes the pivots: rows of very different sizes (translations beside rotations)
-    /// otherwise force row interchanges at most steps, and with them fill that doubles the
-    /// elimination's work. The solves and [`log_det`](Self::log_det) undo the scaling.
-    pub(crate) fn fill_scaled(
-        &mut self,
-        real: bool,
-        size: impl Fn(usize) -> f64,
-        row: impl FnMut(usize, &mut [f64], &mut [f64]),
-    ) {
-        let mut exponent = 0;
-        for (j, d) in self.scale[self.kl..self.kl + self.n].iter_mut().enumerate() {
-            let e = half_exponent(size(j));
-            *d = power_of_two(-e);
-            exponent -= e;
-        }
-        self.scale_exponent = exponent;
-        self.scaled = true;
-        self.fill_rows(real, false, row);
-    }
-
-    fn fill_rows(
-        &mut self,
-        real: bool,
-        largest: bool,
         mut row: impl FnMut(usize, &mut [f64], &mut [f64]),
     ) -> f64 {
-        let (w, band) = (self.w(), self.kl + self.ku + 1);
+        self.scaled = false;
         self.real = real;
+        let (w, band) = (self.w(), self.kl + self.ku + 1);
+
         let mut amax2: f64 = 0.0;
         let rows = self
             .re
@@ -193,14 +162,6 @@ impl BandLu {
                 im_fill.fill(0.0);
             }
             row(i, re, im);
-            if self.scaled {
-                let di = self.scale[self.kl + i];
-                let dj = &self.scale[i..i + band];
-                re.iter_mut().zip(dj).for_each(|(v, d)| *v *= di * d);
-                if !real {
-                    im.iter_mut().zip(dj).for_each(|(v, d)| *v *= di * d);
-                }
-            }
             // (A NaN entry fails the pivot test of the elimination.)
             if !largest {
                 continue;
@@ -215,6 +176,50 @@ impl BandLu {
             }
         }
         amax2.sqrt()
+    }
+
+    /// Fills with `D P(λ) D` for the quadratic `P(λ) = λ²M + λC + K` (`bands`: M, C and K
+    /// stored by rows of their `kl + ku + 1` band columns, row i's columns
+    /// `i − kl ..= i + ku` at `i · (kl + ku + 1)`, those outside the matrix zero), `d_j` the
+    /// power of two nearest `1/√size(j)`, `size(j)` a reference size of row and column j (a
+    /// zero or non-finite one leaves them unscaled); no largest entry. Powers of two scale
+    /// exactly, so this only changes the pivots: rows of very different sizes (translations
+    /// beside rotations) otherwise force row interchanges at most steps, and with them fill
+    /// that doubles the elimination's work. The solves and [`log_det`](Self::log_det) undo
+    /// the scaling.
+    pub(crate) fn fill_quadratic(
+        &mut self,
+        [m, c, k]: [&[f64]; 3],
+        lambda: Complex64,
+        size: impl Fn(usize) -> f64,
+    ) {
+        let mut exponent = 0;
+        for (j, d) in self.scale[self.kl..self.kl + self.n].iter_mut().enumerate() {
+            let e = half_exponent(size(j));
+            *d = power_of_two(-e);
+            exponent -= e;
+        }
+        self.scale_exponent = exponent;
+        self.scaled = true;
+        self.real = lambda.im == 0.0;
+        let (w, band) = (self.w(), self.kl + self.ku + 1);
+        let l2 = lambda * lambda;
+        for i in 0..self.n {
+            let (re, im) = (&mut self.re[i * w..][..w], &mut self.im[i * w..][..w]);
+            let at = i * band;
+            let (m, c, k) = (&m[at..][..band], &c[at..][..band], &k[at..][..band]);
+            let di = self.scale[self.kl + i];
+            let dj = &self.scale[i..][..band];
+            // Index loops over slices of one length: the compiler vectorizes them.
+            for t in 0..band {
+                let f = di * dj[t];
+                re[t] = (l2.re * m[t] + lambda.re * c[t] + k[t]) * f;
+                im[t] = (l2.im * m[t] + lambda.im * c[t]) * f;
+            }
+            // The fill of the row interchanges.
+            re[band..].fill(0.0);
+            im[band..].fill(0.0);
+        }
     }
 
     /// Eliminates in place after [`fill`](Self::fill) (`amax` its return value): partial

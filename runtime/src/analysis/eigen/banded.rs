@@ -199,7 +199,29 @@ impl BandedPencil {
         }
     }
 
+    /// `P'(σ)ᵀ y = (2σM + C)ᵀ y` into `out` (the left vector's inverse iteration).
+    pub(crate) fn derivative_transposed(
+        &self,
+        sigma: Complex64,
+        y: &[Complex64],
+        out: &mut Vec<Complex64>,
+    ) {
+        out.clear();
+        out.resize(self.n, Complex64::new(0.0, 0.0));
+        let two_sigma = 2.0 * sigma;
+        for (i, yi) in y.iter().enumerate().take(self.n) {
+            let (lo, hi, at) = self.row_range(i);
+            let len = hi - lo;
+            let (a, b) = (two_sigma * yi, *yi);
+            let (m, c) = (&self.m[at..at + len], &self.c[at..at + len]);
+            for ((o, m), c) in out[lo..hi].iter_mut().zip(m).zip(c) {
+                *o += a * m + b * c;
+            }
+        }
+    }
+
     /// `Mᵀ x`, `Cᵀ x` and `Kᵀ x` in one pass.
+    #[cfg(test)]
     pub(crate) fn products_transposed(&self, x: &[Complex64], out: &mut Products) {
         let zero = Complex64::new(0.0, 0.0);
         for v in [&mut out.m, &mut out.c, &mut out.k] {
@@ -283,7 +305,7 @@ impl BandedPencil {
     }
 
     /// [`factor`](Self::factor) into a workspace of [`workspace`](Self::workspace), of the
-    /// symmetrically scaled `D P(λ) D` (see [`BandLu::fill_scaled`]; the diagonal's terms
+    /// symmetrically scaled `D P(λ) D` (see [`BandLu::fill_quadratic`]; the diagonal's terms
     /// `|λ|²|M_jj| + |λ||C_jj| + |K_jj|` the sizes), so without a pivot ratio. The solves and
     /// the log-det are those of `P(λ)`.
     pub(crate) fn factor_into(
@@ -291,30 +313,13 @@ impl BandedPencil {
         lambda: Complex64,
         lu: &mut BandLu,
     ) -> Result<(), SingularPencil> {
-        let l2 = lambda * lambda;
-        let real = lambda.im == 0.0;
         let (w, l) = (self.width(), self.band.lower);
         let a = lambda.norm();
         let size = |j: usize| {
             let d = j * w + l;
             a * a * self.m[d].abs() + a * self.c[d].abs() + self.k[d].abs()
         };
-        lu.fill_scaled(real, size, |i, re, im| {
-            let at = i * w;
-            let (m, c, k) = (
-                &self.m[at..at + w],
-                &self.c[at..at + w],
-                &self.k[at..at + w],
-            );
-            for (((r, m), c), k) in re.iter_mut().zip(m).zip(c).zip(k) {
-                *r = l2.re * m + lambda.re * c + k;
-            }
-            if !real {
-                for ((r, m), c) in im.iter_mut().zip(m).zip(c) {
-                    *r = l2.im * m + lambda.im * c;
-                }
-            }
-        });
+        lu.fill_quadratic([&self.m, &self.c, &self.k], lambda, size);
         lu.eliminate(0.0, 0.0)
     }
 
@@ -574,6 +579,18 @@ mod tests {
         p.combine_mul_transposed(c, &y, &mut y2);
         for (a, e) in y2.iter().zip(&b) {
             assert!((a - e).norm() < 1e-9 * (1.0 + e.norm()));
+        }
+        // P'(λ)ᵀ y in one pass as from the three products.
+        let mut d = Vec::new();
+        p.derivative_transposed(lambda, &y, &mut d);
+        let two = [
+            2.0 * lambda,
+            Complex64::new(1.0, 0.0),
+            Complex64::new(0.0, 0.0),
+        ];
+        p.combine_mul_transposed(two, &y, &mut y2);
+        for (a, e) in d.iter().zip(&y2) {
+            assert!((a - e).norm() <= 1e-13 * (1.0 + e.norm()), "{a} vs {e}");
         }
     }
 

@@ -788,10 +788,8 @@ fn refine(
         lu_at = lambda;
     }
     let mut y = unit(seed.left.unwrap_or(&x).to_vec())?;
-    let mut tp = Products::default();
     for _ in 0..left_steps((lambda - lu_at).norm() / gap) {
-        pencil.products_transposed(&y, &mut tp);
-        tp.combine([2.0 * lu_at, one, zero()], &mut work.t);
+        pencil.derivative_transposed(lu_at, &y, &mut work.t);
         work.lu.solve_transposed(&mut work.t);
         y = unit(std::mem::take(&mut work.t))?;
     }
