@@ -7,7 +7,7 @@
 //! no step-size error, for any step `h`. A model with massless coordinates advances its reduced
 //! state (see [`crate::massless`]) and reports every coordinate.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 use serde::Serialize;
 
 use super::error::{AnalysisError, finite};
@@ -181,28 +181,28 @@ impl Augmented {
             ));
         }
         let n = q0.len();
-        let mut z = DVector::<f64>::zeros(self.sources.len() + 2);
-        for (zk, &src) in z.iter_mut().zip(&self.sources) {
-            *zk = if src < n { q0[src] } else { v0[src - n] };
-        }
-        z[self.sources.len()] = 1.0;
-        let mut displacements = vec![Vec::with_capacity(samples); n];
-        let mut velocities = vec![Vec::with_capacity(samples); n];
-        let mut next = DVector::<f64>::zeros(z.len());
-        let (mut q, mut v) = (DVector::<f64>::zeros(n), DVector::<f64>::zeros(n));
-        for k in 0..samples {
-            self.displacement.mul_to(&z, &mut q);
-            self.velocity.mul_to(&z, &mut v);
-            for i in 0..n {
-                displacements[i].push(q[i]);
-                velocities[i].push(v[i]);
+        // The states z_k = Φ^k z_0 as the columns of one matrix (the steps are sequential),
+        // then q and q̇ of every sample in one matrix product each.
+        let mut states = DMatrix::<f64>::zeros(self.sources.len() + 2, samples.max(1));
+        {
+            let mut z0 = states.column_mut(0);
+            for (zk, &src) in z0.iter_mut().zip(&self.sources) {
+                *zk = if src < n { q0[src] } else { v0[src - n] };
             }
-            if k + 1 < samples {
-                phi.mul_to(&z, &mut next);
-                std::mem::swap(&mut z, &mut next);
-            }
+            z0[self.sources.len()] = 1.0;
         }
-        Ok((displacements, velocities))
+        for k in 1..samples {
+            let (done, mut rest) = states.columns_range_pair_mut(..k, k..);
+            phi.mul_to(&done.column(k - 1), &mut rest.column_mut(0));
+        }
+        let states = states.columns(0, samples);
+        let rows = |m: DMatrix<f64>| -> Histories {
+            m.row_iter().map(|r| r.iter().copied().collect()).collect()
+        };
+        Ok((
+            rows(&self.displacement * states),
+            rows(&self.velocity * states),
+        ))
     }
 }
 
