@@ -101,7 +101,7 @@ pub struct CampbellDiagram {
 }
 
 /// Speeds per warm-started run of the partial solver (each run starts cold once).
-const WARM_RUN: usize = 16;
+const WARM_RUN: usize = 32;
 
 /// Campbell diagram of `model` over `speeds` (rad/s, strictly increasing): a modal analysis at
 /// each speed (in parallel with rayon), then modes tracked from each speed to the next by MAC.

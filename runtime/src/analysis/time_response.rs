@@ -191,9 +191,20 @@ impl Augmented {
             }
             z0[self.sources.len()] = 1.0;
         }
+        // Φ z by faer's matrix–vector kernel (about half the time of nalgebra's here).
+        let phi = faer::MatRef::from_column_major_slice(phi.as_slice(), phi.nrows(), phi.ncols());
+        let (rows, cols) = states.shape();
+        let mut z = faer::MatMut::from_column_major_slice_mut(states.as_mut_slice(), rows, cols);
         for k in 1..samples {
-            let (done, mut rest) = states.columns_range_pair_mut(..k, k..);
-            phi.mul_to(&done.column(k - 1), &mut rest.column_mut(0));
+            let (done, rest) = z.as_mut().split_at_col_mut(k);
+            faer::linalg::matmul::matmul(
+                rest.col_mut(0),
+                faer::Accum::Replace,
+                phi,
+                done.as_ref().col(k - 1),
+                1.0,
+                faer::Par::Seq,
+            );
         }
         let states = states.columns(0, samples);
         let rows = |m: DMatrix<f64>| -> Histories {

@@ -87,11 +87,16 @@ pub fn build(model: &Loaded, opts: &Options<'_>, progress: &Progress) -> Result<
     let operating = Operating::resolve(opts.operating_rpm, declared, &spec)?;
     // The sweeps (one after the other: each needs the one before) beside the analyses that
     // need none of them, on the other core while the sweeps' sequential parts run.
-    let (a, side) = rayon::join(
+    let (a, (side, own)) = rayon::join(
         || analyses(model, (spec, at_rest), operating, opts, progress),
-        || side_sections(model, matrix_rpm, operating.rpm.1),
+        || {
+            (
+                side_sections(model, matrix_rpm, operating.rpm.1),
+                model_sections(model, matrix_rpm, &m0),
+            )
+        },
     );
-    let (a, mut side) = (a?, side?);
+    let (a, mut side, own) = (a?, side?, own?);
     progress.stage("plots");
     let mut drawn = plots::draw(model, &a)?;
     drawn.figures.append(&mut side.figures);
@@ -100,20 +105,15 @@ pub fn build(model: &Loaded, opts: &Options<'_>, progress: &Progress) -> Result<
     let unb = a.unbalance.as_ref().map(|u| &u.json);
     let mut lines = summary::lines(&a, unb.and_then(largest_peak));
     lines.extend(super::level1::summary_line(side.level1.as_ref()));
-    let eq = model.equations();
     let page = Page {
         dofs_text: dofs_text(model, &model.dofs()),
-        equations_text: eq
-            .as_ref()
-            .map(|e| e.to_text(model.spin_symbol().unwrap_or(""))),
-        no_equations_note: eq.is_none().then(|| no_equations_note(model).to_string()),
-        unbalance_outside_equations: eq
-            .as_ref()
-            .is_some_and(|e| e.forcing.entries.is_empty() && unb.is_some()),
-        parameter_file: match model.params().is_empty() {
-            true => None,
-            false => Some(params::run(model, false)?),
-        },
+        no_equations_note: own
+            .equations_text
+            .is_none()
+            .then(|| no_equations_note(model).to_string()),
+        equations_text: own.equations_text,
+        unbalance_outside_equations: own.unforced_equations && unb.is_some(),
+        parameter_file: own.parameter_file,
         plot_dofs: drawn.plot_dofs,
         figures: drawn.figures,
         notes: drawn.notes,
@@ -124,11 +124,8 @@ pub fn build(model: &Loaded, opts: &Options<'_>, progress: &Progress) -> Result<
         description: model.description(),
         dofs: model.dofs(),
         parameters: model.params(),
-        equations: match eq {
-            Some(_) => Some(equations::symbolic(model)?),
-            None => None,
-        },
-        matrices: matrices::to_json(model, matrix_rpm, &m0),
+        equations: own.equations,
+        matrices: own.matrices,
         speeds: a.spec,
         operating_range_rpm: a.operating.rpm,
         operating_range_is_default: a.operating.is_default,
@@ -150,6 +147,44 @@ pub fn build(model: &Loaded, opts: &Options<'_>, progress: &Progress) -> Result<
         date: utc_date(),
         elapsed_ms: started.elapsed().as_secs_f64() * 1e3,
         page,
+    })
+}
+
+/// The model's own sections, which need no analysis.
+struct ModelSections {
+    /// The printed equations of motion (a derived model's).
+    equations_text: Option<String>,
+    /// Their symbolic JSON form.
+    equations: Option<serde_json::Value>,
+    /// The equations have no forcing terms.
+    unforced_equations: bool,
+    /// The parameter file (a model with parameters).
+    parameter_file: Option<String>,
+    /// The matrices at the report's matrix speed.
+    matrices: matrices::MatricesJson,
+}
+
+/// The [`ModelSections`] of `model`, its matrices `m0` at `matrix_rpm`.
+fn model_sections(
+    model: &Loaded,
+    matrix_rpm: f64,
+    m0: &rotorgen::SystemMatrices,
+) -> Result<ModelSections> {
+    let eq = model.equations();
+    Ok(ModelSections {
+        equations_text: eq
+            .as_ref()
+            .map(|e| e.to_text(model.spin_symbol().unwrap_or(""))),
+        unforced_equations: eq.as_ref().is_some_and(|e| e.forcing.entries.is_empty()),
+        equations: match eq {
+            Some(_) => Some(equations::symbolic(model)?),
+            None => None,
+        },
+        parameter_file: match model.params().is_empty() {
+            true => None,
+            false => Some(params::run(model, false)?),
+        },
+        matrices: matrices::to_json(model, matrix_rpm, m0),
     })
 }
 
