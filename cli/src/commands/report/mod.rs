@@ -23,6 +23,7 @@
 pub mod build;
 pub mod data;
 pub mod html;
+pub mod json;
 mod level1;
 mod plots;
 pub mod progress;
@@ -42,7 +43,6 @@ pub use sketch::rotor_svg;
 
 use crate::error::{CliError, Result};
 use crate::model::Loaded;
-use crate::output;
 
 /// Runs the command: builds the report, writes the SVG plots, `results.json` and
 /// `index.html` to `out`, and returns `results.json` (`json`) or the terminal summary.
@@ -57,7 +57,7 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
     };
     // `results.json` (megabytes of numbers) beside the page and the plots.
     let (results, page) = rayon::join(
-        || output::json(&report),
+        || json::results_json(&report),
         || -> Result<()> {
             for f in &report.page.figures {
                 write(&f.file, &f.svg)?;

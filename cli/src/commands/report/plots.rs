@@ -33,6 +33,21 @@ fn figure(file: &str, caption: String, svg: String) -> Figure {
 
 /// Draws every plot of the report.
 pub(super) fn draw(model: &Loaded, a: &Analyses) -> Result<Drawn> {
+    // The rotor and the modes beside the forced response (two halves of the same work).
+    let (first, second) = rayon::join(|| draw_modes(model, a), || draw_forced(model, a));
+    let ((mut figures, mut notes), forced) = (first?, second?);
+    figures.extend(forced.figures);
+    notes.extend(forced.notes);
+    Ok(Drawn {
+        figures,
+        notes,
+        plot_dofs: forced.plot_dofs,
+    })
+}
+
+/// The rotor's picture, the Campbell diagram's plots and the mode shapes, and what could not
+/// be drawn.
+fn draw_modes(model: &Loaded, a: &Analyses) -> Result<(Vec<Figure>, Vec<String>)> {
     let err = |e| model.analysis_error(e);
     let (mut figures, mut notes) = (Vec::new(), Vec::new());
     match rotor_plot(model) {
@@ -59,6 +74,13 @@ pub(super) fn draw(model: &Loaded, a: &Analyses) -> Result<Drawn> {
         Ok(_) => notes.push("No modes to draw.".into()),
         Err(e) => notes.push(format!("No mode-shape plot: {e}.")),
     }
+    Ok((figures, notes))
+}
+
+/// The unbalance response's plots and the time response's.
+fn draw_forced(model: &Loaded, a: &Analyses) -> Result<Drawn> {
+    let err = |e| model.analysis_error(e);
+    let (mut figures, mut notes) = (Vec::new(), Vec::new());
     let mut plot_dofs = Vec::new();
     match &a.unbalance {
         Some(u) => {

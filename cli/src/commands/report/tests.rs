@@ -378,3 +378,17 @@ fn level1_text_and_summary_line_share_their_wording() {
         "threshold Q0 = 60000 N/m (log dec of the least-damped forward mode 0)|"
     );
 }
+
+/// `results.json` written section by section in parallel is serde_json's pretty form of the
+/// report, byte for byte (a field added to the report but not to the writer fails this).
+#[test]
+fn results_json_is_serde_json_s_pretty_form() {
+    for r in [jeffcott(), eight_dof("0:30000:31", None), chain10(false)] {
+        assert_eq!(
+            super::json::results_json(&r),
+            crate::output::json(&r),
+            "{}",
+            r.model
+        );
+    }
+}
