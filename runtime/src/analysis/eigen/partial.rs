@@ -159,6 +159,10 @@ struct Refined {
     /// dλ/dΩ, when continued from a neighbouring speed (see [`Carried::drift`]).
     drift: Option<Complex64>,
     bound: f64,
+    /// The first-order effect of the vectors' own errors on λ, `‖P(λ)x‖ / |yᵀP'(λ)x|` (the
+    /// bound without its rounding term, which for a large model is orders of magnitude
+    /// above the actual error).
+    residual_bound: f64,
     /// The backward error `‖P(λ)x‖ / ((|λ|²‖M‖ + |λ|‖C‖ + ‖K‖)‖x‖)`.
     backward: f64,
 }
@@ -360,12 +364,12 @@ fn continued(
     Some(proved(refined, found, radius, rigid, next))
 }
 
-/// Whether every refined pair is resolved from the others: its error bound at most
+/// Whether every refined pair is resolved from the others: its residual bound at most
 /// [`SEPARATION`] of the distance to each other eigenvalue (conjugates included) that is not
 /// numerically the same one. A vector continued from a repeated eigenvalue (an isotropic
 /// rotor at rest) is any mix of the two that split at the next speed; its iteration stalls
-/// there with a small residual, and its value lies between them with a bound of the order of
-/// their split.
+/// there with a small residual, and its value lies between them with a residual bound of the
+/// order of their split.
 fn separated(refined: &[Refined]) -> bool {
     refined.iter().enumerate().all(|(i, a)| {
         let near = CLUSTER_TOLERANCE * a.lambda.norm();
@@ -375,7 +379,7 @@ fn separated(refined: &[Refined]) -> bool {
                 .flatten()
                 .all(|l| {
                     same_eigenvalue(l, a.lambda, near)
-                        || a.bound <= SEPARATION * (l - a.lambda).norm()
+                        || a.residual_bound <= SEPARATION * (l - a.lambda).norm()
                 })
         })
     })
@@ -817,6 +821,7 @@ fn refine(
         left: y,
         drift: None,
         bound: error_bound(pencil, lambda, last_residual, den),
+        residual_bound: last_residual / den.norm(),
         backward: last_residual / pencil.scale_at(lambda),
     })
 }
