@@ -238,11 +238,23 @@ pub(crate) fn synchronous_roots(
     let n = k.nrows();
     let sym = DMatrix::from_fn(n, n, |i, j| 0.5 * (k[(i, j)] + k[(j, i)]));
     let l = sym.cholesky()?.l();
-    let lc: DMatrix<Complex<f64>> = l.map(|v| Complex::new(v, 0.0));
-    // H = L⁻¹ B L⁻ᴴ, by two triangular solves.
-    let x = lc.solve_lower_triangular(b)?; // L⁻¹ B
-    let h = lc.solve_lower_triangular(&x.adjoint())?.adjoint(); // (L⁻¹ (L⁻¹ B)ᴴ)ᴴ
+    // H = L⁻¹ B L⁻ᴴ, by triangular solves with the real L on the real and imaginary parts
+    // apart (what the complex solves with L's zero imaginary parts compute, a quarter of
+    // the work): X = L⁻¹B, then H = (L⁻¹Xᴴ)ᴴ.
+    let solve = |re: DMatrix<f64>, im: DMatrix<f64>| -> Option<DMatrix<Complex<f64>>> {
+        let (re, im) = (
+            l.solve_lower_triangular(&re)?,
+            l.solve_lower_triangular(&im)?,
+        );
+        Some(DMatrix::from_fn(re.nrows(), re.ncols(), |i, j| {
+            Complex::new(re[(i, j)], im[(i, j)])
+        }))
+    };
+    let x = solve(b.map(|v| v.re), b.map(|v| v.im))?;
+    let xh = x.adjoint();
+    let h = solve(xh.map(|v| v.re), xh.map(|v| v.im))?.adjoint();
     let h = (&h + h.adjoint()) * Complex::new(0.5, 0.0);
+    let lc: DMatrix<Complex<f64>> = l.map(|v| Complex::new(v, 0.0));
     let (values, vectors) = hermitian_eigen(&h)?;
     let scale = values.iter().fold(0.0_f64, |a, v| a.max(v.abs()));
     let lt = lc.adjoint();

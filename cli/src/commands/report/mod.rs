@@ -57,7 +57,11 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
     };
     // `results.json` (megabytes of numbers) beside the page and the plots.
     let (results, page) = rayon::join(
-        || json::results_json(&report),
+        || -> Result<String> {
+            let results = json::results_json(&report);
+            write("results.json", &results)?;
+            Ok(results)
+        },
         || -> Result<()> {
             for f in &report.page.figures {
                 write(&f.file, &f.svg)?;
@@ -66,7 +70,7 @@ pub fn run(model: &Loaded, out: &Path, opts: &Options<'_>, json: bool) -> Result
         },
     );
     page?;
-    write("results.json", &results)?;
+    let results = results?;
     progress.done();
     Ok(if json {
         results

@@ -827,7 +827,9 @@ fn refine(
 }
 
 /// Transposed inverse-iteration steps that damp a neighbouring eigenvalue's part by 1e-12 at
-/// a shift whose distance to λ is `ratio` of the gap to that neighbour: 2 to 4.
+/// a shift whose distance to λ is `ratio` of the gap to that neighbour: 2 to 4, also from a
+/// neighbouring speed's left vector (one step fewer left errors of 1e-7 relative in the
+/// two-sided quotients of `chain:250`).
 fn left_steps(ratio: f64) -> usize {
     if ratio <= 1e-6 {
         2
