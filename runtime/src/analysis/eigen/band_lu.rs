@@ -73,19 +73,14 @@ impl Default for ScaledProduct {
 }
 
 impl ScaledProduct {
-    /// Multiplies by `z` (finite, nonzero).
+    /// Multiplies by `z` (a zero or non-finite z makes the product so).
     #[inline]
     pub(crate) fn mul(&mut self, z: Complex64) {
-        let v = self.value * z;
-        // Keep the larger part's binary exponent at 0: the scaling by a power of two is exact.
-        let big = v.re.abs().max(v.im.abs());
-        let e = ((big.to_bits() >> 52) & 0x7ff) as i64 - 1023;
-        if e.abs() > 64 && big.is_normal() {
-            self.value = v * power_of_two(-e);
-            self.exponent += e;
-        } else {
-            self.value = v;
-        }
+        // Both factors with their larger part in [1, 2): the product cannot overflow.
+        let (z, ez) = normalized(z);
+        let (v, ev) = normalized(self.value * z);
+        self.value = v;
+        self.exponent += ez + ev;
     }
 
     /// `ln` of the product: `ln|·|` as the real part, the argument in (−π, π] as the
@@ -516,9 +511,58 @@ fn half_exponent(x: f64) -> i64 {
     e.div_euclid(2)
 }
 
-/// `2^e` for |e| ≤ 511 (exact).
+/// `2^e` for −1022 ≤ e ≤ 1023 (exact).
 fn power_of_two(e: i64) -> f64 {
     f64::from_bits(((1023 + e) as u64) << 52)
+}
+
+/// `(z / 2^e, e)` with the larger part of `z / 2^e` in [1, 2) (exactly: power-of-two
+/// scalings, each within range); `(z, 0)` when that part is zero or not finite.
+fn normalized(z: Complex64) -> (Complex64, i64) {
+    let big = z.re.abs().max(z.im.abs());
+    if big.is_subnormal() {
+        let (z, e) = normalized(z * power_of_two(54));
+        return (z, e - 54);
+    }
+    if !big.is_normal() {
+        return (z, 0);
+    }
+    let e = ((big.to_bits() >> 52) & 0x7ff) as i64 - 1023;
+    let half = e / 2;
+    (z * power_of_two(-half) * power_of_two(half - e), e)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The product of factors far beyond f64's range (as the pivots of a large model) keeps
+    /// its logarithm: that of the sum of the factors' logarithms.
+    #[test]
+    fn scaled_product_of_huge_and_tiny_factors_keeps_its_logarithm() {
+        let factors = [
+            Complex64::new(3e300, -1e300),
+            Complex64::new(1e-300, 2e-301),
+            Complex64::new(-7e307, 5e306),
+            Complex64::new(1.5e307, 1.5e307),
+            Complex64::new(2e-308, -1e-308),
+            Complex64::new(0.0, 4e-200),
+        ];
+        let mut p = ScaledProduct::default();
+        for _ in 0..50 {
+            for &z in &factors {
+                p.mul(z);
+            }
+        }
+        let want: Complex64 = factors.iter().map(|z| z.ln()).sum::<Complex64>() * 50.0;
+        let got = p.ln();
+        assert!(
+            (got.re - want.re).abs() < 1e-9 * want.re.abs().max(1.0),
+            "{got} vs {want}"
+        );
+        let turns = (got.im - want.im) / std::f64::consts::TAU;
+        assert!((turns - turns.round()).abs() < 1e-9, "{got} vs {want}");
+    }
 }
 
 fn swap_segments(v: &mut [f64], a: usize, b: usize, len: usize) {
