@@ -532,6 +532,23 @@ fn normalized(z: Complex64) -> (Complex64, i64) {
     (z * power_of_two(-half) * power_of_two(half - e), e)
 }
 
+fn swap_segments(v: &mut [f64], a: usize, b: usize, len: usize) {
+    debug_assert!(a < b);
+    let (lo, hi) = v.split_at_mut(b);
+    lo[a..a + len].swap_with_slice(&mut hi[..len]);
+}
+
+#[inline]
+fn complex_axpy(yr: &mut [f64], yi: &mut [f64], a: Complex64, xr: &[f64], xi: &[f64]) {
+    let n = yr.len();
+    let (yi, xr, xi) = (&mut yi[..n], &xr[..n], &xi[..n]);
+    for t in 0..n {
+        let (p, q) = (xr[t], xi[t]);
+        yr[t] += a.re * p - a.im * q;
+        yi[t] += a.re * q + a.im * p;
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -562,22 +579,5 @@ mod tests {
         );
         let turns = (got.im - want.im) / std::f64::consts::TAU;
         assert!((turns - turns.round()).abs() < 1e-9, "{got} vs {want}");
-    }
-}
-
-fn swap_segments(v: &mut [f64], a: usize, b: usize, len: usize) {
-    debug_assert!(a < b);
-    let (lo, hi) = v.split_at_mut(b);
-    lo[a..a + len].swap_with_slice(&mut hi[..len]);
-}
-
-#[inline]
-fn complex_axpy(yr: &mut [f64], yi: &mut [f64], a: Complex64, xr: &[f64], xi: &[f64]) {
-    let n = yr.len();
-    let (yi, xr, xi) = (&mut yi[..n], &xr[..n], &xi[..n]);
-    for t in 0..n {
-        let (p, q) = (xr[t], xi[t]);
-        yr[t] += a.re * p - a.im * q;
-        yi[t] += a.re * q + a.im * p;
     }
 }
