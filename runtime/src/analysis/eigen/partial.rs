@@ -14,9 +14,11 @@
 //!    grows and the iteration runs again, and an error says so if it never agrees.
 //!
 //! In a sweep, a speed first tries to *continue* its neighbour's eigenpairs ([`SweepState`]):
-//! each is refined on this speed's pencil (step 2 from the neighbour's vector), and the same
-//! count (step 4) must agree; any doubt (a pair that does not converge, two that merge, a
-//! complex pair reaching the real axis, a count that disagrees) falls back to steps 1–4.
+//! each is refined on this speed's pencil (step 2 from the neighbour's vectors, at the
+//! eigenvalue extrapolated from the last two speeds), and the same count (step 4) must
+//! agree; any doubt (a pair that does not converge, two that merge or are not resolved from
+//! each other, a complex pair reaching the real axis, a count that disagrees) falls back to
+//! steps 1–4.
 //!
 //! A singular `P(σ)` (an eigenvalue at the shift) moves the shift. Eigenvalues at zero
 //! (rigid-body motion) are found and counted like any other, but [`is_rigid_body`] keeps them
@@ -385,7 +387,7 @@ fn separated(refined: &[Refined]) -> bool {
     })
 }
 
-/// The largest error bound of a continued pair, relative to the distance to the nearest
+/// The largest residual bound of a continued pair, relative to the distance to the nearest
 /// other eigenvalue (see [`separated`]).
 const SEPARATION: f64 = 0.25;
 
@@ -517,18 +519,18 @@ fn shift_invert<'a>(
     })
 }
 
-/// Refines the Ritz pairs with |λ| below `reach`: the found eigenvalues closed under
-/// conjugation (every one, for the count; those beyond `reach` as Ritz values) and the
-/// refined non-rigid ones (Im λ ≥ 0).
+/// Refines the seeds (Ritz pairs, or a neighbouring speed's pairs) with |λ| below `reach`:
+/// the found eigenvalues closed under conjugation (every one, for the count; those beyond
+/// `reach` as Ritz values) and the refined non-rigid ones (Im λ ≥ 0).
 fn refine_all(
     pencil: &BandedPencil,
-    ritz: &[Seed<'_>],
+    seeds: &[Seed<'_>],
     (rigid, reach): (f64, f64),
 ) -> (Vec<Complex64>, Vec<Refined>) {
-    let mut found = Vec::with_capacity(2 * ritz.len());
-    let mut refined: Vec<Refined> = Vec::with_capacity(ritz.len());
+    let mut found = Vec::with_capacity(2 * seeds.len());
+    let mut refined: Vec<Refined> = Vec::with_capacity(seeds.len());
     let mut work = RefineWork::new(pencil);
-    for (index, r) in ritz.iter().enumerate() {
+    for (index, r) in seeds.iter().enumerate() {
         let real = r.lambda.im == 0.0;
         if is_rigid_body(r.lambda, rigid) || r.lambda.norm() >= reach {
             found.push(r.lambda);
@@ -538,7 +540,7 @@ fn refine_all(
             continue;
         }
         // The distance to the nearest other eigenvalue (conjugates included).
-        let gap = ritz
+        let gap = seeds
             .iter()
             .enumerate()
             .flat_map(|(j, s)| {
