@@ -217,27 +217,10 @@ pub(crate) fn partial_eigenpairs(
         // The window from the Ritz values; only the pairs that can fall inside are refined.
         let estimate = window_radius_of(ritz.iter().map(|r| r.lambda), rigid, request);
         let reach = estimate.map_or(f64::INFINITY, |r| carry_reach(&ritz, r, rigid, request));
-        let seeds: Vec<Seed<'_>> = ritz
-            .iter()
-            .map(|r| Seed {
-                lambda: r.lambda,
-                shape: &r.shape,
-                left: None,
-                start: Start::Given,
-            })
-            .collect();
-        let (found, refined) = refine_all(pencil, &seeds, (rigid, reach));
+        let (found, refined) = refine_all(pencil, &Seed::at_ritz(&ritz), (rigid, reach));
         let radius = match estimate {
             Some(r) => r,
-            None if wanted >= dim => {
-                return Err(AnalysisError::EigenSolver {
-                    speed,
-                    reason: format!(
-                        "the model has fewer than {} modes; ask for fewer (--modes)",
-                        request.min_modes + 1
-                    ),
-                });
-            }
+            None if wanted >= dim => return Err(too_few_modes(speed, request)),
             None => {
                 last = format!(
                     "{} eigenvalues found, {} modes asked for",
@@ -284,13 +267,29 @@ pub(crate) fn partial_eigenpairs(
         }
         wanted = grow(wanted, dim);
     }
-    Err(AnalysisError::EigenSolver {
+    Err(not_proved(speed, &last))
+}
+
+/// The error of a window that no run proved complete (`last`: why the last run did not).
+fn not_proved(speed: f64, last: &str) -> AnalysisError {
+    AnalysisError::EigenSolver {
         speed,
         reason: format!(
             "the partial eigen-solver could not prove its window complete ({last}); use the \
              dense solver (--all-modes)"
         ),
-    })
+    }
+}
+
+/// The error of a model with fewer modes than `request`'s window needs.
+fn too_few_modes(speed: f64, request: PartialRequest) -> AnalysisError {
+    AnalysisError::EigenSolver {
+        speed,
+        reason: format!(
+            "the model has fewer than {} modes; ask for fewer (--modes)",
+            request.min_modes + 1
+        ),
+    }
 }
 
 /// Continues a neighbouring speed's eigenpairs (`state`) on this speed's pencil: each pair
@@ -724,6 +723,20 @@ struct Seed<'a> {
     left: Option<&'a [Complex64]>,
     /// Where the iteration starts.
     start: Start,
+}
+
+impl Seed<'_> {
+    /// Seeds at the Ritz pairs of a Krylov run (no left vectors).
+    fn at_ritz(ritz: &[Ritz]) -> Vec<Seed<'_>> {
+        ritz.iter()
+            .map(|r| Seed {
+                lambda: r.lambda,
+                shape: &r.shape,
+                left: None,
+                start: Start::Given,
+            })
+            .collect()
+    }
 }
 
 /// Refines a Ritz pair on the pencil (from `start`): inverse iteration
